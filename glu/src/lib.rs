@@ -1,0 +1,1 @@
+//! GLU (placeholder until the GLUT/GLU issue lands).

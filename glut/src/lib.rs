@@ -1,0 +1,1 @@
+//! Headless GLUT (placeholder until the GLUT/GLU issue lands).

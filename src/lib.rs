@@ -1,0 +1,1 @@
+//! fixedgl: OpenGL 1.x fixed-function in software.
