@@ -1,0 +1,7 @@
+//! Pieces of the conformance runner (`tests/conformance.rs`): finding the
+//! c-tests and their settings, building and running them, and comparing the
+//! pictures they draw.
+
+pub mod program;
+pub mod compare;
+pub mod ctest;
