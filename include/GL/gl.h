@@ -54,9 +54,10 @@ typedef double GLdouble;
 typedef double GLclampd;
 
 /* Types that GL 1.5 and 2.0 introduced, declared the way <GL/glext.h> and
- * <KHR/khrplatform.h> declare them (so a later <GL/glext.h> repeats an identical
- * typedef, which C11 and C++ accept).  Leave them out with
- * -DFIXEDGL_NO_GLEXT_TYPES when compiling as C99 or older with <GL/glext.h>. */
+ * <KHR/khrplatform.h> declare them, so that a later <GL/glext.h> repeats an
+ * identical typedef: C11 and C++ accept that, and compilers do not warn about it
+ * inside a system header.  Define FIXEDGL_NO_GLEXT_TYPES to leave them out (for
+ * C99 -pedantic with a copy of <GL/glext.h> that is not a system header). */
 #ifndef FIXEDGL_NO_GLEXT_TYPES
 typedef char GLchar;
 #  if defined(_WIN64)
@@ -935,6 +936,7 @@ GLAPI void GLAPIENTRY glPopName(void);
 #define GL_CLIENT_PIXEL_STORE_BIT        0x00000001
 #define GL_CLIENT_VERTEX_ARRAY_BIT       0x00000002
 #define GL_CLIENT_ALL_ATTRIB_BITS        0xFFFFFFFF
+#define GL_ALL_CLIENT_ATTRIB_BITS        0xFFFFFFFF
 
 /* New state and names */
 #define GL_DOUBLE                        0x140A
