@@ -1,1 +1,34 @@
-//! fixedgl: OpenGL 1.x fixed-function in software.
+//! fixedgl: OpenGL 1.x fixed-function in software, behind the C ABI of GL 1.x
+//! and Mesa's OSMesa context API.
+//!
+//! The pipeline, in the order data flows (one module a stage):
+//!
+//! C call → [`ffi`] (decode, guard) → [`context`] (state, display lists via
+//! [`display_list`]) → [`draw`] (glBegin/glEnd batches) → [`transform`] →
+//! [`lighting`] → [`primitive`] (assembly, provoking vertex) → [`setup`]
+//! ([`clip`], viewport, culling, polygon mode) → [`raster`] (triangle, line,
+//! point) → [`fragment`] (tests, blending) → [`framebuffer`].
+//!
+//! Everything but `ffi` is safe Rust.
+#![deny(unsafe_code)]
+
+pub mod clip;
+pub mod consts;
+pub mod context;
+pub mod display_list;
+pub mod draw;
+pub mod enums;
+pub mod error;
+pub mod fragment;
+pub mod framebuffer;
+pub mod lighting;
+pub mod pixels;
+pub mod primitive;
+pub mod query;
+pub mod raster;
+pub mod setup;
+pub mod state;
+pub mod transform;
+pub mod vertex;
+
+mod ffi;

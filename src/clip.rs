@@ -1,0 +1,201 @@
+//! Clipping in homogeneous clip space.
+//!
+//! In: a polygon (from one triangle) or a segment of [`ClipVertex`]es, the
+//! view volume −w ≤ x, y, z ≤ w, and the enabled user clip planes (eye space).
+//! Out: the part inside all of them, every attribute interpolated linearly in
+//! clip space (so perspective-correct once divided). Outcodes come first: a
+//! primitive wholly inside never enters the clipper, one wholly outside a
+//! single plane is dropped.
+//!
+//! Each intersection is computed from the inside vertex towards the outside
+//! one, so an edge shared by two primitives is cut at the same point for both.
+
+use glam::Vec4;
+
+use crate::vertex::ClipVertex;
+
+/// Planes of the view volume, as dot products with clip coordinates.
+const VIEW_PLANES: [Vec4; 6] = [
+    Vec4::new(1.0, 0.0, 0.0, 1.0),
+    Vec4::new(-1.0, 0.0, 0.0, 1.0),
+    Vec4::new(0.0, 1.0, 0.0, 1.0),
+    Vec4::new(0.0, -1.0, 0.0, 1.0),
+    Vec4::new(0.0, 0.0, 1.0, 1.0),
+    Vec4::new(0.0, 0.0, -1.0, 1.0),
+];
+
+/// Most vertices a clipped triangle can have: 3 + one per plane.
+pub const MAX_CLIPPED_VERTICES: usize = 3 + 12;
+
+/// The clip planes of one draw: the view volume plus the enabled user planes.
+#[derive(Clone, Debug, Default)]
+pub struct ClipPlanes {
+    /// Enabled user planes in eye coordinates.
+    pub user: Vec<Vec4>,
+}
+
+impl ClipPlanes {
+    fn count(&self) -> usize {
+        6 + self.user.len()
+    }
+
+    /// Signed distance of `v` to plane `k` (≥ 0 is inside).
+    #[inline]
+    fn distance(&self, k: usize, v: &ClipVertex) -> f32 {
+        if k < 6 {
+            VIEW_PLANES[k].dot(v.clip)
+        } else {
+            self.user[k - 6].dot(v.eye)
+        }
+    }
+
+    /// Bit k set when `v` is outside plane k.
+    pub fn outcode(&self, v: &ClipVertex) -> u32 {
+        let mut code = 0;
+        for k in 0..self.count() {
+            if !(self.distance(k, v) >= 0.0) {
+                code |= 1 << k;
+            }
+        }
+        code
+    }
+
+    /// Clips the convex polygon `poly` in place. Edge flags follow the edges:
+    /// the part of an original edge keeps its flag; an edge made by a clip
+    /// plane gets `clip_edge_flag`.
+    pub fn clip_polygon(&self, poly: &mut Vec<ClipVertex>, outcodes: u32, clip_edge_flag: bool) {
+        let mut scratch = Vec::with_capacity(MAX_CLIPPED_VERTICES);
+        for k in 0..self.count() {
+            if outcodes & (1 << k) == 0 {
+                continue;
+            }
+            scratch.clear();
+            let n = poly.len();
+            for i in 0..n {
+                let a = &poly[i];
+                let b = &poly[(i + 1) % n];
+                let da = self.distance(k, a);
+                let db = self.distance(k, b);
+                let a_in = da >= 0.0;
+                let b_in = db >= 0.0;
+                if a_in {
+                    scratch.push(*a);
+                }
+                if a_in != b_in {
+                    let mut cut = if a_in {
+                        ClipVertex::lerp(a, b, da / (da - db))
+                    } else {
+                        ClipVertex::lerp(b, a, db / (db - da))
+                    };
+                    // Leaving: the next edge runs along the plane. Entering:
+                    // the next edge is the rest of the original edge a→b.
+                    cut.edge_flag = if a_in { clip_edge_flag } else { a.edge_flag };
+                    scratch.push(cut);
+                }
+            }
+            std::mem::swap(poly, &mut scratch);
+            if poly.len() < 3 {
+                poly.clear();
+                return;
+            }
+        }
+    }
+
+    /// Clips the segment a–b; `None` when nothing is left.
+    pub fn clip_line(&self, a: &ClipVertex, b: &ClipVertex, outcodes: u32) -> Option<(ClipVertex, ClipVertex)> {
+        let (mut t0, mut t1) = (0.0f32, 1.0f32);
+        for k in 0..self.count() {
+            if outcodes & (1 << k) == 0 {
+                continue;
+            }
+            let da = self.distance(k, a);
+            let db = self.distance(k, b);
+            if da < 0.0 && db < 0.0 {
+                return None;
+            }
+            if da < 0.0 {
+                t0 = t0.max(da / (da - db));
+            } else if db < 0.0 {
+                t1 = t1.min(da / (da - db));
+            }
+        }
+        if !(t0 <= t1) {
+            return None;
+        }
+        let start = if t0 > 0.0 { ClipVertex::lerp(a, b, t0) } else { *a };
+        let end = if t1 < 1.0 { ClipVertex::lerp(a, b, t1) } else { *b };
+        Some((start, end))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vertex::attr;
+
+    fn vertex(x: f32, y: f32, z: f32, w: f32, color: f32) -> ClipVertex {
+        let mut v = ClipVertex::ZERO;
+        v.clip = Vec4::new(x, y, z, w);
+        v.eye = v.clip;
+        v.attrs[attr::COLOR] = color;
+        v
+    }
+
+    fn inside_all(planes: &ClipPlanes, v: &ClipVertex, eps: f32) -> bool {
+        (0..planes.count()).all(|k| planes.distance(k, v) >= -eps)
+    }
+
+    #[test]
+    fn triangle_crossing_one_side_is_cut_and_colour_interpolated() {
+        let planes = ClipPlanes::default();
+        let tri = [vertex(0.0, 0.0, 0.0, 1.0, 0.0), vertex(3.0, 0.0, 0.0, 1.0, 1.0), vertex(0.0, 0.5, 0.0, 1.0, 0.0)];
+        let code = tri.iter().fold(0, |c, v| c | planes.outcode(v));
+        assert_eq!(code, 0b10);
+        let mut poly = tri.to_vec();
+        planes.clip_polygon(&mut poly, code, true);
+        assert_eq!(poly.len(), 4);
+        for v in &poly {
+            assert!(inside_all(&planes, v, 1e-6));
+        }
+        // The cut on the x axis is at x = 1, a third of the way: colour 1/3.
+        let cut = poly.iter().find(|v| (v.clip.x - 1.0).abs() < 1e-6 && v.clip.y == 0.0).unwrap();
+        assert!((cut.attrs[attr::COLOR] - 1.0 / 3.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn clipping_leaves_no_vertex_behind_the_eye() {
+        let planes = ClipPlanes::default();
+        let mut poly = vec![vertex(0.0, 0.0, 0.5, 1.0, 0.0), vertex(0.2, 0.0, -3.0, -1.0, 0.0), vertex(0.0, 0.3, 0.5, 1.0, 0.0)];
+        let code = poly.iter().fold(0, |c, v| c | planes.outcode(v));
+        planes.clip_polygon(&mut poly, code, true);
+        assert!(poly.len() >= 3);
+        for v in &poly {
+            assert!(v.clip.w > 0.0);
+            assert!(inside_all(&planes, v, 1e-5));
+        }
+    }
+
+    #[test]
+    fn user_plane_clips_in_eye_space() {
+        let planes = ClipPlanes { user: vec![Vec4::new(-1.0, 0.0, 0.0, 0.0)] }; // keep x ≤ 0
+        let a = vertex(-0.5, 0.0, 0.0, 1.0, 0.0);
+        let b = vertex(0.5, 0.0, 0.0, 1.0, 1.0);
+        let code = planes.outcode(&a) | planes.outcode(&b);
+        let (s, e) = planes.clip_line(&a, &b, code).unwrap();
+        assert_eq!(s.clip.x, -0.5);
+        assert!(e.clip.x.abs() < 1e-6);
+        assert!((e.attrs[attr::COLOR] - 0.5).abs() < 1e-6);
+        let c = vertex(0.7, 0.0, 0.0, 1.0, 0.0);
+        assert!(planes.clip_line(&b, &c, planes.outcode(&b) | planes.outcode(&c)).is_none());
+    }
+
+    #[test]
+    fn edge_flags_mark_clip_edges() {
+        let planes = ClipPlanes::default();
+        let mut poly = vec![vertex(0.0, 0.0, 0.0, 1.0, 0.0), vertex(3.0, 0.0, 0.0, 1.0, 0.0), vertex(0.0, 0.5, 0.0, 1.0, 0.0)];
+        let code = poly.iter().fold(0, |c, v| c | planes.outcode(v));
+        planes.clip_polygon(&mut poly, code, false);
+        let flags: Vec<bool> = poly.iter().map(|v| v.edge_flag).collect();
+        assert_eq!(flags.iter().filter(|f| !**f).count(), 1);
+    }
+}

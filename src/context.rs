@@ -1,0 +1,269 @@
+//! The GL context: all state of one OSMesa context, and which one is current.
+//!
+//! A [`Context`] owns its GL state, its display lists and the framebuffer it
+//! draws into. Commands are methods on it, spread over the files of the
+//! subsystems they belong to (`transform.rs` has the matrix commands, ...).
+//!
+//! The current context is per thread. While current, a context lives in its
+//! thread's slot, so a GL call reaches it without a lock; when released it is
+//! parked back in its [`ContextCell`], where another thread can take it.
+
+use std::cell::RefCell;
+use std::sync::{Arc, Mutex};
+
+use crate::display_list::DisplayLists;
+use crate::enums::{Capability, CapabilitySet, HintMode, HintTarget, StringName};
+use crate::error::{GlError, GlResult};
+use crate::framebuffer::{ColorFormat, ColorLayout, Framebuffer, PixelMemory};
+use crate::state::{FragmentState, Hints, PixelStore, RasterState, TransformState, Viewport};
+use crate::vertex::{CurrentAttribs, OpenPrimitive, SubmittedVertex};
+
+/// The visual a context was created with (OSMesaCreateContextExt's arguments).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Visual {
+    pub format: ColorFormat,
+    pub depth_bits: u32,
+    pub stencil_bits: u32,
+    pub accum_bits: u32,
+}
+
+/// All state of one GL context.
+pub struct Context {
+    pub visual: Visual,
+    /// The first error not yet read by glGetError.
+    pub error: Option<GlError>,
+    pub enabled: CapabilitySet,
+    pub transform: TransformState,
+    pub raster: RasterState,
+    pub fragment: FragmentState,
+    pub hints: Hints,
+    pub pixel_store: PixelStore,
+    pub current: CurrentAttribs,
+    /// The primitive between glBegin and glEnd, if any.
+    pub open_primitive: Option<OpenPrimitive>,
+    /// Vertex storage reused from one glBegin to the next.
+    pub vertex_pool: Vec<SubmittedVertex>,
+    pub lists: DisplayLists,
+    /// The drawable; `None` until the context is first made current.
+    pub framebuffer: Option<Framebuffer>,
+    /// Whether the viewport and scissor were sized to a drawable yet.
+    sized_to_drawable: bool,
+    /// OSMESA_ROW_LENGTH (0: the drawable's width) and OSMESA_Y_UP.
+    pub osmesa_row_length: usize,
+    pub osmesa_y_up: bool,
+}
+
+impl Context {
+    pub fn new(visual: Visual) -> Self {
+        Self {
+            visual,
+            error: None,
+            enabled: CapabilitySet::initial(),
+            transform: TransformState::new(0, 0),
+            raster: RasterState::default(),
+            fragment: FragmentState::new(0, 0),
+            hints: Hints::default(),
+            pixel_store: PixelStore::default(),
+            current: CurrentAttribs::default(),
+            open_primitive: None,
+            vertex_pool: Vec::new(),
+            lists: DisplayLists::default(),
+            framebuffer: None,
+            sized_to_drawable: false,
+            osmesa_row_length: 0,
+            osmesa_y_up: true,
+        }
+    }
+
+    /// Records `result`'s error unless one is already pending.
+    pub fn record(&mut self, result: GlResult) {
+        if let Err(e) = result {
+            self.error.get_or_insert(e);
+        }
+    }
+
+    /// glGetError: returns and clears the pending error (0 for none).
+    pub fn take_error(&mut self) -> u32 {
+        if self.inside_begin_end() {
+            return GlError::InvalidOperation.code();
+        }
+        self.error.take().map_or(0, GlError::code)
+    }
+
+    pub fn inside_begin_end(&self) -> bool {
+        self.open_primitive.is_some()
+    }
+
+    /// INVALID_OPERATION between glBegin and glEnd, where most commands are not allowed.
+    pub fn require_outside_begin_end(&self) -> GlResult {
+        if self.inside_begin_end() {
+            Err(GlError::InvalidOperation)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Binds the application's colour memory as this context's drawable.
+    /// The first time, the viewport and scissor box take its size, as GL says.
+    pub fn attach_drawable(&mut self, memory: Box<dyn PixelMemory>, layout: ColorLayout) -> bool {
+        let Some(fb) = Framebuffer::new(memory, layout, self.visual.depth_bits, self.visual.stencil_bits) else {
+            return false;
+        };
+        if !self.sized_to_drawable {
+            let (w, h) = (layout.width as i32, layout.height as i32);
+            self.transform.viewport = Viewport { x: 0, y: 0, width: w, height: h };
+            self.fragment.scissor = crate::state::Rect { x: 0, y: 0, width: w, height: h };
+            self.sized_to_drawable = true;
+        }
+        // Keep depth and stencil contents when the same-sized drawable is rebound.
+        if let Some(old) = self.framebuffer.take() {
+            if old.width == fb.width && old.height == fb.height {
+                let mut fb = fb;
+                fb.depth = old.depth;
+                fb.stencil = old.stencil;
+                self.framebuffer = Some(fb);
+                return true;
+            }
+        }
+        self.framebuffer = Some(fb);
+        true
+    }
+
+    /// glEnable / glDisable.
+    pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
+        self.require_outside_begin_end()?;
+        self.enabled.set(cap, on);
+        Ok(())
+    }
+
+    /// glIsEnabled.
+    pub fn is_enabled(&self, cap: Capability) -> bool {
+        self.enabled.contains(cap)
+    }
+
+    /// glHint.
+    pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> GlResult {
+        self.require_outside_begin_end()?;
+        let h = &mut self.hints;
+        let slot = match target {
+            HintTarget::PerspectiveCorrection => &mut h.perspective_correction,
+            HintTarget::PointSmooth => &mut h.point_smooth,
+            HintTarget::LineSmooth => &mut h.line_smooth,
+            HintTarget::PolygonSmooth => &mut h.polygon_smooth,
+            HintTarget::Fog => &mut h.fog,
+            HintTarget::GenerateMipmap => &mut h.generate_mipmap,
+            HintTarget::TextureCompression => &mut h.texture_compression,
+            HintTarget::PhongWin => &mut h.phong,
+        };
+        *slot = mode;
+        Ok(())
+    }
+
+    /// glFlush / glFinish: rendering is synchronous, so only the error check remains.
+    pub fn finish(&mut self) -> GlResult {
+        self.require_outside_begin_end()
+    }
+
+    /// glGetString.
+    pub fn string(&self, name: StringName) -> &'static str {
+        match name {
+            StringName::Vendor => "fixedgl\0",
+            StringName::Renderer => "fixedgl software rasterizer\0",
+            StringName::Version => "1.4 fixedgl 0.1\0",
+            StringName::Extensions => "GL_WIN_phong_shading GL_EXT_fog_coord\0",
+        }
+    }
+}
+
+/// Where a context waits while no thread has it current.
+pub struct ContextCell {
+    parked: Mutex<Option<Box<Context>>>,
+}
+
+impl ContextCell {
+    pub fn new(context: Context) -> Arc<Self> {
+        Arc::new(Self { parked: Mutex::new(Some(Box::new(context))) })
+    }
+
+    fn take(&self) -> Option<Box<Context>> {
+        self.parked.lock().unwrap_or_else(|e| e.into_inner()).take()
+    }
+
+    fn park(&self, context: Box<Context>) {
+        *self.parked.lock().unwrap_or_else(|e| e.into_inner()) = Some(context);
+    }
+
+    /// Runs `f` on the context if it is parked (not current anywhere).
+    pub fn with_parked<R>(&self, f: impl FnOnce(&mut Context) -> R) -> Option<R> {
+        let mut guard = self.parked.lock().unwrap_or_else(|e| e.into_inner());
+        guard.as_mut().map(|c| f(c))
+    }
+}
+
+struct Current {
+    cell: Arc<ContextCell>,
+    context: Box<Context>,
+}
+
+thread_local! {
+    static CURRENT: RefCell<Option<Current>> = const { RefCell::new(None) };
+}
+
+/// Runs `f` on this thread's current context; `None` when there is none.
+#[inline]
+pub fn with_current<R>(f: impl FnOnce(&mut Context) -> R) -> Option<R> {
+    CURRENT.with(|slot| {
+        let mut slot = slot.try_borrow_mut().ok()?;
+        slot.as_mut().map(|current| f(&mut current.context))
+    })
+}
+
+/// The cell of this thread's current context.
+pub fn current_cell() -> Option<Arc<ContextCell>> {
+    CURRENT.with(|slot| slot.borrow().as_ref().map(|c| c.cell.clone()))
+}
+
+/// Releases this thread's current context, parking it in its cell.
+pub fn release_current() {
+    CURRENT.with(|slot| {
+        if let Some(current) = slot.borrow_mut().take() {
+            current.cell.park(current.context);
+        }
+    });
+}
+
+/// Makes `cell`'s context current on this thread with `drawable` attached.
+/// Fails (changing nothing) when the context is current on another thread or
+/// the drawable is unusable.
+pub fn make_current(cell: &Arc<ContextCell>, memory: Box<dyn PixelMemory>, layout: ColorLayout) -> bool {
+    CURRENT.with(|slot| {
+        let mut slot = slot.borrow_mut();
+        let already = slot.as_ref().is_some_and(|c| Arc::ptr_eq(&c.cell, cell));
+        if already {
+            let current = slot.as_mut().expect("checked above");
+            return current.context.attach_drawable(memory, layout);
+        }
+        let Some(mut context) = cell.take() else {
+            return false;
+        };
+        if !context.attach_drawable(memory, layout) {
+            cell.park(context);
+            return false;
+        }
+        if let Some(previous) = slot.take() {
+            previous.cell.park(previous.context);
+        }
+        *slot = Some(Current { cell: cell.clone(), context });
+        true
+    })
+}
+
+/// Drops this thread's current context if it is `cell`'s (OSMesaDestroyContext).
+pub fn release_if_current(cell: &Arc<ContextCell>) {
+    CURRENT.with(|slot| {
+        let mut slot = slot.borrow_mut();
+        if slot.as_ref().is_some_and(|c| Arc::ptr_eq(&c.cell, cell)) {
+            *slot = None;
+        }
+    });
+}

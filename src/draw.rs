@@ -1,0 +1,157 @@
+//! A draw: glBegin/glEnd and the vertex commands, and the path of a batch of
+//! vertices through the pipeline.
+//!
+//! In: glBegin, glVertex and the current-attribute commands (glColor,
+//! glNormal, glTexCoord, glEdgeFlag...), glRect. Out: at glEnd, the batch is
+//! transformed and lit (`transform`, `lighting`), assembled (`primitive`),
+//! set up and clipped (`setup`, `clip`) and rasterized (`raster`) into the
+//! per-fragment operations (`fragment`). Everything a draw needs from the
+//! state is read once, here, before the first vertex is processed.
+
+use glam::{Vec3, Vec4};
+
+use crate::context::Context;
+use crate::enums::{Capability, PrimitiveMode};
+use crate::error::{GlError, GlResult};
+use crate::fragment::{DepthTest, FragmentOps};
+use crate::lighting;
+use crate::primitive;
+use crate::raster::RasterTarget;
+use crate::setup::{Setup, SetupState};
+use crate::state::Rect;
+use crate::transform::VertexTransform;
+use crate::vertex::{attr, ClipVertex, OpenPrimitive, SubmittedVertex};
+
+impl Context {
+    /// glBegin.
+    pub fn begin(&mut self, mode: PrimitiveMode) -> GlResult {
+        self.require_outside_begin_end()?;
+        let mut vertices = std::mem::take(&mut self.vertex_pool);
+        vertices.clear();
+        self.open_primitive = Some(OpenPrimitive { mode, vertices });
+        Ok(())
+    }
+
+    /// glEnd: draws the primitive.
+    pub fn end(&mut self) -> GlResult {
+        let open = self.open_primitive.take().ok_or(GlError::InvalidOperation)?;
+        self.draw(open.mode, &open.vertices);
+        self.vertex_pool = open.vertices;
+        Ok(())
+    }
+
+    /// glVertex: outside glBegin/glEnd it does nothing (the spec leaves it undefined).
+    #[inline]
+    pub fn vertex(&mut self, position: Vec4) -> GlResult {
+        if let Some(open) = self.open_primitive.as_mut() {
+            open.vertices.push(SubmittedVertex { position, attribs: self.current });
+        }
+        Ok(())
+    }
+
+    #[inline]
+    pub fn color(&mut self, color: Vec4) -> GlResult {
+        self.current.color = color;
+        Ok(())
+    }
+
+    #[inline]
+    pub fn normal(&mut self, normal: Vec3) -> GlResult {
+        self.current.normal = normal;
+        Ok(())
+    }
+
+    #[inline]
+    pub fn tex_coord(&mut self, coord: Vec4) -> GlResult {
+        self.current.tex_coord = coord;
+        Ok(())
+    }
+
+    #[inline]
+    pub fn edge_flag(&mut self, flag: bool) -> GlResult {
+        self.current.edge_flag = flag;
+        Ok(())
+    }
+
+    #[inline]
+    pub fn fog_coord(&mut self, coord: f32) -> GlResult {
+        self.current.fog_coord = coord;
+        Ok(())
+    }
+
+    #[inline]
+    pub fn secondary_color(&mut self, color: Vec3) -> GlResult {
+        self.current.secondary_color = color.extend(1.0);
+        Ok(())
+    }
+
+    /// glRect: a polygon (x1,y1), (x2,y1), (x2,y2), (x1,y2) at z = 0.
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) -> GlResult {
+        self.require_outside_begin_end()?;
+        let vertex = |x, y| SubmittedVertex { position: Vec4::new(x, y, 0.0, 1.0), attribs: self.current };
+        let quad = [vertex(x1, y1), vertex(x2, y1), vertex(x2, y2), vertex(x1, y2)];
+        self.draw(PrimitiveMode::Polygon, &quad);
+        Ok(())
+    }
+
+    /// Runs `vertices` of `mode` through the pipeline.
+    pub fn draw(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex]) {
+        if vertices.is_empty() || self.framebuffer.is_none() {
+            return;
+        }
+        let processed = self.process_vertices(vertices);
+        let setup_state = SetupState::new(self);
+        let ops = self.fragment_ops();
+        let bounds = self.fragment_bounds();
+        let Some(fb) = self.framebuffer.as_mut() else { return };
+        let mut target = RasterTarget::new(fb, ops, bounds);
+        let mut setup = Setup::new(setup_state, &processed, &mut target);
+        primitive::assemble(mode, processed.len(), |i| processed[i].edge_flag, &mut setup);
+    }
+
+    /// Transform and lighting of a batch.
+    fn process_vertices(&self, vertices: &[SubmittedVertex]) -> Vec<ClipVertex> {
+        let xf = VertexTransform::new(self);
+        vertices
+            .iter()
+            .map(|v| {
+                let eye = xf.eye(v.position);
+                let mut out = ClipVertex { clip: xf.clip(v.position), eye, attrs: [0.0; attr::COUNT], edge_flag: v.attribs.edge_flag };
+                lighting::shade_unlit(v, &mut out);
+                out.attrs[attr::FOG] = eye.z.abs();
+                let tex = if xf.texture_is_identity { v.attribs.tex_coord } else { xf.texture * v.attribs.tex_coord };
+                out.set_vec4(attr::TEX, tex);
+                out
+            })
+            .collect()
+    }
+
+    /// The per-fragment operations of the next draw.
+    pub fn fragment_ops(&self) -> FragmentOps {
+        let has_depth = self.framebuffer.as_ref().is_some_and(|fb| fb.depth_bits > 0);
+        let depth = (has_depth && self.enabled.contains(Capability::DepthTest))
+            .then_some(DepthTest { func: self.fragment.depth_func, write: self.fragment.depth_mask });
+        FragmentOps { depth, color_mask: self.fragment.color_mask }
+    }
+
+    /// The rectangle fragments may be written in: the framebuffer, cut by the scissor box.
+    pub fn fragment_bounds(&self) -> Rect {
+        let Some(fb) = self.framebuffer.as_ref() else {
+            return Rect { x: 0, y: 0, width: 0, height: 0 };
+        };
+        let full = fb.bounds();
+        if !self.enabled.contains(Capability::ScissorTest) {
+            return full;
+        }
+        intersect(full, self.fragment.scissor)
+    }
+}
+
+/// The intersection of two rectangles (empty ones have zero size).
+pub fn intersect(a: Rect, b: Rect) -> Rect {
+    let x0 = a.x.max(b.x);
+    let y0 = a.y.max(b.y);
+    let x1 = (a.x as i64 + a.width as i64).min(b.x as i64 + b.width as i64);
+    let y1 = (a.y as i64 + a.height as i64).min(b.y as i64 + b.height as i64);
+    Rect { x: x0, y: y0, width: (x1 - x0 as i64).max(0) as i32, height: (y1 - y0 as i64).max(0) as i32 }
+}

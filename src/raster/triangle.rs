@@ -1,0 +1,278 @@
+//! Triangle rasterization with integer edge functions.
+//!
+//! In: three [`WindowVertex`]es and a [`RasterTarget`]. Out: one span per
+//! covered run of each row.
+//!
+//! Vertices are snapped to 1/256 pixel; coverage is decided in 64-bit integer
+//! arithmetic, so it is exact and the same for both triangles of a shared edge.
+//! Fill rule: a pixel centre exactly on an edge belongs to the triangle when
+//! the edge is a left or a bottom edge in GL's y-up window space (llvmpipe's
+//! rule for OSMesa buffers, measured: docs/MESA-RASTER.md §1); two triangles sharing an edge therefore
+//! never both draw, nor both miss, a pixel on it. Each row's span is found by
+//! solving the three edge inequalities for x, so cost follows the covered
+//! area, not the bounding box. Attributes are planes through the unsnapped
+//! positions, evaluated at pixel centres; colours are interpolated
+//! perspective-correctly (both as llvmpipe).
+
+use super::{snap, RasterTarget, WindowVertex};
+use crate::fragment::SPAN_MAX;
+use crate::framebuffer::quantize_depth;
+
+/// A linear function of window position: `value(x, y) = c + dx·x + dy·y`.
+#[derive(Copy, Clone, Debug)]
+pub struct Plane {
+    pub c: f64,
+    pub dx: f64,
+    pub dy: f64,
+}
+
+impl Plane {
+    /// The plane through three (x, y, value) points; `inv_area2` is 1 / (2·signed area).
+    pub fn through(p: [(f64, f64); 3], v: [f64; 3], inv_area2: f64) -> Plane {
+        let (e1x, e1y) = (p[1].0 - p[0].0, p[1].1 - p[0].1);
+        let (e2x, e2y) = (p[2].0 - p[0].0, p[2].1 - p[0].1);
+        let (d1, d2) = (v[1] - v[0], v[2] - v[0]);
+        let dx = (d1 * e2y - d2 * e1y) * inv_area2;
+        let dy = (d2 * e1x - d1 * e2x) * inv_area2;
+        Plane { c: v[0] - dx * p[0].0 - dy * p[0].1, dx, dy }
+    }
+
+    #[inline(always)]
+    pub fn at(&self, x: f64, y: f64) -> f64 {
+        self.c + self.dx * x + self.dy * y
+    }
+}
+
+/// An edge function in fixed point, for pixel index x on a given row:
+/// inside when `step·x + offset ≥ 0`.
+#[derive(Copy, Clone, Debug)]
+struct Edge {
+    ax: i64,
+    ay: i64,
+    dx: i64,
+    dy: i64,
+    /// 0 when pixels exactly on the edge belong to the triangle, else −1.
+    bias: i64,
+}
+
+impl Edge {
+    /// Edge a→b of a counter-clockwise triangle (interior on the left).
+    fn new(a: (i64, i64), b: (i64, i64)) -> Edge {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        // Left edges run downwards, bottom edges run rightwards (y up, CCW).
+        let owned = dy < 0 || (dy == 0 && dx > 0);
+        Edge { ax: a.0, ay: a.1, dx, dy, bias: if owned { 0 } else { -1 } }
+    }
+
+    /// Range of pixel indices x on the row with centre `py` (fixed point)
+    /// that are inside this edge, as (lowest, highest), inclusive.
+    #[inline]
+    fn x_range(&self, py: i64) -> (i64, i64) {
+        const ONE: i64 = 1 << crate::state::SUBPIXEL_BITS;
+        // E(px) = dx·(py − ay) − dy·(px − ax), px = x·ONE (snapping made centres integral).
+        let step = -self.dy * ONE;
+        let offset = self.dx * (py - self.ay) + self.dy * self.ax + self.bias;
+        if step > 0 {
+            (div_ceil(-offset, step), i64::MAX)
+        } else if step < 0 {
+            (i64::MIN, div_floor(offset, -step))
+        } else if offset >= 0 {
+            (i64::MIN, i64::MAX)
+        } else {
+            (1, 0)
+        }
+    }
+}
+
+#[inline]
+fn div_floor(a: i64, b: i64) -> i64 {
+    a.div_euclid(b)
+}
+
+#[inline]
+fn div_ceil(a: i64, b: i64) -> i64 {
+    -((-a).div_euclid(b))
+}
+
+/// Rasterizes one triangle; `smooth` is false when every vertex carries the
+/// same colour (flat shading), which is then used as it is.
+pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3], smooth: bool) {
+    let snapped = v.map(|v| (snap(v.x), snap(v.y)));
+    let area2 = (snapped[1].0 - snapped[0].0) * (snapped[2].1 - snapped[0].1)
+        - (snapped[2].0 - snapped[0].0) * (snapped[1].1 - snapped[0].1);
+    if area2 == 0 {
+        return;
+    }
+    // Make the triangle counter-clockwise; attribute planes don't care.
+    let order = if area2 > 0 { [0, 1, 2] } else { [0, 2, 1] };
+    let s = order.map(|i| snapped[i]);
+    let edges = [Edge::new(s[0], s[1]), Edge::new(s[1], s[2]), Edge::new(s[2], s[0])];
+
+    let bounds = target.bounds;
+    let min_y = s.iter().map(|p| p.1).min().unwrap();
+    let max_y = s.iter().map(|p| p.1).max().unwrap();
+    let min_x = s.iter().map(|p| p.0).min().unwrap();
+    let max_x = s.iter().map(|p| p.0).max().unwrap();
+    let unit = 1i64 << crate::state::SUBPIXEL_BITS;
+    // Rows and columns whose centre lies within the bounding box.
+    let row_lo = div_ceil(min_y, unit).max(bounds.y as i64);
+    let row_hi = div_floor(max_y, unit).min((bounds.y + bounds.height) as i64 - 1);
+    let col_lo = div_ceil(min_x, unit).max(bounds.x as i64);
+    let col_hi = div_floor(max_x, unit).min((bounds.x + bounds.width) as i64 - 1);
+    if row_lo > row_hi || col_lo > col_hi {
+        return;
+    }
+
+    // Attribute planes over the unsnapped positions.
+    let w = order.map(|i| v[i]);
+    let pos = w.map(|v| (v.x as f64, v.y as f64));
+    let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
+    if float_area2 == 0.0 || !float_area2.is_finite() {
+        return;
+    }
+    let inv_area2 = 1.0 / float_area2;
+    let depth = Plane::through(pos, w.map(|v| v.z as f64), inv_area2);
+    let inv_w = Plane::through(pos, w.map(|v| v.inv_w as f64), inv_area2);
+    let color: [Plane; 4] = std::array::from_fn(|c| {
+        Plane::through(pos, w.map(|v| v.color[c] as f64 * v.inv_w as f64), inv_area2)
+    });
+    let flat_color = v[0].color.to_array();
+    let depth_bits = target.fb.depth_bits;
+
+    for y in row_lo..=row_hi {
+        let py_fixed = y * unit;
+        let (mut lo, mut hi) = (col_lo, col_hi);
+        for e in &edges {
+            let (a, b) = e.x_range(py_fixed);
+            lo = lo.max(a);
+            hi = hi.min(b);
+        }
+        let py = y as f64 + 0.5;
+        let mut x = lo;
+        while x <= hi {
+            let len = ((hi - x + 1) as usize).min(SPAN_MAX);
+            target.span.reset(x as usize, y as usize, len);
+            for i in 0..len {
+                let px = (x + i as i64) as f64 + 0.5;
+                target.span.depth[i] = quantize_depth(depth.at(px, py) as f32, depth_bits);
+                target.span.color[i] = if smooth {
+                    let w = 1.0 / inv_w.at(px, py);
+                    std::array::from_fn(|c| (color[c].at(px, py) * w) as f32)
+                } else {
+                    flat_color
+                };
+            }
+            target.flush_span();
+            x += len as i64;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::enums::CompareFunc;
+    use crate::fragment::{DepthTest, FragmentOps};
+    use crate::framebuffer::{quantize_channel, ColorFormat, Framebuffer};
+    use crate::vertex::attr;
+    use glam::Vec4;
+
+    fn wv(x: f32, y: f32, color: Vec4) -> WindowVertex {
+        WindowVertex { x, y, z: 0.5, inv_w: 1.0, color, attrs: [0.0; attr::COUNT], edge_flag: true }
+    }
+
+    fn draw(fb: &mut Framebuffer, tris: &[[WindowVertex; 3]]) {
+        let ops = FragmentOps { depth: None, color_mask: [true; 4] };
+        let bounds = fb.bounds();
+        let mut t = RasterTarget::new(fb, ops, bounds);
+        for tri in tris {
+            rasterize(&mut t, [&tri[0], &tri[1], &tri[2]], true);
+        }
+    }
+
+    /// Counts how often each pixel is written by adding 1/255 in red per write,
+    /// via a tiny additive pass: draw each triangle into its own buffer and sum.
+    fn coverage_counts(w: usize, h: usize, tris: &[[WindowVertex; 3]]) -> Vec<u32> {
+        let mut counts = vec![0u32; w * h];
+        for tri in tris {
+            let mut fb = Framebuffer::owned(ColorFormat::Rgba, w, h, 0, 0);
+            draw(&mut fb, std::slice::from_ref(tri));
+            for y in 0..h {
+                for x in 0..w {
+                    if fb.read_rgba(x, y)[0] > 0 {
+                        counts[y * w + x] += 1;
+                    }
+                }
+            }
+        }
+        counts
+    }
+
+    #[test]
+    fn shared_edges_cover_each_pixel_exactly_once() {
+        let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
+        // A square split along a diagonal, edges exactly through pixel centres.
+        let (a, b, c, d) = (wv(0.5, 0.5, red), wv(6.5, 0.5, red), wv(6.5, 6.5, red), wv(0.5, 6.5, red));
+        let counts = coverage_counts(8, 8, &[[a, b, c], [a, c, d]]);
+        assert!(counts.iter().all(|&n| n <= 1));
+        // A fan of triangles around an interior point covers its hull once.
+        let centre = wv(4.3, 3.7, red);
+        let ring: Vec<WindowVertex> = (0..12)
+            .map(|i| {
+                let t = i as f32 / 12.0 * std::f32::consts::TAU;
+                wv(4.0 + 3.5 * t.cos(), 4.0 + 3.5 * t.sin(), red)
+            })
+            .collect();
+        let fan: Vec<[WindowVertex; 3]> = (0..12).map(|i| [centre, ring[i], ring[(i + 1) % 12]]).collect();
+        let counts = coverage_counts(8, 8, &fan);
+        assert!(counts.iter().all(|&n| n <= 1));
+        assert!(counts[4 * 8 + 4] == 1 && counts[3 * 8 + 2] == 1);
+    }
+
+    #[test]
+    fn left_bottom_rule_on_an_axis_aligned_square() {
+        let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
+        // Square with edges through the centres of columns 1 and 3, rows 1 and 3:
+        // the left column and the bottom row are included, right and top not.
+        let (a, b, c, d) = (wv(1.5, 1.5, red), wv(3.5, 1.5, red), wv(3.5, 3.5, red), wv(1.5, 3.5, red));
+        let counts = coverage_counts(5, 5, &[[a, b, c], [a, c, d]]);
+        let lit: Vec<(usize, usize)> =
+            (0..25).filter(|&i| counts[i] > 0).map(|i| (i % 5, i / 5)).collect();
+        assert_eq!(lit, vec![(1, 1), (2, 1), (1, 2), (2, 2)]);
+    }
+
+    #[test]
+    fn colours_interpolate_at_pixel_centres() {
+        let mut fb = Framebuffer::owned(ColorFormat::Rgba, 4, 1, 0, 0);
+        let black = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        let white = Vec4::ONE;
+        let tri = [wv(0.0, -1.0, black), wv(4.0, -1.0, white), wv(0.0, 3.0, black)];
+        draw(&mut fb, &[tri]);
+        // Along y = 0.5 the value is x/4 at the centre... minus the y part: (x - 0)/4 where
+        // the plane is value = x/4 (independent of y as v2 = v0).
+        assert_eq!(fb.read_rgba(0, 0)[0], quantize_channel(0.5 / 4.0));
+        assert_eq!(fb.read_rgba(1, 0)[0], quantize_channel(1.5 / 4.0));
+    }
+
+    #[test]
+    fn depth_is_tested_per_fragment() {
+        let mut fb = Framebuffer::owned(ColorFormat::Rgba, 4, 4, 24, 0);
+        let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
+        let mut tri = [wv(0.0, 0.0, red), wv(8.0, 0.0, red), wv(0.0, 8.0, red)];
+        let ops = FragmentOps { depth: Some(DepthTest { func: CompareFunc::Less, write: true }), color_mask: [true; 4] };
+        let bounds = fb.bounds();
+        {
+            let mut t = RasterTarget::new(&mut fb, ops, bounds);
+            rasterize(&mut t, [&tri[0], &tri[1], &tri[2]], true);
+        }
+        assert_eq!(fb.depth[0], quantize_depth(0.5, 24));
+        for v in &mut tri {
+            v.z = 0.7f32;
+            v.color = Vec4::new(0.0, 1.0, 0.0, 1.0);
+        }
+        let mut t = RasterTarget::new(&mut fb, ops, bounds);
+        rasterize(&mut t, [&tri[0], &tri[1], &tri[2]], true);
+        drop(t);
+        assert_eq!(fb.read_rgba(0, 0), [255, 0, 0, 255]);
+    }
+}

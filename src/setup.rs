@@ -1,0 +1,279 @@
+//! Primitive setup: from assembled primitives to the rasterizers.
+//!
+//! In: points, lines and triangles by index into the draw's [`ClipVertex`]es
+//! (from `primitive`). Out: calls on the rasterizers with window-space
+//! vertices. On the way: flat shading (the provoking vertex's colours go to
+//! every vertex), clipping (only for primitives whose outcodes need it), the
+//! perspective divide and viewport, facing and culling, the choice of front or
+//! back colour, and glPolygonMode.
+//!
+//! Also the commands that set this stage's state (glCullFace, glPolygonMode...).
+
+use crate::clip::ClipPlanes;
+use crate::context::Context;
+use crate::enums::{Face, FrontFace, PolygonMode, ShadeModel};
+use crate::error::{GlError, GlResult};
+use crate::primitive::PrimitiveSink;
+use crate::raster::{line, point, triangle, RasterTarget, WindowVertex};
+use crate::state::{Viewport, MAX_LINE_WIDTH, MAX_POINT_SIZE};
+use crate::transform::to_window;
+use crate::vertex::{attr, ClipVertex};
+
+/// The state of this stage for one draw, read once from the context.
+#[derive(Clone, Debug)]
+pub struct SetupState {
+    pub viewport: Viewport,
+    pub depth_range: (f64, f64),
+    pub planes: ClipPlanes,
+    pub flat: bool,
+    /// Faces culled: (front, back).
+    pub cull: (bool, bool),
+    pub front_face: FrontFace,
+    pub polygon_mode: (PolygonMode, PolygonMode),
+    pub two_sided: bool,
+    pub point_size: f32,
+    pub line_width: f32,
+}
+
+impl SetupState {
+    pub fn new(ctx: &Context) -> Self {
+        use crate::enums::Capability;
+        let r = &ctx.raster;
+        let cull_on = ctx.enabled.contains(Capability::CullFace);
+        let cull = match (cull_on, r.cull_face) {
+            (false, _) => (false, false),
+            (true, Face::Front) => (true, false),
+            (true, Face::Back) => (false, true),
+            (true, Face::FrontAndBack) => (true, true),
+        };
+        Self {
+            viewport: ctx.transform.viewport,
+            depth_range: ctx.transform.depth_range,
+            planes: ClipPlanes { user: ctx.enabled_clip_planes() },
+            flat: r.shade_model == ShadeModel::Flat,
+            cull,
+            front_face: r.front_face,
+            polygon_mode: (r.polygon_mode_front, r.polygon_mode_back),
+            two_sided: ctx.two_sided_lighting(),
+            point_size: r.point_size.min(MAX_POINT_SIZE),
+            line_width: r.line_width.min(MAX_LINE_WIDTH),
+        }
+    }
+}
+
+/// The colour attributes flat shading copies from the provoking vertex.
+const FLAT_ATTRS: std::ops::Range<usize> = attr::COLOR..attr::FOG;
+
+/// Turns assembled primitives into rasterizer calls for one draw.
+pub struct Setup<'v, 't, 'fb> {
+    pub state: SetupState,
+    pub vertices: &'v [ClipVertex],
+    /// Per vertex: bit k set when outside clip plane k.
+    pub outcodes: Vec<u32>,
+    pub target: &'t mut RasterTarget<'fb>,
+    polygon: Vec<ClipVertex>,
+    window: Vec<WindowVertex>,
+}
+
+impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
+    pub fn new(state: SetupState, vertices: &'v [ClipVertex], target: &'t mut RasterTarget<'fb>) -> Self {
+        let outcodes = vertices
+            .iter()
+            .map(|v| if v.clip.is_finite() && v.eye.is_finite() { state.planes.outcode(v) } else { u32::MAX })
+            .collect();
+        Self { state, vertices, outcodes, target, polygon: Vec::new(), window: Vec::new() }
+    }
+
+    fn window_vertex(&self, v: &ClipVertex, use_back: bool) -> Option<WindowVertex> {
+        if !(v.clip.w > 0.0) {
+            return None;
+        }
+        let (x, y, z, inv_w) = to_window(v.clip, &self.state.viewport, self.state.depth_range);
+        if !(x.is_finite() && y.is_finite() && inv_w.is_finite()) {
+            return None;
+        }
+        let color = v.vec4(if use_back { attr::BACK_COLOR } else { attr::COLOR });
+        Some(WindowVertex { x, y, z, inv_w, color, attrs: v.attrs, edge_flag: v.edge_flag })
+    }
+
+    /// Copies the provoking vertex's colours when shading is flat.
+    fn shaded(&self, index: usize, provoking: usize) -> ClipVertex {
+        let mut v = self.vertices[index];
+        if self.state.flat && index != provoking {
+            let p = &self.vertices[provoking];
+            v.attrs[FLAT_ATTRS].copy_from_slice(&p.attrs[FLAT_ATTRS]);
+        }
+        v
+    }
+
+    fn is_front(&self, window: &[WindowVertex]) -> bool {
+        // Twice the signed area (y up): positive for counter-clockwise.
+        let n = window.len();
+        let mut area = 0.0f64;
+        for i in 0..n {
+            let (a, b) = (&window[i], &window[(i + 1) % n]);
+            area += a.x as f64 * b.y as f64 - b.x as f64 * a.y as f64;
+        }
+        (area > 0.0) == (self.state.front_face == FrontFace::Ccw)
+    }
+}
+
+impl PrimitiveSink for Setup<'_, '_, '_> {
+    fn point(&mut self, v: usize) {
+        if self.outcodes[v] != 0 {
+            return;
+        }
+        if let Some(w) = self.window_vertex(&self.vertices[v], false) {
+            point::rasterize(self.target, &w, self.state.point_size);
+        }
+    }
+
+    fn line(&mut self, a: usize, b: usize, provoking: usize) {
+        let codes = (self.outcodes[a], self.outcodes[b]);
+        if codes.0 & codes.1 != 0 || codes.0 == u32::MAX || codes.1 == u32::MAX {
+            return;
+        }
+        let (va, vb) = (self.shaded(a, provoking), self.shaded(b, provoking));
+        let (va, vb) = if codes.0 | codes.1 == 0 {
+            (va, vb)
+        } else {
+            match self.state.planes.clip_line(&va, &vb, codes.0 | codes.1) {
+                Some(segment) => segment,
+                None => return,
+            }
+        };
+        let (Some(wa), Some(wb)) = (self.window_vertex(&va, false), self.window_vertex(&vb, false)) else {
+            return;
+        };
+        line::rasterize(self.target, &wa, &wb, self.state.line_width, !self.state.flat);
+    }
+
+    fn triangle(&mut self, v: [usize; 3], provoking: usize, boundary: [bool; 3]) {
+        let codes = v.map(|i| self.outcodes[i]);
+        if codes[0] & codes[1] & codes[2] != 0 || codes.contains(&u32::MAX) {
+            return;
+        }
+        let mut polygon = std::mem::take(&mut self.polygon);
+        polygon.clear();
+        for (k, &i) in v.iter().enumerate() {
+            let mut cv = self.shaded(i, provoking);
+            cv.edge_flag = boundary[k];
+            polygon.push(cv);
+        }
+        let any_out = codes[0] | codes[1] | codes[2];
+        if any_out != 0 {
+            self.state.planes.clip_polygon(&mut polygon, any_out, true);
+        }
+        self.draw_polygon(&polygon);
+        self.polygon = polygon;
+    }
+}
+
+impl Setup<'_, '_, '_> {
+    /// Projects a clipped convex polygon, culls it, and draws it in the
+    /// polygon mode of its face.
+    fn draw_polygon(&mut self, polygon: &[ClipVertex]) {
+        if polygon.len() < 3 {
+            return;
+        }
+        let mut window = std::mem::take(&mut self.window);
+        window.clear();
+        for v in polygon {
+            match self.window_vertex(v, false) {
+                Some(w) => window.push(w),
+                None => {
+                    self.window = window;
+                    return;
+                }
+            }
+        }
+        let front = self.is_front(&window);
+        let culled = if front { self.state.cull.0 } else { self.state.cull.1 };
+        if !culled {
+            if !front && self.state.two_sided {
+                for (w, v) in window.iter_mut().zip(polygon) {
+                    w.color = v.vec4(attr::BACK_COLOR);
+                }
+            }
+            let mode = if front { self.state.polygon_mode.0 } else { self.state.polygon_mode.1 };
+            let smooth = !self.state.flat;
+            match mode {
+                PolygonMode::Fill => {
+                    for i in 1..window.len() - 1 {
+                        triangle::rasterize(self.target, [&window[0], &window[i], &window[i + 1]], smooth);
+                    }
+                }
+                PolygonMode::Line => {
+                    let n = window.len();
+                    for i in 0..n {
+                        if window[i].edge_flag {
+                            line::rasterize(self.target, &window[i], &window[(i + 1) % n], self.state.line_width, smooth);
+                        }
+                    }
+                }
+                PolygonMode::Point => {
+                    for w in window.iter().filter(|w| w.edge_flag) {
+                        point::rasterize(self.target, w, self.state.point_size);
+                    }
+                }
+            }
+        }
+        self.window = window;
+    }
+}
+
+impl Context {
+    /// Whether back faces take the back colours (GL_LIGHT_MODEL_TWO_SIDE with lighting on).
+    pub fn two_sided_lighting(&self) -> bool {
+        false
+    }
+
+    pub fn cull_face(&mut self, face: Face) -> GlResult {
+        self.require_outside_begin_end()?;
+        self.raster.cull_face = face;
+        Ok(())
+    }
+
+    pub fn front_face(&mut self, winding: FrontFace) -> GlResult {
+        self.require_outside_begin_end()?;
+        self.raster.front_face = winding;
+        Ok(())
+    }
+
+    pub fn polygon_mode(&mut self, face: Face, mode: PolygonMode) -> GlResult {
+        self.require_outside_begin_end()?;
+        if matches!(face, Face::Front | Face::FrontAndBack) {
+            self.raster.polygon_mode_front = mode;
+        }
+        if matches!(face, Face::Back | Face::FrontAndBack) {
+            self.raster.polygon_mode_back = mode;
+        }
+        Ok(())
+    }
+
+    pub fn shade_model(&mut self, model: ShadeModel) -> GlResult {
+        self.require_outside_begin_end()?;
+        self.raster.shade_model = model;
+        Ok(())
+    }
+
+    /// glPointSize: sizes ≤ 0 are INVALID_VALUE; large ones are clamped when drawn.
+    pub fn point_size(&mut self, size: f32) -> GlResult {
+        self.require_outside_begin_end()?;
+        if !(size > 0.0) {
+            return Err(GlError::InvalidValue);
+        }
+        self.raster.point_size = size;
+        Ok(())
+    }
+
+    /// glLineWidth: widths ≤ 0 are INVALID_VALUE.
+    pub fn line_width(&mut self, width: f32) -> GlResult {
+        self.require_outside_begin_end()?;
+        if !(width > 0.0) {
+            return Err(GlError::InvalidValue);
+        }
+        self.raster.line_width = width;
+        Ok(())
+    }
+}

@@ -1,0 +1,215 @@
+//! GL server state as plain data.
+//!
+//! Each struct groups the state of one GL subsystem, with the spec's initial
+//! values in its `Default`. The commands that change it live on
+//! [`crate::context::Context`]; the pipeline reads it once per draw.
+
+pub mod matrix;
+
+use glam::{DVec4, Vec4};
+
+use crate::enums::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel};
+use matrix::MatrixStack;
+
+/// Depth of the modelview stack (the spec's minimum is 32).
+pub const MODELVIEW_STACK_DEPTH: usize = 32;
+/// Depth of the projection and texture stacks (the spec's minimum is 2).
+pub const PROJECTION_STACK_DEPTH: usize = 32;
+pub const TEXTURE_STACK_DEPTH: usize = 10;
+/// GL_MAX_CLIP_PLANES.
+pub const MAX_CLIP_PLANES: usize = 6;
+/// GL_MAX_VIEWPORT_DIMS (as Mesa).
+pub const MAX_VIEWPORT_DIM: i32 = 16384;
+/// The bounds Mesa clamps the viewport origin to.
+pub const VIEWPORT_BOUNDS: (i32, i32) = (-16384, 16383);
+/// Largest point size and line width (aliased).
+pub const MAX_POINT_SIZE: f32 = 255.0;
+pub const MAX_LINE_WIDTH: f32 = 255.0;
+/// Sub-pixel precision of the rasterizer (GL_SUBPIXEL_BITS).
+pub const SUBPIXEL_BITS: u32 = 8;
+
+/// The viewport rectangle in window pixels.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Viewport {
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+}
+
+/// Matrices, viewport, depth range and user clip planes.
+#[derive(Clone, Debug)]
+pub struct TransformState {
+    pub modelview: MatrixStack,
+    pub projection: MatrixStack,
+    pub texture: MatrixStack,
+    pub matrix_mode: crate::enums::MatrixMode,
+    pub viewport: Viewport,
+    /// glDepthRange (near, far), clamped to [0, 1].
+    pub depth_range: (f64, f64),
+    /// User clip planes in eye coordinates.
+    pub clip_planes: [DVec4; MAX_CLIP_PLANES],
+}
+
+impl TransformState {
+    pub fn new(width: i32, height: i32) -> Self {
+        Self {
+            modelview: MatrixStack::new(MODELVIEW_STACK_DEPTH),
+            projection: MatrixStack::new(PROJECTION_STACK_DEPTH),
+            texture: MatrixStack::new(TEXTURE_STACK_DEPTH),
+            matrix_mode: crate::enums::MatrixMode::Modelview,
+            viewport: Viewport { x: 0, y: 0, width, height },
+            depth_range: (0.0, 1.0),
+            clip_planes: [DVec4::ZERO; MAX_CLIP_PLANES],
+        }
+    }
+
+    pub fn current_stack_mut(&mut self) -> &mut MatrixStack {
+        match self.matrix_mode {
+            crate::enums::MatrixMode::Modelview => &mut self.modelview,
+            crate::enums::MatrixMode::Projection => &mut self.projection,
+            crate::enums::MatrixMode::Texture => &mut self.texture,
+        }
+    }
+
+    pub fn current_stack(&self) -> &MatrixStack {
+        match self.matrix_mode {
+            crate::enums::MatrixMode::Modelview => &self.modelview,
+            crate::enums::MatrixMode::Projection => &self.projection,
+            crate::enums::MatrixMode::Texture => &self.texture,
+        }
+    }
+}
+
+/// How primitives become fragments: sizes, faces, polygon modes, shading.
+#[derive(Copy, Clone, Debug)]
+pub struct RasterState {
+    pub point_size: f32,
+    pub line_width: f32,
+    pub cull_face: Face,
+    pub front_face: FrontFace,
+    pub polygon_mode_front: PolygonMode,
+    pub polygon_mode_back: PolygonMode,
+    pub shade_model: ShadeModel,
+    pub line_stipple: (i32, u16),
+    pub polygon_stipple: [u32; 32],
+    /// glPolygonOffset (factor, units).
+    pub polygon_offset: (f32, f32),
+}
+
+impl Default for RasterState {
+    fn default() -> Self {
+        Self {
+            point_size: 1.0,
+            line_width: 1.0,
+            cull_face: Face::Back,
+            front_face: FrontFace::Ccw,
+            polygon_mode_front: PolygonMode::Fill,
+            polygon_mode_back: PolygonMode::Fill,
+            shade_model: ShadeModel::Smooth,
+            line_stipple: (1, 0xffff),
+            polygon_stipple: [!0; 32],
+            polygon_offset: (0.0, 0.0),
+        }
+    }
+}
+
+/// A scissor box in window pixels.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Rect {
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+}
+
+/// State of the per-fragment operations and of glClear.
+#[derive(Copy, Clone, Debug)]
+pub struct FragmentState {
+    pub scissor: Rect,
+    pub depth_func: CompareFunc,
+    pub depth_mask: bool,
+    /// Colour write mask (r, g, b, a).
+    pub color_mask: [bool; 4],
+    pub clear_color: Vec4,
+    pub clear_depth: f64,
+    pub clear_stencil: i32,
+}
+
+impl FragmentState {
+    pub fn new(width: i32, height: i32) -> Self {
+        Self {
+            scissor: Rect { x: 0, y: 0, width, height },
+            depth_func: CompareFunc::Less,
+            depth_mask: true,
+            color_mask: [true; 4],
+            clear_color: Vec4::ZERO,
+            clear_depth: 1.0,
+            clear_stencil: 0,
+        }
+    }
+}
+
+/// glHint values.
+#[derive(Copy, Clone, Debug)]
+pub struct Hints {
+    pub perspective_correction: HintMode,
+    pub point_smooth: HintMode,
+    pub line_smooth: HintMode,
+    pub polygon_smooth: HintMode,
+    pub fog: HintMode,
+    pub generate_mipmap: HintMode,
+    pub texture_compression: HintMode,
+    pub phong: HintMode,
+}
+
+impl Default for Hints {
+    fn default() -> Self {
+        let d = HintMode::DontCare;
+        Self {
+            perspective_correction: d,
+            point_smooth: d,
+            line_smooth: d,
+            polygon_smooth: d,
+            fog: d,
+            generate_mipmap: d,
+            texture_compression: d,
+            phong: d,
+        }
+    }
+}
+
+/// glPixelStore parameters of one direction (pack or unpack).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct PixelStoreModes {
+    pub swap_bytes: bool,
+    pub lsb_first: bool,
+    pub row_length: i32,
+    pub image_height: i32,
+    pub skip_rows: i32,
+    pub skip_pixels: i32,
+    pub skip_images: i32,
+    pub alignment: i32,
+}
+
+impl Default for PixelStoreModes {
+    fn default() -> Self {
+        Self {
+            swap_bytes: false,
+            lsb_first: false,
+            row_length: 0,
+            image_height: 0,
+            skip_rows: 0,
+            skip_pixels: 0,
+            skip_images: 0,
+            alignment: 4,
+        }
+    }
+}
+
+/// Pack (glReadPixels) and unpack (glDrawPixels, glBitmap...) modes.
+#[derive(Copy, Clone, Debug, Default)]
+pub struct PixelStore {
+    pub pack: PixelStoreModes,
+    pub unpack: PixelStoreModes,
+}

@@ -1,0 +1,138 @@
+//! Vertex assembly: the current attributes and the vertices of a glBegin/glEnd.
+//!
+//! In: glVertex/glColor/glNormal/... calls. Out: a batch of
+//! [`SubmittedVertex`] (object-space position plus a copy of the current
+//! attributes), handed to the transform and lighting stages at glEnd, and the
+//! [`ClipVertex`] layout those stages produce for clipping and rasterization.
+
+use glam::{Vec3, Vec4};
+
+use crate::enums::PrimitiveMode;
+
+/// The current values that glVertex copies into each vertex.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct CurrentAttribs {
+    pub color: Vec4,
+    pub secondary_color: Vec4,
+    pub normal: Vec3,
+    pub tex_coord: Vec4,
+    pub fog_coord: f32,
+    pub edge_flag: bool,
+}
+
+impl Default for CurrentAttribs {
+    fn default() -> Self {
+        Self {
+            color: Vec4::ONE,
+            secondary_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            normal: Vec3::Z,
+            tex_coord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            fog_coord: 0.0,
+            edge_flag: true,
+        }
+    }
+}
+
+/// A vertex as the application gave it.
+#[derive(Copy, Clone, Debug)]
+pub struct SubmittedVertex {
+    pub position: Vec4,
+    pub attribs: CurrentAttribs,
+}
+
+/// Offsets of the interpolated attributes in [`ClipVertex::attrs`].
+pub mod attr {
+    /// Front primary colour, RGBA.
+    pub const COLOR: usize = 0;
+    /// Back primary colour (two-sided lighting), RGBA.
+    pub const BACK_COLOR: usize = 4;
+    /// Front secondary (separate specular) colour, RGB + unused.
+    pub const SPECULAR: usize = 8;
+    /// Back secondary colour.
+    pub const BACK_SPECULAR: usize = 12;
+    /// Fog coordinate (eye distance or glFogCoord).
+    pub const FOG: usize = 16;
+    /// Texture coordinate STRQ after the texture matrix.
+    pub const TEX: usize = 17;
+    /// Eye-space normal (per-fragment lighting).
+    pub const NORMAL: usize = 21;
+    /// Eye-space position xyz (per-fragment lighting).
+    pub const EYE: usize = 24;
+    /// Number of attribute floats.
+    pub const COUNT: usize = 27;
+}
+
+/// A transformed and lit vertex: what clipping and rasterization consume.
+#[derive(Copy, Clone, Debug)]
+pub struct ClipVertex {
+    /// Clip coordinates.
+    pub clip: Vec4,
+    /// Eye coordinates (for user clip planes).
+    pub eye: Vec4,
+    pub attrs: [f32; attr::COUNT],
+    /// Whether the edge that starts at this vertex is a boundary edge.
+    pub edge_flag: bool,
+}
+
+impl ClipVertex {
+    pub const ZERO: ClipVertex = ClipVertex {
+        clip: Vec4::ZERO,
+        eye: Vec4::ZERO,
+        attrs: [0.0; attr::COUNT],
+        edge_flag: true,
+    };
+
+    /// `a + t·(b − a)` for position and every attribute.
+    pub fn lerp(a: &ClipVertex, b: &ClipVertex, t: f32) -> ClipVertex {
+        let mut attrs = [0.0; attr::COUNT];
+        for (i, out) in attrs.iter_mut().enumerate() {
+            *out = a.attrs[i] + t * (b.attrs[i] - a.attrs[i]);
+        }
+        ClipVertex {
+            clip: a.clip + t * (b.clip - a.clip),
+            eye: a.eye + t * (b.eye - a.eye),
+            attrs,
+            edge_flag: a.edge_flag,
+        }
+    }
+
+    /// The four floats at `offset`.
+    #[inline]
+    pub fn vec4(&self, offset: usize) -> Vec4 {
+        Vec4::from_slice(&self.attrs[offset..offset + 4])
+    }
+
+    #[inline]
+    pub fn set_vec4(&mut self, offset: usize, value: Vec4) {
+        self.attrs[offset..offset + 4].copy_from_slice(&value.to_array());
+    }
+}
+
+/// The primitive being specified between glBegin and glEnd.
+#[derive(Debug)]
+pub struct OpenPrimitive {
+    pub mode: PrimitiveMode,
+    pub vertices: Vec<SubmittedVertex>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lerp_interpolates_every_attribute() {
+        let mut a = ClipVertex::ZERO;
+        let mut b = ClipVertex::ZERO;
+        a.clip = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        b.clip = Vec4::new(2.0, 4.0, 6.0, 3.0);
+        for i in 0..attr::COUNT {
+            a.attrs[i] = i as f32;
+            b.attrs[i] = 3.0 * i as f32;
+        }
+        let m = ClipVertex::lerp(&a, &b, 0.5);
+        assert_eq!(m.clip, Vec4::new(1.0, 2.0, 3.0, 2.0));
+        for i in 0..attr::COUNT {
+            assert_eq!(m.attrs[i], 2.0 * i as f32);
+        }
+    }
+}
