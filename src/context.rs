@@ -43,6 +43,8 @@ pub struct Context {
     pub open_primitive: Option<OpenPrimitive>,
     /// Vertex storage reused from one glBegin to the next.
     pub vertex_pool: Vec<SubmittedVertex>,
+    /// Vertices of glBegin(GL_QUADS) blocks not drawn yet (see `draw`).
+    pub deferred_quads: Vec<SubmittedVertex>,
     pub lists: DisplayLists,
     /// The drawable; `None` until the context is first made current.
     pub framebuffer: Option<Framebuffer>,
@@ -67,6 +69,7 @@ impl Context {
             current: CurrentAttribs::default(),
             open_primitive: None,
             vertex_pool: Vec::new(),
+            deferred_quads: Vec::new(),
             lists: DisplayLists::default(),
             framebuffer: None,
             sized_to_drawable: false,
@@ -103,6 +106,15 @@ impl Context {
         }
     }
 
+    /// Every command that changes state or reads results calls this first:
+    /// INVALID_OPERATION between glBegin and glEnd, and any deferred drawing
+    /// is done before the state it was specified under changes.
+    pub fn state_change(&mut self) -> GlResult {
+        self.require_outside_begin_end()?;
+        self.flush_vertices();
+        Ok(())
+    }
+
     /// Binds the application's colour memory as this context's drawable.
     /// The first time, the viewport and scissor box take its size, as GL says.
     pub fn attach_drawable(&mut self, memory: Box<dyn PixelMemory>, layout: ColorLayout) -> bool {
@@ -131,7 +143,7 @@ impl Context {
 
     /// glEnable / glDisable.
     pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         self.enabled.set(cap, on);
         Ok(())
     }
@@ -143,7 +155,7 @@ impl Context {
 
     /// glHint.
     pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         let h = &mut self.hints;
         let slot = match target {
             HintTarget::PerspectiveCorrection => &mut h.perspective_correction,
@@ -161,7 +173,7 @@ impl Context {
 
     /// glFlush / glFinish: rendering is synchronous, so only the error check remains.
     pub fn finish(&mut self) -> GlResult {
-        self.require_outside_begin_end()
+        self.state_change()
     }
 
     /// glGetString.
@@ -226,7 +238,8 @@ pub fn current_cell() -> Option<Arc<ContextCell>> {
 /// Releases this thread's current context, parking it in its cell.
 pub fn release_current() {
     CURRENT.with(|slot| {
-        if let Some(current) = slot.borrow_mut().take() {
+        if let Some(mut current) = slot.borrow_mut().take() {
+            current.context.flush_vertices();
             current.cell.park(current.context);
         }
     });
@@ -241,6 +254,7 @@ pub fn make_current(cell: &Arc<ContextCell>, memory: Box<dyn PixelMemory>, layou
         let already = slot.as_ref().is_some_and(|c| Arc::ptr_eq(&c.cell, cell));
         if already {
             let current = slot.as_mut().expect("checked above");
+            current.context.flush_vertices();
             return current.context.attach_drawable(memory, layout);
         }
         let Some(mut context) = cell.take() else {
@@ -250,7 +264,8 @@ pub fn make_current(cell: &Arc<ContextCell>, memory: Box<dyn PixelMemory>, layou
             cell.park(context);
             return false;
         }
-        if let Some(previous) = slot.take() {
+        if let Some(mut previous) = slot.take() {
+            previous.context.flush_vertices();
             previous.cell.park(previous.context);
         }
         *slot = Some(Current { cell: cell.clone(), context });
@@ -263,7 +278,9 @@ pub fn release_if_current(cell: &Arc<ContextCell>) {
     CURRENT.with(|slot| {
         let mut slot = slot.borrow_mut();
         if slot.as_ref().is_some_and(|c| Arc::ptr_eq(&c.cell, cell)) {
-            *slot = None;
+            if let Some(mut current) = slot.take() {
+                current.context.flush_vertices();
+            }
         }
     });
 }

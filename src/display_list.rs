@@ -87,7 +87,7 @@ impl Context {
 
     /// glGenLists: `range` consecutive unused names; 0 when impossible.
     pub fn gen_lists(&mut self, range: i32) -> GlResult<u32> {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         if range < 0 {
             return Err(GlError::InvalidValue);
         }
@@ -113,7 +113,7 @@ impl Context {
 
     /// glNewList.
     pub fn new_list(&mut self, name: u32, mode: ListMode) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         if name == 0 {
             return Err(GlError::InvalidValue);
         }
@@ -126,7 +126,7 @@ impl Context {
 
     /// glEndList.
     pub fn end_list(&mut self) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         let compiling = self.lists.compiling.take().ok_or(GlError::InvalidOperation)?;
         self.lists.reserved.remove(&compiling.name);
         self.lists.lists.insert(compiling.name, Arc::new(compiling.commands));
@@ -152,7 +152,7 @@ impl Context {
 
     /// glDeleteLists.
     pub fn delete_lists(&mut self, first: u32, range: i32) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         if range < 0 {
             return Err(GlError::InvalidValue);
         }

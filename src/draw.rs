@@ -7,16 +7,22 @@
 //! set up and clipped (`setup`, `clip`) and rasterized (`raster`) into the
 //! per-fragment operations (`fragment`). Everything a draw needs from the
 //! state is read once, here, before the first vertex is processed.
+//!
+//! Consecutive glBegin(GL_QUADS)/glEnd blocks are merged into one draw and
+//! drawn when a state change (or a read, flush, or another primitive type)
+//! comes, as Mesa's vbo module merges them: whether a draw needs Mesa's draw
+//! pipeline decides which diagonal splits its quads, so the merged draw is
+//! what has to be judged (`primitive::QuadDiagonal`).
 
 use glam::{Vec3, Vec4};
 
 use crate::context::Context;
-use crate::enums::{Capability, PrimitiveMode};
+use crate::enums::{Capability, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::error::{GlError, GlResult};
 use crate::fragment::{DepthTest, FragmentOps};
 use crate::lighting;
-use crate::primitive;
-use crate::raster::RasterTarget;
+use crate::primitive::{self, QuadDiagonal};
+use crate::raster::{RasterTarget, Varyings};
 use crate::setup::{Setup, SetupState};
 use crate::state::Rect;
 use crate::transform::VertexTransform;
@@ -25,19 +31,36 @@ use crate::vertex::{attr, ClipVertex, OpenPrimitive, SubmittedVertex};
 impl Context {
     /// glBegin.
     pub fn begin(&mut self, mode: PrimitiveMode) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         let mut vertices = std::mem::take(&mut self.vertex_pool);
         vertices.clear();
         self.open_primitive = Some(OpenPrimitive { mode, vertices });
         Ok(())
     }
 
-    /// glEnd: draws the primitive.
+    /// glEnd: draws the primitive (independent quads wait for the next flush).
     pub fn end(&mut self) -> GlResult {
         let open = self.open_primitive.take().ok_or(GlError::InvalidOperation)?;
-        self.draw(open.mode, &open.vertices);
+        if open.mode == PrimitiveMode::Quads {
+            let whole = open.vertices.len() / 4 * 4;
+            self.deferred_quads.extend_from_slice(&open.vertices[..whole]);
+        } else {
+            self.flush_vertices();
+            self.draw(open.mode, &open.vertices);
+        }
         self.vertex_pool = open.vertices;
         Ok(())
+    }
+
+    /// Draws the deferred quads, if any.
+    pub fn flush_vertices(&mut self) {
+        if self.deferred_quads.is_empty() {
+            return;
+        }
+        let quads = std::mem::take(&mut self.deferred_quads);
+        self.draw(PrimitiveMode::Quads, &quads);
+        self.deferred_quads = quads;
+        self.deferred_quads.clear();
     }
 
     /// glVertex: outside glBegin/glEnd it does nothing (the spec leaves it undefined).
@@ -87,7 +110,7 @@ impl Context {
 
     /// glRect: a polygon (x1,y1), (x2,y1), (x2,y2), (x1,y2) at z = 0.
     pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         let vertex = |x, y| SubmittedVertex { position: Vec4::new(x, y, 0.0, 1.0), attribs: self.current };
         let quad = [vertex(x1, y1), vertex(x2, y1), vertex(x2, y2), vertex(x1, y2)];
         self.draw(PrimitiveMode::Polygon, &quad);
@@ -103,10 +126,20 @@ impl Context {
         let setup_state = SetupState::new(self);
         let ops = self.fragment_ops();
         let bounds = self.fragment_bounds();
+        let varyings = self.varyings();
+        let unfilled = setup_state.polygon_mode != (PolygonMode::Fill, PolygonMode::Fill);
+        let stippled = self.enabled.contains(Capability::PolygonStipple);
         let Some(fb) = self.framebuffer.as_mut() else { return };
-        let mut target = RasterTarget::new(fb, ops, bounds);
+        let mut target = RasterTarget::new(fb, ops, bounds, varyings);
         let mut setup = Setup::new(setup_state, &processed, &mut target);
-        primitive::assemble(mode, processed.len(), |i| processed[i].edge_flag, &mut setup);
+        let clipped = setup.outcodes.iter().any(|&c| c != 0);
+        let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
+        primitive::assemble(mode, processed.len(), diagonal, |i| processed[i].edge_flag, &mut setup);
+    }
+
+    /// The attributes the rasterizers interpolate for the next draw.
+    pub fn varyings(&self) -> Varyings {
+        Varyings { smooth: self.raster.shade_model != ShadeModel::Flat, ..Varyings::default() }
     }
 
     /// Transform and lighting of a batch.

@@ -1,7 +1,10 @@
 //! Per-fragment operations, in GL order.
 //!
 //! In: spans of fragments from the rasterizers (window x, y, depth already
-//! quantized to the depth buffer's bits, RGBA colour in [0, 1]). Out: writes
+//! quantized to the depth buffer's bits, and the interpolated attributes of
+//! `vertex::attr`: primary RGBA in [0, 1] at `attr::COLOR`, and whichever of
+//! secondary colour, fog coordinate, texture coordinate, normal and eye
+//! position the draw's [`crate::raster::Varyings`] asked for). Out: writes
 //! to the framebuffer for the fragments that survive the tests.
 //!
 //! Scissoring is done by the rasterizers (they never emit a fragment outside
@@ -11,6 +14,7 @@
 
 use crate::enums::CompareFunc;
 use crate::framebuffer::{quantize_channel, Framebuffer};
+use crate::vertex::attr;
 
 /// Most fragments in one span.
 pub const SPAN_MAX: usize = 64;
@@ -22,13 +26,26 @@ pub struct Span {
     pub len: usize,
     /// Fragments still alive.
     pub alive: [bool; SPAN_MAX],
-    pub color: [[f32; 4]; SPAN_MAX],
+    /// Interpolated attributes per fragment, laid out as `vertex::attr`.
+    pub attrs: [[f32; attr::COUNT]; SPAN_MAX],
     pub depth: [u32; SPAN_MAX],
 }
 
 impl Span {
     pub fn new() -> Self {
-        Self { x: 0, y: 0, len: 0, alive: [true; SPAN_MAX], color: [[0.0; 4]; SPAN_MAX], depth: [0; SPAN_MAX] }
+        Self { x: 0, y: 0, len: 0, alive: [true; SPAN_MAX], attrs: [[0.0; attr::COUNT]; SPAN_MAX], depth: [0; SPAN_MAX] }
+    }
+
+    /// The primary colour of fragment `i`.
+    #[inline]
+    pub fn color(&self, i: usize) -> [f32; 4] {
+        let a = &self.attrs[i];
+        [a[attr::COLOR], a[attr::COLOR + 1], a[attr::COLOR + 2], a[attr::COLOR + 3]]
+    }
+
+    #[inline]
+    pub fn set_color(&mut self, i: usize, c: [f32; 4]) {
+        self.attrs[i][attr::COLOR..attr::COLOR + 4].copy_from_slice(&c);
     }
 
     /// Starts a span of `len` fragments at (x, y), all alive.
@@ -100,7 +117,7 @@ fn write_color(fb: &mut Framebuffer, span: &Span, mask: [bool; 4]) {
         if !span.alive[i] {
             continue;
         }
-        let c = span.color[i];
+        let c = span.color(i);
         if all {
             px[rgb[0]] = quantize_channel(c[0]);
             px[rgb[1]] = quantize_channel(c[1]);
@@ -135,8 +152,8 @@ mod tests {
         span.reset(0, 0, 2);
         span.depth[0] = 200;
         span.depth[1] = 200;
-        span.color[0] = [1.0, 0.0, 0.0, 1.0];
-        span.color[1] = [1.0, 0.0, 0.0, 1.0];
+        span.set_color(0, [1.0, 0.0, 0.0, 1.0]);
+        span.set_color(1, [1.0, 0.0, 0.0, 1.0]);
         ops.process(&mut fb, &mut span);
         assert_eq!(fb.read_rgba(0, 0), [255, 0, 0, 255]);
         assert_eq!(fb.read_rgba(1, 0), [0, 0, 0, 0]);
@@ -150,7 +167,7 @@ mod tests {
         let ops = FragmentOps { depth: None, color_mask: [false, true, false, true] };
         let mut span = Span::new();
         span.reset(1, 0, 1);
-        span.color[0] = [1.0, 0.5, 1.0, 1.0];
+        span.set_color(0, [1.0, 0.5, 1.0, 1.0]);
         ops.process(&mut fb, &mut span);
         assert_eq!(fb.read_rgba(1, 0), [0, 128, 0, 255]);
     }
@@ -168,25 +185,25 @@ mod commands {
 
     impl Context {
         pub fn depth_func(&mut self, func: CompareFunc) -> GlResult {
-            self.require_outside_begin_end()?;
+            self.state_change()?;
             self.fragment.depth_func = func;
             Ok(())
         }
 
         pub fn depth_mask(&mut self, write: bool) -> GlResult {
-            self.require_outside_begin_end()?;
+            self.state_change()?;
             self.fragment.depth_mask = write;
             Ok(())
         }
 
         pub fn color_mask(&mut self, mask: [bool; 4]) -> GlResult {
-            self.require_outside_begin_end()?;
+            self.state_change()?;
             self.fragment.color_mask = mask;
             Ok(())
         }
 
         pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) -> GlResult {
-            self.require_outside_begin_end()?;
+            self.state_change()?;
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }
@@ -196,26 +213,26 @@ mod commands {
 
         /// glClearColor (clamped to [0, 1], as GL 1.x says).
         pub fn clear_color(&mut self, color: Vec4) -> GlResult {
-            self.require_outside_begin_end()?;
+            self.state_change()?;
             self.fragment.clear_color = color.max(Vec4::ZERO).min(Vec4::ONE);
             Ok(())
         }
 
         pub fn clear_depth(&mut self, depth: f64) -> GlResult {
-            self.require_outside_begin_end()?;
+            self.state_change()?;
             self.fragment.clear_depth = if depth.is_nan() { 0.0 } else { depth.clamp(0.0, 1.0) };
             Ok(())
         }
 
         pub fn clear_stencil(&mut self, value: i32) -> GlResult {
-            self.require_outside_begin_end()?;
+            self.state_change()?;
             self.fragment.clear_stencil = value;
             Ok(())
         }
 
         /// glClear: the buffers in `mask`, inside the scissor box when it is on.
         pub fn clear(&mut self, mask: u32) -> GlResult {
-            self.require_outside_begin_end()?;
+            self.state_change()?;
             let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
             if mask & !known != 0 {
                 return Err(GlError::InvalidValue);

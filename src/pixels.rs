@@ -80,7 +80,7 @@ impl PackedImage {
 impl Context {
     /// glPixelStore{i,f}.
     pub fn pixel_store(&mut self, pname: u32, value: f64) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         let (modes, name) = match pname {
             GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_PACK_ROW_LENGTH | GL_PACK_IMAGE_HEIGHT
             | GL_PACK_SKIP_ROWS | GL_PACK_SKIP_PIXELS | GL_PACK_SKIP_IMAGES | GL_PACK_ALIGNMENT => {
@@ -133,7 +133,7 @@ impl Context {
     /// glReadPixels into `out` (exactly `read_pixels_len` bytes). Pixels
     /// outside the framebuffer leave their bytes untouched.
     pub fn read_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, format: ReadFormat, out: &mut [u8]) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         if width < 0 || height < 0 {
             return Err(GlError::InvalidValue);
         }

@@ -7,11 +7,22 @@
 //!
 //! Quads, quad strips and polygons are split into triangles the way Mesa's
 //! draw module splits them, so that smooth colours match llvmpipe's: a quad
-//! (0,1,2,3) becomes (0,1,2),(0,2,3), a quad strip's quad is the outline
-//! 2i, 2i+1, 2i+3, 2i+2 split the same way, a polygon becomes a fan around its
-//! first vertex (measured: docs/MESA-RASTER.md §2). Incomplete primitives (too few vertices) are dropped, as the spec says.
+//! strip's quad is the outline 2i, 2i+1, 2i+3, 2i+2 split on 2i–2i+3, a
+//! polygon becomes a fan around its first vertex (measured: docs/MESA-RASTER.md
+//! §2). Independent quads are split on v0–v2, except in draws that Mesa sends
+//! through its draw pipeline (some vertex needs clipping, unfilled polygon
+//! mode, polygon stipple), which split them on v1–v3 ([`QuadDiagonal`]). Incomplete primitives (too few vertices) are dropped, as the spec says.
 
 use crate::enums::PrimitiveMode;
+
+/// Which diagonal splits the independent quads of a draw.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum QuadDiagonal {
+    /// (0,1,2), (0,2,3): llvmpipe's direct path.
+    V0V2,
+    /// (0,1,3), (1,2,3): Mesa's draw pipeline.
+    V1V3,
+}
 
 /// Receives assembled primitives; indices are into the batch's vertices.
 pub trait PrimitiveSink {
@@ -28,6 +39,7 @@ pub trait PrimitiveSink {
 pub fn assemble(
     mode: PrimitiveMode,
     count: usize,
+    diagonal: QuadDiagonal,
     edge_flag: impl Fn(usize) -> bool,
     sink: &mut impl PrimitiveSink,
 ) {
@@ -70,7 +82,15 @@ pub fn assemble(
         PrimitiveMode::Quads => {
             for q in (0..count / 4 * 4).step_by(4) {
                 let e = |k: usize| edge_flag(q + k);
-                quad(sink, [q, q + 1, q + 2, q + 3], q + 3, [e(0), e(1), e(2), e(3)]);
+                let edges = [e(0), e(1), e(2), e(3)];
+                match diagonal {
+                    QuadDiagonal::V0V2 => quad(sink, [q, q + 1, q + 2, q + 3], q + 3, edges),
+                    QuadDiagonal::V1V3 => {
+                        // The same split, starting from the quad's second vertex.
+                        let rotated = [edges[1], edges[2], edges[3], edges[0]];
+                        quad(sink, [q + 1, q + 2, q + 3, q], q + 3, rotated)
+                    }
+                }
             }
         }
         PrimitiveMode::QuadStrip => {
@@ -129,7 +149,7 @@ mod tests {
 
     fn run(mode: PrimitiveMode, n: usize) -> Recorder {
         let mut r = Recorder::default();
-        assemble(mode, n, |_| true, &mut r);
+        assemble(mode, n, QuadDiagonal::V0V2, |_| true, &mut r);
         r
     }
 
@@ -167,14 +187,18 @@ mod tests {
     #[test]
     fn polygon_edge_flags_mark_only_the_outline() {
         let mut r = Recorder::default();
-        assemble(PrimitiveMode::Polygon, 5, |i| i != 2, &mut r);
+        assemble(PrimitiveMode::Polygon, 5, QuadDiagonal::V0V2, |i| i != 2, &mut r);
         // Outline edges: 0-1, 1-2, 2-3 (flag of vertex 2 is off), 3-4, 4-0.
         let boundary: Vec<[bool; 3]> = r.triangles.iter().map(|t| t.2).collect();
         assert_eq!(boundary, vec![[true, true, false], [false, false, false], [false, true, true]]);
         let mut q = Recorder::default();
-        assemble(PrimitiveMode::Quads, 4, |_| true, &mut q);
+        assemble(PrimitiveMode::Quads, 4, QuadDiagonal::V0V2, |_| true, &mut q);
         assert_eq!(q.triangles[0], ([0, 1, 2], 3, [true, true, false]));
         assert_eq!(q.triangles[1], ([0, 2, 3], 3, [false, true, true]));
+        let mut q = Recorder::default();
+        assemble(PrimitiveMode::Quads, 4, QuadDiagonal::V1V3, |_| true, &mut q);
+        assert_eq!(q.triangles[0], ([1, 2, 3], 3, [true, true, false]));
+        assert_eq!(q.triangles[1], ([1, 3, 0], 3, [false, true, true]));
     }
 
     #[test]

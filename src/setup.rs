@@ -84,7 +84,7 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         Self { state, vertices, outcodes, target, polygon: Vec::new(), window: Vec::new() }
     }
 
-    fn window_vertex(&self, v: &ClipVertex, use_back: bool) -> Option<WindowVertex> {
+    fn window_vertex(&self, v: &ClipVertex) -> Option<WindowVertex> {
         if !(v.clip.w > 0.0) {
             return None;
         }
@@ -92,8 +92,7 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         if !(x.is_finite() && y.is_finite() && inv_w.is_finite()) {
             return None;
         }
-        let color = v.vec4(if use_back { attr::BACK_COLOR } else { attr::COLOR });
-        Some(WindowVertex { x, y, z, inv_w, color, attrs: v.attrs, edge_flag: v.edge_flag })
+        Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag })
     }
 
     /// Copies the provoking vertex's colours when shading is flat.
@@ -123,7 +122,7 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         if self.outcodes[v] != 0 {
             return;
         }
-        if let Some(w) = self.window_vertex(&self.vertices[v], false) {
+        if let Some(w) = self.window_vertex(&self.vertices[v]) {
             point::rasterize(self.target, &w, self.state.point_size);
         }
     }
@@ -142,10 +141,10 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
                 None => return,
             }
         };
-        let (Some(wa), Some(wb)) = (self.window_vertex(&va, false), self.window_vertex(&vb, false)) else {
+        let (Some(wa), Some(wb)) = (self.window_vertex(&va), self.window_vertex(&vb)) else {
             return;
         };
-        line::rasterize(self.target, &wa, &wb, self.state.line_width, !self.state.flat);
+        line::rasterize(self.target, &wa, &wb, self.state.line_width);
     }
 
     fn triangle(&mut self, v: [usize; 3], provoking: usize, boundary: [bool; 3]) {
@@ -160,26 +159,32 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
             cv.edge_flag = boundary[k];
             polygon.push(cv);
         }
+        // Point mode draws the original vertices that are inside the volume
+        // and start a boundary edge (so each polygon vertex is drawn once).
+        let points: [Option<WindowVertex>; 3] = std::array::from_fn(|k| {
+            (codes[k] == 0 && boundary[k]).then(|| self.window_vertex(&polygon[k])).flatten()
+        });
         let any_out = codes[0] | codes[1] | codes[2];
         if any_out != 0 {
-            self.state.planes.clip_polygon(&mut polygon, any_out, true);
+            // Edges made by clipping are not boundary edges (as llvmpipe).
+            self.state.planes.clip_polygon(&mut polygon, any_out, false);
         }
-        self.draw_polygon(&polygon);
+        self.draw_polygon(&polygon, &points);
         self.polygon = polygon;
     }
 }
 
 impl Setup<'_, '_, '_> {
     /// Projects a clipped convex polygon, culls it, and draws it in the
-    /// polygon mode of its face.
-    fn draw_polygon(&mut self, polygon: &[ClipVertex]) {
+    /// polygon mode of its face; `points` are the vertices point mode draws.
+    fn draw_polygon(&mut self, polygon: &[ClipVertex], points: &[Option<WindowVertex>; 3]) {
         if polygon.len() < 3 {
             return;
         }
         let mut window = std::mem::take(&mut self.window);
         window.clear();
         for v in polygon {
-            match self.window_vertex(v, false) {
+            match self.window_vertex(v) {
                 Some(w) => window.push(w),
                 None => {
                     self.window = window;
@@ -191,29 +196,34 @@ impl Setup<'_, '_, '_> {
         let culled = if front { self.state.cull.0 } else { self.state.cull.1 };
         if !culled {
             if !front && self.state.two_sided {
-                for (w, v) in window.iter_mut().zip(polygon) {
-                    w.color = v.vec4(attr::BACK_COLOR);
+                for w in window.iter_mut() {
+                    w.attrs.copy_within(attr::BACK_COLOR..attr::BACK_COLOR + 4, attr::COLOR);
+                    w.attrs.copy_within(attr::BACK_SPECULAR..attr::BACK_SPECULAR + 4, attr::SPECULAR);
                 }
             }
             let mode = if front { self.state.polygon_mode.0 } else { self.state.polygon_mode.1 };
-            let smooth = !self.state.flat;
             match mode {
                 PolygonMode::Fill => {
                     for i in 1..window.len() - 1 {
-                        triangle::rasterize(self.target, [&window[0], &window[i], &window[i + 1]], smooth);
+                        triangle::rasterize(self.target, [&window[0], &window[i], &window[i + 1]]);
                     }
                 }
                 PolygonMode::Line => {
                     let n = window.len();
                     for i in 0..n {
                         if window[i].edge_flag {
-                            line::rasterize(self.target, &window[i], &window[(i + 1) % n], self.state.line_width, smooth);
+                            let (a, b) = (&window[i], &window[(i + 1) % n]);
+                            line::rasterize(self.target, a, b, self.state.line_width);
                         }
                     }
                 }
                 PolygonMode::Point => {
-                    for w in window.iter().filter(|w| w.edge_flag) {
-                        point::rasterize(self.target, w, self.state.point_size);
+                    for w in points.iter().flatten() {
+                        let mut w = *w;
+                        if !front && self.state.two_sided {
+                            w.attrs.copy_within(attr::BACK_COLOR..attr::BACK_COLOR + 4, attr::COLOR);
+                        }
+                        point::rasterize(self.target, &w, self.state.point_size);
                     }
                 }
             }
@@ -229,19 +239,19 @@ impl Context {
     }
 
     pub fn cull_face(&mut self, face: Face) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         self.raster.cull_face = face;
         Ok(())
     }
 
     pub fn front_face(&mut self, winding: FrontFace) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         self.raster.front_face = winding;
         Ok(())
     }
 
     pub fn polygon_mode(&mut self, face: Face, mode: PolygonMode) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         if matches!(face, Face::Front | Face::FrontAndBack) {
             self.raster.polygon_mode_front = mode;
         }
@@ -252,14 +262,14 @@ impl Context {
     }
 
     pub fn shade_model(&mut self, model: ShadeModel) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         self.raster.shade_model = model;
         Ok(())
     }
 
     /// glPointSize: sizes ≤ 0 are INVALID_VALUE; large ones are clamped when drawn.
     pub fn point_size(&mut self, size: f32) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         if !(size > 0.0) {
             return Err(GlError::InvalidValue);
         }
@@ -269,7 +279,7 @@ impl Context {
 
     /// glLineWidth: widths ≤ 0 are INVALID_VALUE.
     pub fn line_width(&mut self, width: f32) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         if !(width > 0.0) {
             return Err(GlError::InvalidValue);
         }

@@ -82,13 +82,13 @@ pub fn to_window(clip: Vec4, viewport: &Viewport, depth_range: (f64, f64)) -> (f
 impl Context {
     /// glMatrixMode.
     pub fn matrix_mode(&mut self, mode: MatrixMode) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         self.transform.matrix_mode = mode;
         Ok(())
     }
 
     fn edit_matrix(&mut self, edit: impl FnOnce(&mut DMat4)) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         edit(self.transform.current_stack_mut().top_mut());
         Ok(())
     }
@@ -121,31 +121,31 @@ impl Context {
     }
 
     pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         let m = matrix::frustum(l, r, b, t, n, f)?;
         self.mult_matrix(m)
     }
 
     pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         let m = matrix::ortho(l, r, b, t, n, f)?;
         self.mult_matrix(m)
     }
 
     pub fn push_matrix(&mut self) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         self.transform.current_stack_mut().push()
     }
 
     pub fn pop_matrix(&mut self) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         self.transform.current_stack_mut().pop()
     }
 
     /// glViewport; the size is clamped to GL_MAX_VIEWPORT_DIMS and the origin
     /// to Mesa's viewport bounds.
     pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         if width < 0 || height < 0 {
             return Err(GlError::InvalidValue);
         }
@@ -160,7 +160,7 @@ impl Context {
 
     /// glDepthRange (both values clamped to [0, 1]).
     pub fn depth_range(&mut self, near: f64, far: f64) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         let clamp = |v: f64| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
         self.transform.depth_range = (clamp(near), clamp(far));
         Ok(())
@@ -169,7 +169,7 @@ impl Context {
     /// glClipPlane: the plane is stored in eye coordinates, transformed by the
     /// inverse of the modelview current at the time of the call.
     pub fn clip_plane(&mut self, index: usize, plane: DVec4) -> GlResult {
-        self.require_outside_begin_end()?;
+        self.state_change()?;
         if index >= MAX_CLIP_PLANES {
             return Err(GlError::InvalidEnum);
         }

@@ -44,7 +44,7 @@ where
     F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
 {
     command(move |ctx| {
-        ctx.require_outside_begin_end()?;
+        ctx.state_change()?;
         f(ctx)
     })
 }
@@ -54,6 +54,9 @@ where
 fn immediate(f: impl FnOnce(&mut Context) -> GlResult) {
     guard(|| {
         with_current(|ctx| {
+            if !ctx.inside_begin_end() {
+                ctx.flush_vertices();
+            }
             let result = f(ctx);
             ctx.record(result);
         });
@@ -64,11 +67,16 @@ fn immediate(f: impl FnOnce(&mut Context) -> GlResult) {
 #[inline]
 fn query<R: Default>(f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     guard(|| {
-        with_current(|ctx| match f(ctx) {
-            Ok(v) => v,
-            Err(e) => {
-                ctx.record(Err(e));
-                R::default()
+        with_current(|ctx| {
+            if !ctx.inside_begin_end() {
+                ctx.flush_vertices();
+            }
+            match f(ctx) {
+                Ok(v) => v,
+                Err(e) => {
+                    ctx.record(Err(e));
+                    R::default()
+                }
             }
         })
         .unwrap_or_default()

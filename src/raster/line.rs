@@ -14,7 +14,8 @@ use super::{RasterTarget, WindowVertex};
 use crate::framebuffer::quantize_depth;
 
 /// Rasterizes the segment a→b.
-pub fn rasterize(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32, smooth: bool) {
+/// The constant (flat) attributes come from `b`, the provoking vertex.
+pub fn rasterize(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32) {
     let (dx, dy) = ((b.x - a.x) as f64, (b.y - a.y) as f64);
     if dx == 0.0 && dy == 0.0 {
         return;
@@ -50,21 +51,17 @@ pub fn rasterize(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, 
         let lo = (minor - w as f64 / 2.0 - 0.5).ceil() as i64;
         let lo = if w == 1 { minor.floor() as i64 } else { lo };
         let z = quantize_depth(a.z + t as f32 * (b.z - a.z), depth_bits);
-        let color = if smooth {
-            // Perspective-correct: interpolate c/w and 1/w.
-            let inv_w = a.inv_w as f64 + t * (b.inv_w as f64 - a.inv_w as f64);
-            std::array::from_fn(|c| {
-                let ca = a.color[c] as f64 * a.inv_w as f64;
-                let cb = b.color[c] as f64 * b.inv_w as f64;
-                ((ca + t * (cb - ca)) / inv_w) as f32
-            })
-        } else {
-            b.color.to_array()
+        // Perspective-correct: interpolate a/w and 1/w.
+        let inv_w = a.inv_w as f64 + t * (b.inv_w as f64 - a.inv_w as f64);
+        let value = |k: usize| {
+            let va = a.attrs[k] as f64 * a.inv_w as f64;
+            let vb = b.attrs[k] as f64 * b.inv_w as f64;
+            ((va + t * (vb - va)) / inv_w) as f32
         };
         for n in lo.max(minor_lo)..=(lo + w - 1).min(minor_hi) {
             let (x, y) = if x_major { (m, n) } else { (n, m) };
             target.span.reset(x as usize, y as usize, 1);
-            target.span.color[0] = color;
+            target.set_fragment(0, b, value);
             target.span.depth[0] = z;
             target.flush_span();
         }

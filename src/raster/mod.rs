@@ -28,11 +28,54 @@ pub struct WindowVertex {
     pub z: f32,
     /// 1 / w_clip, for perspective-correct interpolation.
     pub inv_w: f32,
-    /// Primary colour chosen for the primitive's facing.
-    pub color: Vec4,
-    /// All attributes, as they came out of clipping.
+    /// All attributes; the front slots (`attr::COLOR`, `attr::SPECULAR`) hold
+    /// the colours of the face the primitive shows.
     pub attrs: [f32; attr::COUNT],
     pub edge_flag: bool,
+}
+
+impl WindowVertex {
+    #[inline]
+    pub fn color(&self) -> Vec4 {
+        Vec4::from_slice(&self.attrs[attr::COLOR..attr::COLOR + 4])
+    }
+}
+
+/// Which attributes a draw interpolates, decided once per draw.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub struct Varyings {
+    /// Primary and secondary colour vary across primitives (smooth or Phong shading).
+    pub smooth: bool,
+    /// The secondary colour is needed (separate specular, colour sum).
+    pub specular: bool,
+    pub fog: bool,
+    pub tex: bool,
+    /// Eye-space normal and position, for per-fragment lighting.
+    pub phong: bool,
+}
+
+impl Varyings {
+    /// The attribute indices to interpolate; `constant` gets those that are
+    /// the same across the primitive (flat colours).
+    pub fn indices(&self, interpolated: &mut Vec<usize>, constant: &mut Vec<usize>) {
+        interpolated.clear();
+        constant.clear();
+        let colors = if self.smooth { &mut *interpolated } else { &mut *constant };
+        colors.extend(attr::COLOR..attr::COLOR + 4);
+        if self.specular {
+            colors.extend(attr::SPECULAR..attr::SPECULAR + 3);
+        }
+        if self.fog {
+            interpolated.push(attr::FOG);
+        }
+        if self.tex {
+            interpolated.extend(attr::TEX..attr::TEX + 4);
+        }
+        if self.phong {
+            interpolated.extend(attr::NORMAL..attr::NORMAL + 3);
+            interpolated.extend(attr::EYE..attr::EYE + 3);
+        }
+    }
 }
 
 /// Where fragments go and what happens to them: fixed for one draw.
@@ -41,12 +84,31 @@ pub struct RasterTarget<'a> {
     pub ops: FragmentOps,
     /// Fragments outside this rectangle are never produced.
     pub bounds: Rect,
-    pub span: Span,
+    pub varyings: Varyings,
+    /// `varyings` as attribute indices: interpolated, and constant per primitive.
+    pub interpolated: Vec<usize>,
+    pub constant: Vec<usize>,
+    pub span: Box<Span>,
 }
 
 impl<'a> RasterTarget<'a> {
-    pub fn new(fb: &'a mut Framebuffer, ops: FragmentOps, bounds: Rect) -> Self {
-        Self { fb, ops, bounds, span: Span::new() }
+    pub fn new(fb: &'a mut Framebuffer, ops: FragmentOps, bounds: Rect, varyings: Varyings) -> Self {
+        let (mut interpolated, mut constant) = (Vec::new(), Vec::new());
+        varyings.indices(&mut interpolated, &mut constant);
+        Self { fb, ops, bounds, varyings, interpolated, constant, span: Box::new(Span::new()) }
+    }
+
+    /// Writes fragment `i` of the span: the constant attributes from `v`, the
+    /// interpolated ones from `value(index)`.
+    #[inline(always)]
+    pub fn set_fragment(&mut self, i: usize, v: &WindowVertex, value: impl Fn(usize) -> f32) {
+        let out = &mut self.span.attrs[i];
+        for &k in &self.constant {
+            out[k] = v.attrs[k];
+        }
+        for &k in &self.interpolated {
+            out[k] = value(k);
+        }
     }
 
     #[inline]

@@ -34,13 +34,14 @@ pub fn rasterize(target: &mut RasterTarget, v: &WindowVertex, size: f32) {
     let y0 = y0.max(bounds.y as i64);
     let y1 = y1.min((bounds.y + bounds.height) as i64 - 1);
     let z = quantize_depth(v.z, target.fb.depth_bits);
-    let color = v.color.to_array();
     for y in y0..=y1 {
         let mut x = x0;
         while x <= x1 {
             let len = ((x1 - x + 1) as usize).min(SPAN_MAX);
             target.span.reset(x as usize, y as usize, len);
-            target.span.color[..len].fill(color);
+            for i in 0..len {
+                target.set_fragment(i, v, |k| v.attrs[k]);
+            }
             target.span.depth[..len].fill(z);
             target.flush_span();
             x += len as i64;

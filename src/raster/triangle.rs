@@ -17,6 +17,7 @@
 use super::{snap, RasterTarget, WindowVertex};
 use crate::fragment::SPAN_MAX;
 use crate::framebuffer::quantize_depth;
+use crate::vertex::attr;
 
 /// A linear function of window position: `value(x, y) = c + dx·x + dy·y`.
 #[derive(Copy, Clone, Debug)]
@@ -94,9 +95,9 @@ fn div_ceil(a: i64, b: i64) -> i64 {
     -((-a).div_euclid(b))
 }
 
-/// Rasterizes one triangle; `smooth` is false when every vertex carries the
-/// same colour (flat shading), which is then used as it is.
-pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3], smooth: bool) {
+/// Rasterizes one triangle. The attributes the target's varyings name are
+/// interpolated; the constant ones (flat colours) are taken from `v[0]`.
+pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     let snapped = v.map(|v| (snap(v.x), snap(v.y)));
     let area2 = (snapped[1].0 - snapped[0].0) * (snapped[2].1 - snapped[0].1)
         - (snapped[2].0 - snapped[0].0) * (snapped[1].1 - snapped[0].1);
@@ -133,11 +134,12 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3], smooth: bool)
     let inv_area2 = 1.0 / float_area2;
     let depth = Plane::through(pos, w.map(|v| v.z as f64), inv_area2);
     let inv_w = Plane::through(pos, w.map(|v| v.inv_w as f64), inv_area2);
-    let color: [Plane; 4] = std::array::from_fn(|c| {
-        Plane::through(pos, w.map(|v| v.color[c] as f64 * v.inv_w as f64), inv_area2)
-    });
-    let flat_color = v[0].color.to_array();
+    let mut planes = [Plane { c: 0.0, dx: 0.0, dy: 0.0 }; attr::COUNT];
+    for &k in &target.interpolated {
+        planes[k] = Plane::through(pos, w.map(|v| v.attrs[k] as f64 * v.inv_w as f64), inv_area2);
+    }
     let depth_bits = target.fb.depth_bits;
+    let first = v[0];
 
     for y in row_lo..=row_hi {
         let py_fixed = y * unit;
@@ -155,12 +157,8 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3], smooth: bool)
             for i in 0..len {
                 let px = (x + i as i64) as f64 + 0.5;
                 target.span.depth[i] = quantize_depth(depth.at(px, py) as f32, depth_bits);
-                target.span.color[i] = if smooth {
-                    let w = 1.0 / inv_w.at(px, py);
-                    std::array::from_fn(|c| (color[c].at(px, py) * w) as f32)
-                } else {
-                    flat_color
-                };
+                let w = 1.0 / inv_w.at(px, py);
+                target.set_fragment(i, first, |k| (planes[k].at(px, py) * w) as f32);
             }
             target.flush_span();
             x += len as i64;
@@ -174,19 +172,25 @@ mod tests {
     use crate::enums::CompareFunc;
     use crate::fragment::{DepthTest, FragmentOps};
     use crate::framebuffer::{quantize_channel, ColorFormat, Framebuffer};
-    use crate::vertex::attr;
+    use crate::raster::Varyings;
     use glam::Vec4;
 
     fn wv(x: f32, y: f32, color: Vec4) -> WindowVertex {
-        WindowVertex { x, y, z: 0.5, inv_w: 1.0, color, attrs: [0.0; attr::COUNT], edge_flag: true }
+        let mut attrs = [0.0; attr::COUNT];
+        attrs[attr::COLOR..attr::COLOR + 4].copy_from_slice(&color.to_array());
+        WindowVertex { x, y, z: 0.5, inv_w: 1.0, attrs, edge_flag: true }
+    }
+
+    fn smooth() -> Varyings {
+        Varyings { smooth: true, ..Varyings::default() }
     }
 
     fn draw(fb: &mut Framebuffer, tris: &[[WindowVertex; 3]]) {
         let ops = FragmentOps { depth: None, color_mask: [true; 4] };
         let bounds = fb.bounds();
-        let mut t = RasterTarget::new(fb, ops, bounds);
+        let mut t = RasterTarget::new(fb, ops, bounds, smooth());
         for tri in tris {
-            rasterize(&mut t, [&tri[0], &tri[1], &tri[2]], true);
+            rasterize(&mut t, [&tri[0], &tri[1], &tri[2]]);
         }
     }
 
@@ -262,16 +266,16 @@ mod tests {
         let ops = FragmentOps { depth: Some(DepthTest { func: CompareFunc::Less, write: true }), color_mask: [true; 4] };
         let bounds = fb.bounds();
         {
-            let mut t = RasterTarget::new(&mut fb, ops, bounds);
-            rasterize(&mut t, [&tri[0], &tri[1], &tri[2]], true);
+            let mut t = RasterTarget::new(&mut fb, ops, bounds, smooth());
+            rasterize(&mut t, [&tri[0], &tri[1], &tri[2]]);
         }
         assert_eq!(fb.depth[0], quantize_depth(0.5, 24));
         for v in &mut tri {
             v.z = 0.7f32;
-            v.color = Vec4::new(0.0, 1.0, 0.0, 1.0);
+            v.attrs[attr::COLOR..attr::COLOR + 4].copy_from_slice(&[0.0, 1.0, 0.0, 1.0]);
         }
-        let mut t = RasterTarget::new(&mut fb, ops, bounds);
-        rasterize(&mut t, [&tri[0], &tri[1], &tri[2]], true);
+        let mut t = RasterTarget::new(&mut fb, ops, bounds, smooth());
+        rasterize(&mut t, [&tri[0], &tri[1], &tri[2]]);
         drop(t);
         assert_eq!(fb.read_rgba(0, 0), [255, 0, 0, 255]);
     }
