@@ -13,6 +13,7 @@
 //! `gl`, `osmesa` and `cptr`.
 
 pub mod api;
+pub mod compare;
 pub mod config;
 mod cptr;
 pub mod enums;
