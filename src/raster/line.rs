@@ -1,69 +1,419 @@
-//! Line rasterization (non-antialiased, any width).
+//! Line rasterization (non-antialiased, any width), as llvmpipe draws lines.
 //!
-//! In: the two [`WindowVertex`]es of a clipped segment and the line width.
-//! Out: fragments, one column (x-major) or row (y-major) span per step.
+//! In: the two [`WindowVertex`]es of a clipped segment (GL window
+//! coordinates), the line width and the framebuffer height. Out: fragments,
+//! one span per row.
 //!
-//! A one-pixel line lights, in each column (row) whose centre it crosses, the
-//! pixel the line passes through, with the column of the last endpoint left
-//! out, so that a strip draws its shared vertices once (the diamond-exit rule
-//! of the spec, in its usual half-open form). A wide line extends each step to
-//! a span of `width` pixels across the major axis, as GL 1.x describes
-//! non-antialiased wide lines.
+//! llvmpipe draws a line as a parallelogram: two long edges parallel to the
+//! line, `round_half_away(width)` whole pixels apart across the minor axis
+//! (so wide lines are the GL spec's column/row spans, not rotated
+//! rectangles), and two end edges perpendicular to the major axis. Each end
+//! edge sits at its endpoint, or is moved along the line onto the boundary
+//! of the endpoint's pixel when the spec's diamond-exit rule says that pixel
+//! must (start) or must not (end) be drawn but the plain endpoint would say
+//! otherwise. The four corners are snapped to 1/256 pixel and the pixels
+//! whose centres pass all four edge functions (ties by llvmpipe's fill
+//! rule) are lit. All of this is done in gallium's window space, whose y
+//! axis points down (`y_g = height − y`), because the tie rules are written
+//! there. Measured against llvmpipe (docs/MESA-RASTER.md §5–§6,
+//! `scripts/probes/p12_linemodel.c`): 0–0.09 % of lit pixels differ on
+//! random lines; what remains are exact ties on slanted long edges.
+//!
+//! Attributes follow llvmpipe's "wide-line formula": they vary along the
+//! major axis only (the value at a pixel is the value where the line crosses
+//! the pixel centre's column, for x-major lines, or row), perspective-correct,
+//! and are evaluated as planes in f32 like llvmpipe's. The constant (flat)
+//! attributes come from the provoking vertex `b`.
 
 use super::{RasterTarget, WindowVertex};
+use crate::fragment::SPAN_MAX;
 use crate::framebuffer::quantize_depth;
+use crate::vertex::attr;
 
-/// Rasterizes the segment a→b.
-/// The constant (flat) attributes come from `b`, the provoking vertex.
-pub fn rasterize(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32) {
-    let (dx, dy) = ((b.x - a.x) as f64, (b.y - a.y) as f64);
-    if dx == 0.0 && dy == 0.0 {
-        return;
+/// Sub-pixel units per pixel.
+const ONE: i64 = 1 << crate::state::SUBPIXEL_BITS;
+
+/// The parallelogram of a line in gallium fixed-point window coordinates,
+/// relative to pixel centres (pixel (i, j)'s centre is at (ONE·i, ONE·j)).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct LineQuad {
+    pub x: [i64; 4],
+    pub y: [i64; 4],
+}
+
+/// llvmpipe's snap of a window coordinate, pixel-centre relative: 256·(v − 0.5)
+/// rounded half away from zero by adding ±0.5 in f32 and truncating (its
+/// `util_iround` on x86-64).
+#[inline]
+fn snap(v: f32) -> i64 {
+    let f = (v - 0.5) * ONE as f32;
+    (if f >= 0.0 { f + 0.5 } else { f - 0.5 }) as i64
+}
+
+/// The sign test llvmpipe's diamond rule uses: "is v ≥ 0".
+#[inline]
+fn nonneg(v: f32) -> bool {
+    v >= 0.0
+}
+
+/// The offset of v from its pixel's centre, in [−0.5, 0.5).
+#[inline]
+fn centre_offset(v: f32) -> f32 {
+    v - v.floor() - 0.5
+}
+
+/// The whole width of a line: round half away from zero, at least 1.
+pub fn whole_width(width: f32) -> i64 {
+    (width.max(1.0) + 0.5).floor() as i64
+}
+
+/// The line's parallelogram from `a` to `b` (gallium coordinates: y down).
+/// `None` for a zero-length line, which draws nothing.
+pub fn setup(a: (f32, f32), b: (f32, f32), width: f32) -> Option<LineQuad> {
+    let (dx, dy) = (a.0 - b.0, a.1 - b.1);
+    if dx * dx + dy * dy == 0.0 || !(dx.is_finite() && dy.is_finite()) {
+        return None;
     }
-    let x_major = dx.abs() >= dy.abs();
-    // Work in (major, minor) coordinates.
-    let (a_major, b_major, a_minor, d_major, d_minor) = if x_major {
-        (a.x as f64, b.x as f64, a.y as f64, dx, dy)
-    } else {
-        (a.y as f64, b.y as f64, a.x as f64, dy, dx)
-    };
-    // Pixel indices along the major axis whose centres lie in the half-open
-    // interval from a (included) to b (excluded).
-    let (first, last) = if d_major > 0.0 {
-        ((a_major - 0.5).ceil() as i64, (b_major - 0.5).ceil() as i64 - 1)
-    } else {
-        ((b_major - 0.5).floor() as i64 + 1, (a_major - 0.5).floor() as i64)
-    };
-    let w = (width.round().max(1.0)) as i64;
-    let bounds = target.bounds;
-    let (major_lo, major_hi, minor_lo, minor_hi) = if x_major {
-        (bounds.x as i64, (bounds.x + bounds.width) as i64 - 1, bounds.y as i64, (bounds.y + bounds.height) as i64 - 1)
-    } else {
-        (bounds.y as i64, (bounds.y + bounds.height) as i64 - 1, bounds.x as i64, (bounds.x + bounds.width) as i64 - 1)
-    };
-    let first = first.max(major_lo);
-    let last = last.min(major_hi);
-    let depth_bits = target.fb.depth_bits;
-    for m in first..=last {
-        let centre = m as f64 + 0.5;
-        let t = (centre - a_major) / d_major;
-        let minor = a_minor + t * d_minor;
-        let lo = (minor - w as f64 / 2.0 - 0.5).ceil() as i64;
-        let lo = if w == 1 { minor.floor() as i64 } else { lo };
-        let z = quantize_depth(a.z + t as f32 * (b.z - a.z), depth_bits);
-        // Perspective-correct: interpolate a/w and 1/w.
-        let inv_w = a.inv_w as f64 + t * (b.inv_w as f64 - a.inv_w as f64);
-        let value = |k: usize| {
-            let va = a.attrs[k] as f64 * a.inv_w as f64;
-            let vb = b.attrs[k] as f64 * b.inv_w as f64;
-            ((va + t * (vb - va)) / inv_w) as f32
-        };
-        for n in lo.max(minor_lo)..=(lo + w - 1).min(minor_hi) {
-            let (x, y) = if x_major { (m, n) } else { (n, m) };
-            target.span.reset(x as usize, y as usize, 1);
-            target.set_fragment(0, b, value);
-            target.span.depth[0] = z;
-            target.flush_span();
+    let (x1d, y1d) = (centre_offset(a.0), centre_offset(a.1));
+    let (mut x2d, mut y2d) = (centre_offset(b.0), centre_offset(b.1));
+    let half = whole_width(width) * ONE / 2;
+    // Offsets that move the start (at v1) and end (at v2) planes.
+    let (mut off1, mut off2) = ((0.0f32, 0.0f32), (0.0f32, 0.0f32));
+    let (v1, v2);
+    if dx.abs() >= dy.abs() {
+        let k = dy / dx;
+        if y2d == -0.5 && dy < 0.0 {
+            y2d = 0.5;
         }
+        // Diamond-exit rule: is the start pixel drawn, the end pixel drawn?
+        let draw_start = if x1d.abs() + y1d.abs() < 0.5 {
+            true
+        } else if nonneg(x1d) == nonneg(-dx) {
+            false
+        } else if nonneg(-y1d) != nonneg(dy) {
+            true
+        } else {
+            let cross = (a.1 - a.1.floor()) + x1d * k;
+            cross < 1.0 && cross > 0.0
+        };
+        let draw_end = if x2d.abs() + y2d.abs() < 0.5 {
+            false
+        } else if nonneg(x2d) != nonneg(-dx) {
+            false
+        } else if nonneg(-y2d) == nonneg(dy) {
+            true
+        } else {
+            let cross = (b.1 - b.1.floor()) + x2d * k;
+            cross < 1.0 && cross > 0.0
+        };
+        if dx < 0.0 {
+            // a is left of b: v1 (the right end) is b.
+            (v1, v2) = (b, a);
+            if (x1d <= 0.0) != draw_start {
+                let o = -x1d - 0.5;
+                off2 = (o, o * k);
+            }
+            if (x2d > 0.0) != draw_end {
+                let o = -x2d - 0.5;
+                off1 = (o, o * k);
+            }
+        } else {
+            (v1, v2) = (a, b);
+            if (x1d > 0.0) != draw_start {
+                let o = -x1d + 0.5;
+                off1 = (o, o * k);
+            }
+            if (x2d <= 0.0) != draw_end {
+                let o = -x2d + 0.5;
+                off2 = (o, o * k);
+            }
+        }
+        let (x1, x2) = (snap(v1.0 + off1.0), snap(v2.0 + off2.0));
+        let (y1, y2) = (snap(v1.1 + off1.1), snap(v2.1 + off2.1));
+        Some(LineQuad { x: [x1, x2, x2, x1], y: [y1 - half, y2 - half, y2 + half, y1 + half] })
+    } else {
+        let k = dx / dy;
+        if x2d == -0.5 && dx < 0.0 {
+            x2d = 0.5;
+        }
+        let draw_start = if x1d.abs() + y1d.abs() < 0.5 {
+            true
+        } else if nonneg(-y1d) == nonneg(dy) {
+            false
+        } else if nonneg(x1d) != nonneg(-dx) {
+            true
+        } else {
+            let cross = (a.0 - a.0.floor()) + y1d * k;
+            cross < 1.0 && cross > 0.0
+        };
+        let draw_end = if x2d.abs() + y2d.abs() < 0.5 {
+            false
+        } else if nonneg(-y2d) != nonneg(dy) {
+            false
+        } else if nonneg(x2d) == nonneg(-dx) {
+            true
+        } else {
+            let cross = (b.0 - b.0.floor()) + y2d * k;
+            cross < 1.0 && cross >= 0.0
+        };
+        // GL's bottom-left fill convention (y down: "bottom" is larger y).
+        if dy > 0.0 {
+            // a is below b on screen (larger y): v1 (the top end) is b.
+            (v1, v2) = (b, a);
+            if (y1d >= 0.0) != draw_start {
+                let o = -y1d + 0.5;
+                off2 = (o * k, o);
+            }
+            if (y2d < 0.0) != draw_end {
+                let o = -y2d + 0.5;
+                off1 = (o * k, o);
+            }
+        } else {
+            (v1, v2) = (a, b);
+            if (y1d < 0.0) != draw_start {
+                let o = -y1d - 0.5;
+                off1 = (o * k, o);
+            }
+            if (y2d >= 0.0) != draw_end {
+                let o = -y2d - 0.5;
+                off2 = (o * k, o);
+            }
+        }
+        let (x1, x2) = (snap(v1.0 + off1.0), snap(v2.0 + off2.0));
+        let (y1, y2) = (snap(v1.1 + off1.1), snap(v2.1 + off2.1));
+        Some(LineQuad { x: [x1 - half, x2 - half, x2 + half, x1 + half], y: [y1, y2, y2, y1] })
+    }
+}
+
+impl LineQuad {
+    /// Edge k as (a, b, c): pixel (i, j) is inside the edge iff
+    /// `c − a·ONE·i + b·ONE·j > 0`, with `c` biased by one for the edges
+    /// that own their ties (llvmpipe's fill rule for lines).
+    fn edge(&self, k: usize) -> (i64, i64, i64) {
+        let l = (k + 1) & 3;
+        let a = self.y[k] - self.y[l];
+        let b = self.x[k] - self.x[l];
+        let own = a < 0 || (a == 0 && b < 0);
+        (a, b, a * self.x[k] - b * self.y[k] + own as i64)
+    }
+
+    /// Whether the centre of gallium pixel (i, j) is covered.
+    pub fn covers(&self, i: i64, j: i64) -> bool {
+        (0..4).all(|k| {
+            let (a, b, c) = self.edge(k);
+            c - a * ONE * i + b * ONE * j > 0
+        })
+    }
+
+    /// The gallium rows the quad may cover (inclusive).
+    fn rows(&self) -> (i64, i64) {
+        let lo = *self.y.iter().min().unwrap_or(&0);
+        let hi = *self.y.iter().max().unwrap_or(&0);
+        (lo.div_euclid(ONE), hi.div_euclid(ONE) + 1)
+    }
+
+    /// The pixels of gallium row j that are covered, as an inclusive range
+    /// of columns (empty when first > last). Exact: each edge bounds i
+    /// from one side, solved in integers.
+    pub fn row_span(&self, j: i64) -> (i64, i64) {
+        let (mut first, mut last) = (i64::MIN, i64::MAX);
+        for k in 0..4 {
+            let (a, b, c) = self.edge(k);
+            // Need a·ONE·i < c + b·ONE·j, i.e. a·ONE·i ≤ r with r = c + b·ONE·j − 1.
+            let r = c + b * ONE * j - 1;
+            let s = a * ONE;
+            if s == 0 {
+                if r < 0 {
+                    return (1, 0);
+                }
+            } else if s > 0 {
+                last = last.min(r.div_euclid(s));
+            } else {
+                // (−s)·i ≥ −r
+                first = first.max(ceil_div(-r, -s));
+            }
+        }
+        (first, last)
+    }
+}
+
+#[inline]
+fn ceil_div(n: i64, d: i64) -> i64 {
+    -((-n).div_euclid(d))
+}
+
+/// An attribute plane along the major axis: value at major pixel index m
+/// is `a0 + d·m` (llvmpipe's a0/dadx, evaluated at pixel centres).
+#[derive(Copy, Clone, Default)]
+struct Plane {
+    a0: f32,
+    d: f32,
+}
+
+impl Plane {
+    /// Through value `va` at major coordinate `ma` (window units) and `vb`
+    /// at `mb`, as llvmpipe: d = (va − vb)·D/(dx² + dy²) with
+    /// D = d_major·(1 + slope²).
+    fn new(va: f32, vb: f32, ma: f32, scale: f32) -> Self {
+        let d = (va - vb) * scale;
+        Plane { a0: va - d * (ma - 0.5), d }
+    }
+
+    #[inline]
+    fn at(&self, m: f32) -> f32 {
+        self.a0 + self.d * m
+    }
+}
+
+/// Rasterizes the segment a→b of width `width` into a framebuffer of
+/// `height` rows. The constant (flat) attributes come from `b`, the
+/// provoking vertex.
+pub fn rasterize(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32) {
+    let height = target.fb.height as f32;
+    let (ga, gb) = ((a.x, height - a.y), (b.x, height - b.y));
+    let Some(quad) = setup(ga, gb, width) else { return };
+    let (dx, dy) = (ga.0 - gb.0, ga.1 - gb.1);
+    let x_major = dx.abs() >= dy.abs();
+    // llvmpipe's interpolation scale: d_major·(1 + slope²) / (dx² + dy²).
+    let area = dx * dx + dy * dy;
+    let (scale, a_major) = if x_major {
+        let k = dy / dx;
+        (dx * (1.0 + k * k) * (1.0 / area), ga.0)
+    } else {
+        let k = dx / dy;
+        (dy * (1.0 + k * k) * (1.0 / area), ga.1)
+    };
+    // Planes: depth (linear), 1/w, and each interpolated attribute times 1/w.
+    let z_plane = Plane::new(a.z, b.z, a_major, scale);
+    let w_plane = Plane::new(a.inv_w, b.inv_w, a_major, scale);
+    let mut planes = [Plane::default(); attr::COUNT];
+    for &k in &target.interpolated {
+        planes[k] = Plane::new(a.attrs[k] * a.inv_w, b.attrs[k] * b.inv_w, a_major, scale);
+    }
+    let depth_bits = target.fb.depth_bits;
+    let fragment = |target: &mut RasterTarget, i: usize, m: f32| {
+        let inv_w = w_plane.at(m);
+        target.set_fragment(i, b, |k| planes[k].at(m) / inv_w);
+        let z = z_plane.at(m);
+        target.span.depth[i] = quantize_depth(if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) }, depth_bits);
+    };
+
+    let bounds = target.bounds;
+    let fb_h = target.fb.height as i64;
+    // GL row y is gallium row fb_h − 1 − y.
+    let (rows_lo, rows_hi) = quad.rows();
+    let j_lo = rows_lo.max(fb_h - (bounds.y as i64 + bounds.height as i64));
+    let j_hi = rows_hi.min(fb_h - 1 - bounds.y as i64);
+    let (x_lo, x_hi) = (bounds.x as i64, bounds.x as i64 + bounds.width as i64 - 1);
+    for j in j_lo..=j_hi {
+        let (first, last) = quad.row_span(j);
+        let (first, last) = (first.max(x_lo), last.min(x_hi));
+        if first > last {
+            continue;
+        }
+        let y = (fb_h - 1 - j) as usize;
+        let mut x = first;
+        while x <= last {
+            let len = ((last - x + 1) as usize).min(SPAN_MAX);
+            target.span.reset(x as usize, y, len);
+            if x_major {
+                for i in 0..len {
+                    fragment(target, i, (x + i as i64) as f32);
+                }
+            } else {
+                fragment(target, 0, j as f32);
+                for i in 1..len {
+                    let (head, tail) = target.span.attrs.split_at_mut(i);
+                    tail[0] = head[0];
+                    target.span.depth[i] = target.span.depth[0];
+                }
+            }
+            target.flush_span();
+            x += len as i64;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// GL pixels (x, y) lit by a line in a framebuffer `h` rows high.
+    fn lit(a: (f32, f32), b: (f32, f32), width: f32, h: i64) -> Vec<(i64, i64)> {
+        let hf = h as f32;
+        let Some(q) = setup((a.0, hf - a.1), (b.0, hf - b.1), width) else { return vec![] };
+        let mut out = Vec::new();
+        for y in 0..h {
+            let j = h - 1 - y;
+            let (f, l) = q.row_span(j);
+            for x in f.max(0)..=l.min(h - 1) {
+                out.push((x, y));
+            }
+        }
+        out.sort();
+        out
+    }
+
+    #[test]
+    fn row_spans_equal_the_edge_functions() {
+        let cases = [((2.3, 4.7), (13.2, 9.1), 1.0), ((5.5, 2.0), (7.25, 14.5), 3.0), ((9.0, 9.0), (1.5, 3.25), 4.5)];
+        for (a, b, w) in cases {
+            let q = setup(a, b, w).unwrap();
+            for j in -2..20 {
+                let (f, l) = q.row_span(j);
+                for i in -2..20 {
+                    assert_eq!(q.covers(i, j), i >= f && i <= l, "{a:?} {b:?} w{w} pixel ({i},{j})");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn endpoints_at_centres_omit_the_last_pixel() {
+        let row: Vec<_> = (2..=7).map(|x| (x, 2)).collect();
+        assert_eq!(lit((2.5, 2.5), (8.5, 2.5), 1.0, 16), row);
+        let row: Vec<_> = (3..=8).map(|x| (x, 2)).collect();
+        assert_eq!(lit((8.5, 2.5), (2.5, 2.5), 1.0, 16), row);
+        let col: Vec<_> = (2..=7).map(|y| (2, y)).collect();
+        assert_eq!(lit((2.5, 2.5), (2.5, 8.5), 1.0, 16), col);
+    }
+
+    #[test]
+    fn lines_on_pixel_boundaries() {
+        let row: Vec<_> = (2..=7).map(|x| (x, 1)).collect();
+        assert_eq!(lit((2.0, 2.0), (8.0, 2.0), 1.0, 16), row);
+        let diag: Vec<_> = (2..=7).map(|i| (i, i)).collect();
+        assert_eq!(lit((2.0, 2.0), (8.0, 8.0), 1.0, 16), diag);
+        assert_eq!(lit((8.0, 8.0), (2.0, 2.0), 1.0, 16), diag);
+    }
+
+    #[test]
+    fn short_lines_inside_one_diamond_draw_nothing() {
+        assert!(lit((2.2, 2.5), (2.8, 2.5), 1.0, 16).is_empty());
+        assert!(lit((2.3, 2.3), (2.7, 2.7), 1.0, 16).is_empty());
+        assert!(lit((2.5, 2.5), (2.5, 2.5), 1.0, 16).is_empty());
+        assert_eq!(lit((2.9, 2.5), (3.1, 2.5), 1.0, 16), vec![(2, 2)]);
+        assert_eq!(lit((2.0, 2.5), (3.0, 2.5), 1.0, 16), vec![(2, 2)]);
+        assert_eq!(lit((3.0, 2.5), (2.0, 2.5), 1.0, 16), vec![(2, 2)]);
+    }
+
+    #[test]
+    fn wide_lines_round_half_away() {
+        assert_eq!(whole_width(1.4), 1);
+        assert_eq!(whole_width(1.6), 2);
+        assert_eq!(whole_width(2.5), 3);
+        assert_eq!(whole_width(4.5), 5);
+        assert_eq!(whole_width(0.2), 1);
+        // Width 4.5 at y = 3.5 lights rows 1..5.
+        let rows: Vec<i64> = lit((2.5, 3.5), (8.5, 3.5), 4.5, 16).iter().filter(|p| p.0 == 4).map(|p| p.1).collect();
+        assert_eq!(rows, vec![1, 2, 3, 4, 5]);
+    }
+
+    #[test]
+    fn huge_and_degenerate_inputs_do_not_panic() {
+        assert!(setup((f32::NAN, 1.0), (2.0, 3.0), 1.0).is_none());
+        assert!(setup((f32::INFINITY, 1.0), (2.0, 3.0), 1.0).is_none());
+        let q = setup((-30000.0, 5.0), (30000.0, 7.0), 255.0).unwrap();
+        let _ = q.row_span(6);
     }
 }
