@@ -1,6 +1,8 @@
 /* GL_LINE_LOOP: a pentagon and a star, smooth-shaded; the closing segment
  * runs from the last vertex back to the first.
- * fixedgl-test: coverage-cap=1% diff-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 4 and 0).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "harness.h"
 #include <math.h>
 

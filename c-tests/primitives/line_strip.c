@@ -1,5 +1,7 @@
 /* GL_LINE_STRIP: a zig-zag and a spiral, smooth-shaded per vertex.
- * fixedgl-test: coverage-cap=1% diff-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 3 and 2).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "harness.h"
 #include <math.h>
 

@@ -1,6 +1,8 @@
 /* GL_LINES: independent segments in every octant, horizontal, vertical and
  * diagonal, smooth-shaded from one colour to another.
- * fixedgl-test: coverage-cap=1% diff-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 8 and 0).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "harness.h"
 #include <math.h>
 

@@ -1,6 +1,8 @@
 /* GL_POINTS: a grid of single-pixel points in distinct colours, at
  * positions away from pixel edges so every rasterizer picks the same pixel.
- * fixedgl-test: coverage-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 0 and 0).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "harness.h"
 
 void scene(void)

@@ -2,7 +2,9 @@
  * whose starting vertex has the edge flag set are drawn. A hexagon drawn as
  * two quads sharing an inner edge hides that edge; a polygon hides every
  * other edge; points mode skips flagged-off vertices.
- * fixedgl-test: coverage-cap=1% diff-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 5 and 1).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "harness.h"
 
 void scene(void)

@@ -1,6 +1,8 @@
 /* glLineWidth above 1 without smoothing: x-major and y-major lines of widths
  * 1..6 (wide lines are widened along the minor axis).
- * fixedgl-test: coverage-cap=2% diff-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 32 and 0).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "harness.h"
 
 void scene(void)

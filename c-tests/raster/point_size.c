@@ -1,7 +1,9 @@
 /* glPointSize 1..8 without smoothing: square points, rows at different
  * sub-pixel offsets (odd sizes centre on the pixel containing the point,
  * even sizes on the nearest pixel corner).
- * fixedgl-test: coverage-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 0 and 0).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "harness.h"
 
 void scene(void)

@@ -2,7 +2,9 @@
  * (POINT, LINE), (FILL, POINT) and FRONT_AND_BACK LINE; each cell has a
  * counter-clockwise (front) quad on top and a clockwise (back) quad below,
  * smooth-shaded.
- * fixedgl-test: coverage-cap=1% diff-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 0 and 0).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "harness.h"
 
 TEST_SIZE(256, 128);

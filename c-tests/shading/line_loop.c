@@ -1,7 +1,9 @@
 /* Flat shading of GL_LINE_LOOP: segment i takes vertex i+1, and the closing
  * segment (last vertex back to the first) takes vertex 1. Left smooth, right
  * flat.
- * fixedgl-test: coverage-cap=1% diff-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 2 and 1).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "common.h"
 #include <math.h>
 

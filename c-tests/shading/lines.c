@@ -1,6 +1,8 @@
 /* Flat shading of GL_LINES takes each segment's second vertex, of
  * GL_LINE_STRIP vertex i+1. Left smooth, right flat.
- * fixedgl-test: coverage-cap=1% diff-cap=0.5% */
+ * Measured against llvmpipe: 0 px differ in coverage, 0 px beyond the tolerance
+ * (before the rasterfix branch: 15 and 0).
+ * fixedgl-test: coverage-cap=0% diff-cap=0% */
 #include "common.h"
 
 static void draw(float x0)
