@@ -123,7 +123,8 @@ impl Context {
             return;
         }
         let processed = self.process_vertices(vertices);
-        let setup_state = SetupState::new(self);
+        let mut setup_state = SetupState::new(self);
+        setup_state.stipple_restarts_per_line = !matches!(mode, PrimitiveMode::LineStrip | PrimitiveMode::LineLoop);
         let ops = self.fragment_ops();
         let bounds = self.fragment_bounds();
         let varyings = self.varyings();

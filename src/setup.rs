@@ -33,6 +33,11 @@ pub struct SetupState {
     pub two_sided: bool,
     pub point_size: f32,
     pub line_width: f32,
+    /// GL_LINE_STIPPLE on: (factor, pattern).
+    pub line_stipple: Option<(i32, u16)>,
+    /// The stipple counter restarts at every line (GL_LINES, polygon edges),
+    /// not only at the start of the draw (strips and loops).
+    pub stipple_restarts_per_line: bool,
 }
 
 impl SetupState {
@@ -57,6 +62,8 @@ impl SetupState {
             two_sided: ctx.two_sided_lighting(),
             point_size: r.point_size.min(MAX_POINT_SIZE),
             line_width: r.line_width.min(MAX_LINE_WIDTH),
+            line_stipple: ctx.enabled.contains(Capability::LineStipple).then_some(r.line_stipple),
+            stipple_restarts_per_line: true,
         }
     }
 }
@@ -73,6 +80,7 @@ pub struct Setup<'v, 't, 'fb> {
     pub target: &'t mut RasterTarget<'fb>,
     polygon: Vec<ClipVertex>,
     window: Vec<WindowVertex>,
+    stipple: Option<line::Stipple>,
 }
 
 impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
@@ -81,7 +89,8 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             .iter()
             .map(|v| if v.clip.is_finite() && v.eye.is_finite() { state.planes.outcode(v) } else { u32::MAX })
             .collect();
-        Self { state, vertices, outcodes, target, polygon: Vec::new(), window: Vec::new() }
+        let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple::new(factor, pattern));
+        Self { state, vertices, outcodes, target, polygon: Vec::new(), window: Vec::new(), stipple }
     }
 
     fn window_vertex(&self, v: &ClipVertex) -> Option<WindowVertex> {
@@ -144,7 +153,7 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         let (Some(wa), Some(wb)) = (self.window_vertex(&va), self.window_vertex(&vb)) else {
             return;
         };
-        line::rasterize(self.target, &wa, &wb, self.state.line_width);
+        self.draw_line(&wa, &wb);
     }
 
     fn triangle(&mut self, v: [usize; 3], provoking: usize, boundary: [bool; 3]) {
@@ -175,6 +184,19 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
 }
 
 impl Setup<'_, '_, '_> {
+    /// A line in window space, stippled when GL_LINE_STIPPLE is on.
+    fn draw_line(&mut self, a: &WindowVertex, b: &WindowVertex) {
+        match self.stipple.as_mut() {
+            None => line::rasterize(self.target, a, b, self.state.line_width),
+            Some(stipple) => {
+                if self.state.stipple_restarts_per_line {
+                    stipple.counter = 0;
+                }
+                line::rasterize_stippled(self.target, a, b, self.state.line_width, stipple);
+            }
+        }
+    }
+
     /// Projects a clipped convex polygon, culls it, and draws it in the
     /// polygon mode of its face; `points` are the vertices point mode draws.
     fn draw_polygon(&mut self, polygon: &[ClipVertex], points: &[Option<WindowVertex>; 3]) {
@@ -212,8 +234,8 @@ impl Setup<'_, '_, '_> {
                     let n = window.len();
                     for i in 0..n {
                         if window[i].edge_flag {
-                            let (a, b) = (&window[i], &window[(i + 1) % n]);
-                            line::rasterize(self.target, a, b, self.state.line_width);
+                            let (a, b) = (window[i], window[(i + 1) % n]);
+                            self.draw_line(&a, &b);
                         }
                     }
                 }

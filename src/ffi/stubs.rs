@@ -411,9 +411,6 @@ pub extern "C" fn glLighti() {}
 pub extern "C" fn glLightiv() {}
 
 #[no_mangle]
-pub extern "C" fn glLineStipple() {}
-
-#[no_mangle]
 pub extern "C" fn glLoadName() {}
 
 #[no_mangle]

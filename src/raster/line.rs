@@ -334,6 +334,93 @@ pub fn rasterize(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, 
     }
 }
 
+/// glLineStipple state during one draw: the pattern and the running counter.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Stipple {
+    /// Repeat factor, 1..=256.
+    pub factor: i32,
+    pub pattern: u16,
+    /// Major-axis steps taken since the last reset.
+    pub counter: i64,
+}
+
+impl Stipple {
+    pub fn new(factor: i32, pattern: u16) -> Self {
+        Stipple { factor: factor.clamp(1, 256), pattern, counter: 0 }
+    }
+
+    #[inline]
+    fn on(&self, n: i64) -> bool {
+        (self.pattern >> ((n / self.factor as i64) & 15)) & 1 != 0
+    }
+}
+
+/// The vertex a fraction `t` of the way from `a` to `b`, every value
+/// linear in window space.
+fn lerp_vertex(a: &WindowVertex, b: &WindowVertex, t: f32) -> WindowVertex {
+    let l = |p: f32, q: f32| p + t * (q - p);
+    let mut attrs = a.attrs;
+    for (k, v) in attrs.iter_mut().enumerate() {
+        *v = l(a.attrs[k], b.attrs[k]);
+    }
+    WindowVertex { x: l(a.x, b.x), y: l(a.y, b.y), z: l(a.z, b.z), inv_w: l(a.inv_w, b.inv_w), attrs, edge_flag: a.edge_flag }
+}
+
+/// A stippled line, as Mesa's draw module stipples before llvmpipe
+/// rasterizes: the segment's length is its major-axis extent in window
+/// units; step i (0 ≤ i < length) is on when bit ((counter + i) / factor)
+/// mod 16 of the pattern is set; each run of "on" steps [s, e) is drawn as
+/// its own line from a + s/length·(b − a) to a + e/length·(b − a) with the
+/// ordinary rule (so its ends follow the diamond-exit rule); the counter
+/// then grows by the number of steps, ⌈length⌉ (measured: a strip
+/// 2.3 → 12.8 → 40.1 with pattern 0x00FF lights x 17..24 on its second
+/// segment, which a counter grown by the length 10.5 would put at 18..25). Attributes of the new ends are interpolated
+/// linearly in window space.
+pub fn rasterize_stippled(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32, stipple: &mut Stipple) {
+    let length = (a.x - b.x).abs().max((a.y - b.y).abs());
+    if !length.is_finite() {
+        return;
+    }
+    let base = stipple.counter;
+    let mut run_start: Option<f32> = None;
+    let mut i = 0i64;
+    while (i as f32) < length {
+        let on = stipple.on(base + i);
+        match (on, run_start) {
+            (true, None) => run_start = Some(i as f32),
+            (false, Some(s)) => {
+                draw_part(target, a, b, width, s / length, i as f32 / length);
+                run_start = None;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    if let Some(s) = run_start {
+        draw_part(target, a, b, width, s / length, 1.0);
+    }
+    stipple.counter = stipple.counter.saturating_add(i);
+}
+
+fn draw_part(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32, t0: f32, t1: f32) {
+    let p = if t0 > 0.0 { lerp_vertex(a, b, t0) } else { *a };
+    let mut q = if t1 < 1.0 { lerp_vertex(a, b, t1) } else { *b };
+    // The flat attributes stay those of the provoking vertex.
+    for &k in &target.constant {
+        q.attrs[k] = b.attrs[k];
+    }
+    rasterize(target, &p, &q, width);
+}
+
+impl crate::context::Context {
+    /// glLineStipple: the factor is clamped to [1, 256].
+    pub fn line_stipple(&mut self, factor: i32, pattern: u16) -> crate::error::GlResult {
+        self.state_change()?;
+        self.raster.line_stipple = (factor.clamp(1, 256), pattern);
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
