@@ -11,7 +11,8 @@ static void build(void)
     lists = glGenLists(4);
     for (s = 0; s < 4; s++) {
         gluQuadricDrawStyle(q, styles[s]);
-        gluQuadricNormals(q, s == 0 ? GLU_SMOOTH : GLU_FLAT);
+        /* FLAT only with GLU_LINE: SGI reads uninitialised normal caches for FLAT with POINT or SILHOUETTE */
+        gluQuadricNormals(q, s == 1 ? GLU_FLAT : GLU_SMOOTH);
         glNewList(lists + s, GL_COMPILE);
         gluSphere(q, 0.6, 16, 10);
         glTranslatef(1.5f, 0, 0);

@@ -106,8 +106,8 @@ fn parse_event(kind: &str, args: &[&str]) -> Result<Vec<Event>, String> {
     };
     let ev = match kind {
         "key" | "keydown" | "keyup" => {
-            // A lone ':' key splits into two empty arguments.
-            let k = if args == ["", ""] { b':' } else { need(1)?; key_code(args[0])? };
+            // `key::` (a colon) splits into two empty arguments: rejoin them.
+            let k = key_code(&args.join(":"))?;
             Event::Key { key: k, down: kind != "keyup", up: kind != "keydown" }
         }
         "special" | "specialdown" | "specialup" => {
@@ -187,7 +187,7 @@ mod tests {
 
     #[test]
     fn parses_keys_mouse_and_order() {
-        let s = parse_script("2:key:a; 1:special:up\n1:click:left:10:20; 3:key:esc; 4:mods:shift,ctrl; 5:key:::").unwrap();
+        let s = parse_script("2:key:a; 1:special:up\n1:click:left:10:20; 3:key:esc; 4:mods:shift,ctrl; 5:key::").unwrap();
         assert_eq!(s[0].event, Event::Special { key: 101, down: true, up: true });
         assert_eq!(s[1].event, Event::Mouse { button: 0, down: true, x: 10, y: 20 });
         assert_eq!(s[2].event, Event::Mouse { button: 0, down: false, x: 10, y: 20 });

@@ -36,7 +36,7 @@ fn programs() -> Vec<String> {
         .unwrap()
         .filter_map(|e| {
             let p = e.ok()?.path();
-            (p.extension()? == "c").then(|| p.file_stem()?.to_string_lossy().into_owned())
+            if p.extension()? == "c" { Some(p.file_stem()?.to_string_lossy().into_owned()) } else { None }
         })
         .collect();
     v.sort();
@@ -276,7 +276,10 @@ fn kept_frames_are_numbered_and_advance() {
         .unwrap();
     assert!(st.success());
     let frames: Vec<_> = (0..4).map(|i| compare::load(&work().join(format!("anim-{i:02}.png"))).unwrap()).collect();
-    for w in frames.windows(2) {
+    // Frame 0 is drawn before the first idle call, and that call sees time 0
+    // (display runs before idle in a tick, as in freeglut): frames 0 and 1 agree.
+    assert_eq!(compare::compare(&frames[0], &frames[1]).unwrap().0.differing, 0);
+    for w in frames[1..].windows(2) {
         assert!(compare::compare(&w[0], &w[1]).unwrap().0.differing > 100);
     }
 }
