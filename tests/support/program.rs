@@ -45,6 +45,13 @@ pub struct Toolchain {
 
 impl Toolchain {
     pub fn fixedgl(repo: &Path, lib_dir: &Path, out_dir: &Path) -> Toolchain {
+        // The cdylib's soname is libGL.so.1, so that is the name programs
+        // record: give the loader a folder where that name is fixedgl.
+        let soname_dir = out_dir.join("lib");
+        std::fs::create_dir_all(&soname_dir).expect("create the soname folder");
+        let soname = soname_dir.join("libGL.so.1");
+        let _ = std::fs::remove_file(&soname);
+        std::os::unix::fs::symlink(lib_dir.join("libfixedgl.so"), &soname).expect("link libGL.so.1 to libfixedgl.so");
         let lib_dir = lib_dir.display().to_string();
         Toolchain {
             flavour: Flavour::Fixedgl,
@@ -53,7 +60,7 @@ impl Toolchain {
             link_args: vec![
                 format!("-L{lib_dir}"),
                 "-lfixedgl".into(),
-                format!("-Wl,-rpath,{lib_dir}"),
+                format!("-Wl,-rpath,{}", soname_dir.display()),
                 "-lm".into(),
             ],
             out_dir: out_dir.join("fixedgl"),
