@@ -6,6 +6,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <time.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -214,6 +215,19 @@ int main(int argc, char **argv)
     glViewport(0, 0, width, height);
     scene();
     glFinish();
+
+    /* Benchmark mode (benches/side_by_side.rs): draw the scene again, timing
+     * each frame from the first call to the end of glFinish. */
+    const char *frames_env = getenv("HARNESS_BENCH_FRAMES");
+    int frames = frames_env ? atoi(frames_env) : 0;
+    for (int i = 0; i < frames; i++) {
+        struct timespec t0, t1;
+        clock_gettime(CLOCK_MONOTONIC, &t0);
+        scene();
+        glFinish();
+        clock_gettime(CLOCK_MONOTONIC, &t1);
+        printf("frame_ns %lld\n", (long long)(t1.tv_sec - t0.tv_sec) * 1000000000LL + (t1.tv_nsec - t0.tv_nsec));
+    }
 
     int errors = report_gl_errors();
     int ok = write_png(argv[1], buffer, width, height);

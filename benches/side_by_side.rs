@@ -1,0 +1,270 @@
+//! `cargo bench`: fixedgl against Mesa's llvmpipe on the same scenes, in one run.
+//!
+//! Each scene is a C program on the conformance harness (`bench/scenes/*.c`,
+//! and some c-tests), built once against fixedgl (this build's release cdylib)
+//! and once against Mesa's libOSMesa. Rounds alternate the renderers (fixedgl,
+//! llvmpipe, llvmpipe on one thread, in rotating order) so that machine noise
+//! hits all alike; each run draws `FRAMES` timed frames after a first, untimed
+//! one (llvmpipe compiles its shaders then). Reported per scene: the median
+//! frame time of each, the ratio fixedgl / llvmpipe, vertices/s and pixels/s
+//! (from the `fixedgl-bench:` header of the scene), and the difference of the
+//! two images (max and RMS per channel, share of pixels off by more than 1/255).
+//! Results go to `target/bench/results.csv` and `target/bench/time_vs_error.png`.
+//!
+//! Environment: `BENCH_ROUNDS` (default 5), `BENCH_FRAMES` (default 10),
+//! `BENCH_FILTER` (substring of scene names).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use image::{Rgba, RgbaImage};
+
+/// c-tests that also serve as benchmark scenes (their headers carry no counts).
+const EXTRA_SCENES: &[&str] = &["c-tests/shading/perspective_correct.c", "c-tests/depth/func.c"];
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Renderer {
+    Fixedgl,
+    Llvmpipe,
+    LlvmpipeOneThread,
+}
+
+impl Renderer {
+    const ALL: [Renderer; 3] = [Renderer::Fixedgl, Renderer::Llvmpipe, Renderer::LlvmpipeOneThread];
+
+    fn label(self) -> &'static str {
+        match self {
+            Renderer::Fixedgl => "fixedgl",
+            Renderer::Llvmpipe => "llvmpipe",
+            Renderer::LlvmpipeOneThread => "llvmpipe-1t",
+        }
+    }
+}
+
+struct Scene {
+    name: String,
+    source: PathBuf,
+    vertices: f64,
+    pixels: f64,
+    kind: String,
+}
+
+fn header_value(text: &str, key: &str) -> Option<String> {
+    let line = text.lines().find(|l| l.contains("fixedgl-bench:"))?;
+    line.split_whitespace()
+        .find_map(|w| w.strip_prefix(&format!("{key}=")).map(str::to_string))
+}
+
+fn scenes(repo: &Path) -> Vec<Scene> {
+    let mut sources: Vec<PathBuf> = std::fs::read_dir(repo.join("bench/scenes"))
+        .expect("bench/scenes")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "c"))
+        .collect();
+    sources.sort();
+    sources.extend(EXTRA_SCENES.iter().map(|s| repo.join(s)));
+    let filter = std::env::var("BENCH_FILTER").unwrap_or_default();
+    sources
+        .into_iter()
+        .filter_map(|source| {
+            let text = std::fs::read_to_string(&source).ok()?;
+            let name = source.file_stem()?.to_str()?.to_string();
+            if !name.contains(&filter) {
+                return None;
+            }
+            let num = |k| header_value(&text, k).and_then(|v| v.parse().ok()).unwrap_or(0.0);
+            Some(Scene {
+                vertices: num("vertices"),
+                pixels: num("pixels"),
+                kind: header_value(&text, "kind").unwrap_or_else(|| "c-test".into()),
+                name,
+                source,
+            })
+        })
+        .collect()
+}
+
+struct Layout {
+    repo: PathBuf,
+    deps: PathBuf,
+    out: PathBuf,
+    gl_dir: PathBuf,
+}
+
+fn layout() -> Layout {
+    let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap().to_path_buf();
+    let out = deps.parent().unwrap().parent().unwrap().join("bench");
+    let gl_dir = out.join("lib");
+    std::fs::create_dir_all(&gl_dir).unwrap();
+    let link = gl_dir.join("libGL.so.1");
+    let _ = std::fs::remove_file(&link);
+    std::os::unix::fs::symlink(deps.join("libfixedgl.so"), &link).unwrap();
+    Layout { repo, deps, out, gl_dir }
+}
+
+fn build(l: &Layout, scene: &Scene, mesa: bool) -> PathBuf {
+    let exe = l.out.join(format!("{}-{}", scene.name, if mesa { "mesa" } else { "fixedgl" }));
+    let mut cc = Command::new("cc");
+    cc.args(["-std=gnu99", "-O2"])
+        .arg(format!("-I{}", l.repo.join("c-tests").display()))
+        .arg(l.repo.join("c-tests/harness.c"))
+        .arg(&scene.source)
+        .arg("-o")
+        .arg(&exe);
+    if mesa {
+        cc.arg("-lOSMesa");
+    } else {
+        cc.arg(format!("-I{}", l.repo.join("include").display()))
+            .arg(format!("-L{}", l.deps.display()))
+            .arg("-lfixedgl")
+            .arg(format!("-Wl,-rpath,{}", l.gl_dir.display()));
+    }
+    cc.arg("-lm");
+    assert!(cc.status().expect("cc").success(), "building {}", scene.name);
+    exe
+}
+
+/// Runs one program for `frames` timed frames; returns the frame times (ms).
+fn run(exe: &Path, renderer: Renderer, png: &Path, frames: usize) -> Vec<f64> {
+    let mut cmd = Command::new(exe);
+    cmd.arg(png).env("HARNESS_BENCH_FRAMES", frames.to_string());
+    if renderer == Renderer::LlvmpipeOneThread {
+        cmd.env("LP_NUM_THREADS", "0");
+    }
+    let out = cmd.output().expect("run scene");
+    assert!(out.status.success(), "{} failed: {}", exe.display(), String::from_utf8_lossy(&out.stderr));
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| l.strip_prefix("frame_ns "))
+        .filter_map(|v| v.trim().parse::<f64>().ok())
+        .map(|ns| ns / 1e6)
+        .collect()
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v[v.len() / 2]
+}
+
+/// Max and RMS channel difference (in 1/255 units) and the share of pixels off by more than 1.
+fn image_error(a: &RgbaImage, b: &RgbaImage) -> (u8, f64, f64) {
+    let (mut max, mut sum_sq, mut off) = (0u8, 0f64, 0usize);
+    for (pa, pb) in a.pixels().zip(b.pixels()) {
+        let mut pixel_max = 0u8;
+        for c in 0..4 {
+            let d = pa[c].abs_diff(pb[c]);
+            pixel_max = pixel_max.max(d);
+            sum_sq += (d as f64).powi(2);
+        }
+        max = max.max(pixel_max);
+        off += (pixel_max > 1) as usize;
+    }
+    let n = (a.width() * a.height()) as f64;
+    (max, (sum_sq / (4.0 * n)).sqrt(), off as f64 / n)
+}
+
+/// A scatter plot of frame time (x, log) against RMS error (y) per scene and renderer.
+fn plot(rows: &[(String, Renderer, f64, f64)], path: &Path) {
+    let (w, h) = (640u32, 400u32);
+    let mut img = RgbaImage::from_pixel(w, h, Rgba([255, 255, 255, 255]));
+    let (lo, hi) = rows.iter().fold((f64::MAX, f64::MIN), |(lo, hi), r| (lo.min(r.2.ln()), hi.max(r.2.ln())));
+    let max_err = rows.iter().map(|r| r.3).fold(1.0f64, f64::max);
+    for x in 40..w - 10 {
+        img.put_pixel(x, h - 40, Rgba([0, 0, 0, 255]));
+    }
+    for y in 10..h - 40 {
+        img.put_pixel(40, y, Rgba([0, 0, 0, 255]));
+    }
+    for (_, renderer, ms, err) in rows {
+        let fx = if hi > lo { (ms.ln() - lo) / (hi - lo) } else { 0.5 };
+        let x = 50 + (fx * (w - 70) as f64) as i64;
+        let y = (h as f64 - 50.0 - err / max_err * (h - 70) as f64) as i64;
+        let color = match renderer {
+            Renderer::Fixedgl => Rgba([200, 30, 30, 255]),
+            Renderer::Llvmpipe => Rgba([30, 30, 200, 255]),
+            Renderer::LlvmpipeOneThread => Rgba([30, 160, 30, 255]),
+        };
+        for dy in -3..=3 {
+            for dx in -3..=3 {
+                let (px, py) = (x + dx, y + dy);
+                if px >= 0 && py >= 0 && (px as u32) < w && (py as u32) < h {
+                    img.put_pixel(px as u32, py as u32, color);
+                }
+            }
+        }
+    }
+    img.save(path).expect("write the plot");
+}
+
+fn main() {
+    if std::env::args().any(|a| a == "--list") {
+        return;
+    }
+    let l = layout();
+    let rounds: usize = std::env::var("BENCH_ROUNDS").ok().and_then(|v| v.parse().ok()).unwrap_or(5);
+    let frames: usize = std::env::var("BENCH_FRAMES").ok().and_then(|v| v.parse().ok()).unwrap_or(10);
+    let scenes = scenes(&l.repo);
+    let mut csv = String::from("scene,kind,renderer,median_ms,ratio_to_llvmpipe,vertices_per_s,pixels_per_s,max_diff_vs_mesa,rms_diff_vs_mesa,share_off_by_more_than_1\n");
+    let mut plot_rows = Vec::new();
+    println!("{:<24} {:>10} {:>10} {:>12} {:>8} {:>10} {:>10} {:>18}", "scene", "fixedgl", "llvmpipe", "llvmpipe-1t", "ratio", "Mvert/s", "Mpix/s", "vs Mesa max/rms/off");
+    for scene in &scenes {
+        let exes: BTreeMap<Renderer, PathBuf> = Renderer::ALL
+            .iter()
+            .map(|&r| (r, build(&l, scene, r != Renderer::Fixedgl)))
+            .collect();
+        let mut times: BTreeMap<Renderer, Vec<f64>> = BTreeMap::new();
+        let png = |r: Renderer| l.out.join(format!("{}-{}.png", scene.name, r.label()));
+        for round in 0..rounds {
+            for k in 0..3 {
+                let r = Renderer::ALL[(round + k) % 3];
+                let t = run(&exes[&r], r, &png(r), frames);
+                times.entry(r).or_default().extend(t);
+            }
+        }
+        let med: BTreeMap<Renderer, f64> = times.iter_mut().map(|(r, t)| (*r, median(t))).collect();
+        let ours = image::open(png(Renderer::Fixedgl)).unwrap().to_rgba8();
+        let mesa = image::open(png(Renderer::Llvmpipe)).unwrap().to_rgba8();
+        let (max, rms, off) = image_error(&ours, &mesa);
+        let ratio = med[&Renderer::Fixedgl] / med[&Renderer::Llvmpipe];
+        let per_s = |n: f64, ms: f64| n / (ms / 1e3) / 1e6;
+        println!(
+            "{:<24} {:>8.2}ms {:>8.2}ms {:>10.2}ms {:>8.2} {:>10.1} {:>10.1} {:>6}/{:.2}/{:.3}%",
+            scene.name,
+            med[&Renderer::Fixedgl],
+            med[&Renderer::Llvmpipe],
+            med[&Renderer::LlvmpipeOneThread],
+            ratio,
+            per_s(scene.vertices, med[&Renderer::Fixedgl]),
+            per_s(scene.pixels, med[&Renderer::Fixedgl]),
+            max,
+            rms,
+            off * 100.0
+        );
+        for r in Renderer::ALL {
+            let ms = med[&r];
+            csv += &format!(
+                "{},{},{},{:.4},{:.4},{:.0},{:.0},{},{:.4},{:.6}\n",
+                scene.name,
+                scene.kind,
+                r.label(),
+                ms,
+                ms / med[&Renderer::Llvmpipe],
+                scene.vertices / (ms / 1e3),
+                scene.pixels / (ms / 1e3),
+                if r == Renderer::Fixedgl { max } else { 0 },
+                if r == Renderer::Fixedgl { rms } else { 0.0 },
+                if r == Renderer::Fixedgl { off } else { 0.0 }
+            );
+            plot_rows.push((scene.name.clone(), r, ms, if r == Renderer::Fixedgl { rms } else { 0.0 }));
+        }
+    }
+    std::fs::write(l.out.join("results.csv"), csv).unwrap();
+    plot(&plot_rows, &l.out.join("time_vs_error.png"));
+    println!("results: {}", l.out.join("results.csv").display());
+}
