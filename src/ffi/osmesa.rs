@@ -239,6 +239,23 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
     }
 }
 
+/// Runs `f` on the context of handle `ctx`, whether it is current on this
+/// thread or parked; `None` for a null handle or one current elsewhere.
+///
+/// # Safety
+/// `ctx` must be null or a live handle.
+unsafe fn with_context<R>(ctx: OSMesaContext, f: impl FnOnce(&mut Context) -> Option<R>) -> Option<R> {
+    guard(|| {
+        if ctx.is_null() {
+            return None;
+        }
+        // SAFETY: a live handle.
+        let cell = unsafe { borrow_cell(ctx) };
+        let is_current = context::current_cell().is_some_and(|c| Arc::ptr_eq(&c, &cell));
+        if is_current { context::with_current(f).flatten() } else { cell.with_parked(f).flatten() }
+    })
+}
+
 /// Writes `v` through `p` when `p` is not null.
 unsafe fn put<T>(p: *mut T, v: T) {
     if !p.is_null() {
@@ -255,22 +272,16 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     bytes_per_value: *mut GLint,
     buffer: *mut *mut c_void,
 ) -> GLboolean {
-    let found = guard(|| {
-        if ctx.is_null() {
-            return None;
-        }
-        // SAFETY: a live handle.
-        let cell = unsafe { borrow_cell(ctx) };
-        let read = |c: &mut Context| {
+    // SAFETY: a live handle or null.
+    let found = unsafe {
+        with_context(ctx, |c| {
             let fb = c.framebuffer.as_mut()?;
             if fb.depth.is_empty() {
                 return None;
             }
             Some((fb.width as GLint, fb.height as GLint, fb.depth.as_mut_ptr() as *mut c_void))
-        };
-        let is_current = context::current_cell().is_some_and(|c| Arc::ptr_eq(&c, &cell));
-        if is_current { context::with_current(read).flatten() } else { cell.with_parked(read).flatten() }
-    });
+        })
+    };
     // SAFETY: output pointers are valid or null.
     unsafe {
         match found {
@@ -300,20 +311,15 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     format: *mut GLint,
     buffer: *mut *mut c_void,
 ) -> GLboolean {
-    let found = guard(|| {
-        if ctx.is_null() {
-            return None;
-        }
-        // SAFETY: a live handle.
-        let cell = unsafe { borrow_cell(ctx) };
-        let read = |c: &mut Context| {
+    // SAFETY: a live handle or null.
+    let found = unsafe {
+        with_context(ctx, |c| {
+            c.flush_vertices();
             let f = osmesa_format(c.visual.format) as GLint;
             let fb = c.framebuffer.as_mut()?;
             Some((fb.width as GLint, fb.height as GLint, f, fb.color_bytes_mut().as_mut_ptr() as *mut c_void))
-        };
-        let is_current = context::current_cell().is_some_and(|c| Arc::ptr_eq(&c, &cell));
-        if is_current { context::with_current(read).flatten() } else { cell.with_parked(read).flatten() }
-    });
+        })
+    };
     // SAFETY: output pointers are valid or null.
     unsafe {
         match found {
