@@ -170,7 +170,11 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         }
         // Point mode draws the original vertices that are inside the volume
         // and start a boundary edge (so each polygon vertex is drawn once).
+        let any_point_mode = self.state.polygon_mode.0 == PolygonMode::Point || self.state.polygon_mode.1 == PolygonMode::Point;
         let points: [Option<WindowVertex>; 3] = std::array::from_fn(|k| {
+            if !any_point_mode {
+                return None;
+            }
             (codes[k] == 0 && boundary[k]).then(|| self.window_vertex(&polygon[k])).flatten()
         });
         let any_out = codes[0] | codes[1] | codes[2];
