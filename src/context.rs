@@ -37,6 +37,7 @@ pub struct Context {
     pub raster: RasterState,
     pub fragment: FragmentState,
     pub hints: Hints,
+    pub lighting: crate::state::lighting::LightingState,
     pub pixel_store: PixelStore,
     pub current: CurrentAttribs,
     /// The primitive between glBegin and glEnd, if any.
@@ -65,6 +66,7 @@ impl Context {
             raster: RasterState::default(),
             fragment: FragmentState::new(0, 0),
             hints: Hints::default(),
+            lighting: Default::default(),
             pixel_store: PixelStore::default(),
             current: CurrentAttribs::default(),
             open_primitive: None,

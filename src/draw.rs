@@ -20,7 +20,6 @@ use crate::context::Context;
 use crate::enums::{Capability, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::error::{GlError, GlResult};
 use crate::fragment::{DepthTest, FragmentOps};
-use crate::lighting;
 use crate::primitive::{self, QuadDiagonal};
 use crate::raster::{RasterTarget, Varyings};
 use crate::setup::{Setup, SetupState};
@@ -32,6 +31,7 @@ impl Context {
     /// glBegin.
     pub fn begin(&mut self, mode: PrimitiveMode) -> GlResult {
         self.state_change()?;
+        self.lighting_begin();
         let mut vertices = std::mem::take(&mut self.vertex_pool);
         vertices.clear();
         self.open_primitive = Some(OpenPrimitive { mode, vertices });
@@ -135,28 +135,38 @@ impl Context {
         let clipped = setup.outcodes.iter().any(|&c| c != 0);
         let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
         primitive::assemble(mode, processed.len(), diagonal, |i| processed[i].edge_flag, &mut setup);
+        if self.lighting_enabled() {
+            self.track_color_material(vertices.last());
+        }
     }
 
     /// The attributes the rasterizers interpolate for the next draw.
     pub fn varyings(&self) -> Varyings {
-        Varyings { smooth: self.raster.shade_model != ShadeModel::Flat, ..Varyings::default() }
+        let phong = self.phong_lighting();
+        Varyings {
+            smooth: self.raster.shade_model != ShadeModel::Flat,
+            specular: self.color_sum() && !phong,
+            phong,
+            ..Varyings::default()
+        }
     }
 
     /// Transform and lighting of a batch.
     fn process_vertices(&self, vertices: &[SubmittedVertex]) -> Vec<ClipVertex> {
         let xf = VertexTransform::new(self);
-        vertices
+        let mut processed: Vec<ClipVertex> = vertices
             .iter()
             .map(|v| {
                 let eye = xf.eye(v.position);
                 let mut out = ClipVertex { clip: xf.clip(v.position), eye, attrs: [0.0; attr::COUNT], edge_flag: v.attribs.edge_flag };
-                lighting::shade_unlit(v, &mut out);
                 out.attrs[attr::FOG] = eye.z.abs();
                 let tex = if xf.texture_is_identity { v.attribs.tex_coord } else { xf.texture * v.attribs.tex_coord };
                 out.set_vec4(attr::TEX, tex);
                 out
             })
-            .collect()
+            .collect();
+        self.shade_vertices(&xf, vertices, &mut processed);
+        processed
     }
 
     /// The per-fragment operations of the next draw.
@@ -164,7 +174,7 @@ impl Context {
         let has_depth = self.framebuffer.as_ref().is_some_and(|fb| fb.depth_bits > 0);
         let depth = (has_depth && self.enabled.contains(Capability::DepthTest))
             .then_some(DepthTest { func: self.fragment.depth_func, write: self.fragment.depth_mask });
-        FragmentOps { depth, color_mask: self.fragment.color_mask }
+        FragmentOps { phong: self.phong_fragments(), color_sum: self.color_sum(), depth, color_mask: self.fragment.color_mask }
     }
 
     /// The rectangle fragments may be written in: the framebuffer, cut by the scissor box.

@@ -75,6 +75,11 @@ pub struct DepthTest {
 /// The per-fragment work a draw needs, decided once per draw.
 #[derive(Copy, Clone, Debug)]
 pub struct FragmentOps {
+    /// Per-fragment lighting (GL_WIN_phong_shading): the first stage.
+    pub phong: Option<crate::lighting::PhongFragments>,
+    /// Colour sum: the secondary colour added to the primary (after
+    /// texturing, before fog).
+    pub color_sum: bool,
     /// `None` when the depth test is off or there is no depth buffer.
     pub depth: Option<DepthTest>,
     /// Colour write mask R, G, B, A.
@@ -84,10 +89,26 @@ pub struct FragmentOps {
 impl FragmentOps {
     /// Runs every enabled operation on `span` and writes the survivors.
     pub fn process(&self, fb: &mut Framebuffer, span: &mut Span) {
+        if let Some(phong) = &self.phong {
+            phong.shade_span(span);
+        }
+        if self.color_sum {
+            color_sum(span);
+        }
         if let Some(depth) = self.depth {
             depth_test(fb, span, depth);
         }
         write_color(fb, span, self.color_mask);
+    }
+}
+
+/// The colour sum: primary RGB += secondary RGB, clamped to [0, 1].
+fn color_sum(span: &mut Span) {
+    for i in 0..span.len {
+        let a = &mut span.attrs[i];
+        for ch in 0..3 {
+            a[attr::COLOR + ch] = (a[attr::COLOR + ch] + a[attr::SPECULAR + ch]).min(1.0);
+        }
     }
 }
 
@@ -147,7 +168,7 @@ mod tests {
     fn depth_test_kills_and_writes() {
         let mut fb = Framebuffer::owned(ColorFormat::Rgba, 4, 1, 16, 0);
         fb.depth[1] = 100;
-        let ops = FragmentOps { depth: Some(DepthTest { func: CompareFunc::Less, write: true }), color_mask: [true; 4] };
+        let ops = FragmentOps { phong: None, color_sum: false, depth: Some(DepthTest { func: CompareFunc::Less, write: true }), color_mask: [true; 4] };
         let mut span = Span::new();
         span.reset(0, 0, 2);
         span.depth[0] = 200;
@@ -164,7 +185,7 @@ mod tests {
     #[test]
     fn color_mask_keeps_masked_channels() {
         let mut fb = Framebuffer::owned(ColorFormat::Rgb, 2, 1, 0, 0);
-        let ops = FragmentOps { depth: None, color_mask: [false, true, false, true] };
+        let ops = FragmentOps { phong: None, color_sum: false, depth: None, color_mask: [false, true, false, true] };
         let mut span = Span::new();
         span.reset(1, 0, 1);
         span.set_color(0, [1.0, 0.5, 1.0, 1.0]);

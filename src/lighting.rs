@@ -1,23 +1,810 @@
-//! Lighting: the colour of each vertex.
+//! Lighting: the colour of each vertex (or, with GL_WIN_phong_shading, of
+//! each fragment), and the commands that set the lighting state.
 //!
-//! In: per vertex the eye position, eye normal and current attributes; the
-//! lighting state. Out: front and back primary (and secondary) colours,
-//! clamped to [0, 1], written into the vertex's attributes.
+//! In: per vertex its eye position, eye normal and current colour, the
+//! lighting state of `state::lighting` and the capabilities (LIGHTING,
+//! LIGHTi, NORMALIZE, RESCALE_NORMAL, COLOR_MATERIAL). Out: front and back
+//! primary and secondary colours, clamped to [0, 1], in the vertex's
+//! attributes (`attr::COLOR`, `BACK_COLOR`, `SPECULAR`, `BACK_SPECULAR`); in
+//! Phong mode the eye normal and position instead, and the colours are made
+//! per fragment by [`PhongFragments::shade_span`], the first stage of
+//! `fragment::FragmentOps`.
 //!
-//! Until the lighting equation lands, only the unlit path exists: the current
-//! colour, clamped, is the primary colour of both faces.
+//! The equation is GL 2.1 §2.14.1 (u⊙v = max(u·v, 0)):
+//!
+//! c = e_cm + a_cm·a_cs + Σ_i att_i·spot_i·[a_cm·a_cli + (n⊙VP_i)·d_cm·d_cli + f_i·(n⊙ĥ_i)^s_rm·s_cm·s_cli]
+//!
+//! computed as e_cm + a_cm·(a_cs + Σ A_i) + d_cm·Σ D_i + s_cm·Σ S_i, where the
+//! sums over the lights do not depend on the material: colour material and
+//! glMaterial between glBegin and glEnd then cost nothing in the light loop.
+//!
+//! What each light needs is decided once per draw ([`LightingSetup::new`]):
+//! lights are sorted into six kinds (directional or positional, with or
+//! without attenuation, with or without a spot), each kind evaluated by its
+//! own monomorphised loop, and the viewer model, the presence of any
+//! specular term and two-sidedness are const parameters of the vertex
+//! loop chosen by one `match` per batch. The infinite-viewer half vector of a
+//! directional light is computed once per draw.
+//!
+//! Choices where the spec leaves room, and where Mesa differs: docs/LIGHTING.md.
 
-use glam::Vec4;
+use glam::{Vec3, Vec4};
 
+use crate::consts::*;
+use crate::context::Context;
+use crate::enums::{Capability, Face, ShadeModel};
+use crate::error::{GlError, GlResult};
+use crate::fragment::Span;
+use crate::query::Value;
+use crate::state::lighting::*;
+use crate::transform::VertexTransform;
 use crate::vertex::{attr, ClipVertex, SubmittedVertex};
+
+/// The attenuation denominator is kept at or above this, so that a zero
+/// denominator (all coefficients zero, or only k1, k2 with the light at the
+/// vertex) gives a large finite factor instead of ∞ (and then NaN).
+const MIN_ATTENUATION_DENOMINATOR: f32 = 1e-20;
+
+/// How eye normals are brought to unit length in one draw.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub enum NormalMode {
+    AsIs,
+    Normalize,
+    /// GL_RESCALE_NORMAL: multiplied by this factor.
+    Rescale(f32),
+}
+
+impl NormalMode {
+    #[inline]
+    pub fn apply(self, n: Vec3) -> Vec3 {
+        match self {
+            NormalMode::AsIs => n,
+            NormalMode::Normalize => normalize_or_zero(n),
+            NormalMode::Rescale(f) => n * f,
+        }
+    }
+}
+
+/// `v / |v|`, or zero for a zero (or non-finite) vector.
+#[inline]
+pub fn normalize_or_zero(v: Vec3) -> Vec3 {
+    let len2 = v.length_squared();
+    if len2 > 0.0 && len2.is_finite() {
+        v * len2.sqrt().recip()
+    } else {
+        Vec3::ZERO
+    }
+}
+
+/// A light as one draw uses it.
+#[derive(Copy, Clone, Debug, Default)]
+struct PreparedLight {
+    ambient: Vec3,
+    diffuse: Vec3,
+    specular: Vec3,
+    /// Positional: the eye position. Directional: the unit vector toward the light.
+    position: Vec3,
+    /// Directional light, infinite viewer: the unit half vector.
+    half: Vec3,
+    attenuation: [f32; 3],
+    /// Unit spot direction, exponent, cos(cutoff).
+    spot_direction: Vec3,
+    spot_exponent: f32,
+    spot_cos_cutoff: f32,
+}
+
+/// The kinds a light can be, each with its own loop.
+const KINDS: usize = 6;
+const DIRECTIONAL: usize = 0;
+const DIRECTIONAL_SPOT: usize = 1;
+const POSITIONAL: usize = 2;
+const POSITIONAL_ATT: usize = 3;
+const POSITIONAL_SPOT: usize = 4;
+const POSITIONAL_ATT_SPOT: usize = 5;
+
+/// Everything the lighting of one draw needs, derived once from the state.
+#[derive(Copy, Clone, Debug)]
+pub struct LightingSetup {
+    /// The enabled lights, sorted by kind.
+    lights: [PreparedLight; MAX_LIGHTS],
+    /// `lights[kinds[k].0 .. kinds[k].1]` are of kind k.
+    kinds: [(u8, u8); KINDS],
+    model_ambient: Vec4,
+    local_viewer: bool,
+    two_side: bool,
+    separate_specular: bool,
+    /// Whether any specular term can be non-zero in this draw.
+    specular: bool,
+    /// Colour material: which faces (front, back) and which property.
+    color_material: Option<([bool; 2], ColorMaterialMode)>,
+}
+
+/// The lit colours of one vertex (or fragment), clamped to [0, 1].
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Shaded {
+    pub front: Vec4,
+    /// Secondary colour (the specular sum with SEPARATE_SPECULAR_COLOR, else zero).
+    pub front_specular: Vec4,
+    pub back: Vec4,
+    pub back_specular: Vec4,
+}
+
+/// Per-light sums of one face: Σ A_i, Σ D_i, Σ S_i.
+#[derive(Copy, Clone, Default)]
+struct Sums {
+    ambient: Vec3,
+    diffuse: Vec3,
+    specular: Vec3,
+}
+
+/// cos of a cutoff in degrees, exact at 90 (cos 90° = 0, not 6e-17).
+fn cos_cutoff(degrees: f32) -> f32 {
+    if degrees == 90.0 {
+        0.0
+    } else {
+        (degrees as f64).to_radians().cos() as f32
+    }
+}
+
+impl LightingSetup {
+    /// The setup for the lights `enabled` of `state`, with colour material
+    /// `color_material` (None when GL_COLOR_MATERIAL is off). The materials
+    /// later passed to [`LightingSetup::shade`] must be `state.materials` or
+    /// entries of `state.material_log` (they decide whether specular is needed).
+    pub fn new(state: &LightingState, enabled: [bool; MAX_LIGHTS], color_material: Option<(Face, ColorMaterialMode)>) -> Self {
+        let model = &state.model;
+        let color_material = color_material.map(|(face, mode)| {
+            let f = faces(face);
+            ([f.contains(&0), f.contains(&1)], mode)
+        });
+        let tracks_specular = matches!(color_material, Some((_, ColorMaterialMode::Specular)));
+        let material_specular = tracks_specular
+            || state.materials.iter().chain(state.material_log.iter().flatten()).any(|m| m.specular.truncate() != Vec3::ZERO);
+
+        let mut by_kind: [Vec<PreparedLight>; KINDS] = Default::default();
+        for (light, _) in state.lights.iter().zip(enabled).filter(|(_, on)| *on) {
+            let positional = light.position.w != 0.0;
+            let spot = light.spot_cutoff != 180.0;
+            let attenuated = positional && light.attenuation != [1.0, 0.0, 0.0];
+            let position = if positional {
+                light.position.truncate() / light.position.w
+            } else {
+                normalize_or_zero(light.position.truncate())
+            };
+            let prepared = PreparedLight {
+                ambient: light.ambient.truncate(),
+                diffuse: light.diffuse.truncate(),
+                specular: light.specular.truncate(),
+                position,
+                half: normalize_or_zero(position + Vec3::Z),
+                attenuation: light.attenuation,
+                spot_direction: normalize_or_zero(light.spot_direction),
+                spot_exponent: light.spot_exponent,
+                spot_cos_cutoff: cos_cutoff(light.spot_cutoff),
+            };
+            let kind = match (positional, attenuated, spot) {
+                (false, _, false) => DIRECTIONAL,
+                (false, _, true) => DIRECTIONAL_SPOT,
+                (true, false, false) => POSITIONAL,
+                (true, true, false) => POSITIONAL_ATT,
+                (true, false, true) => POSITIONAL_SPOT,
+                (true, true, true) => POSITIONAL_ATT_SPOT,
+            };
+            by_kind[kind].push(prepared);
+        }
+        let mut lights = [PreparedLight::default(); MAX_LIGHTS];
+        let mut kinds = [(0u8, 0u8); KINDS];
+        let mut n = 0;
+        let mut any_light_specular = false;
+        for (k, group) in by_kind.iter().enumerate() {
+            let start = n;
+            for l in group {
+                any_light_specular |= l.specular != Vec3::ZERO;
+                lights[n] = *l;
+                n += 1;
+            }
+            kinds[k] = (start as u8, n as u8);
+        }
+        Self {
+            lights,
+            kinds,
+            model_ambient: model.ambient,
+            local_viewer: model.local_viewer,
+            two_side: model.two_side,
+            separate_specular: model.separate_specular,
+            specular: any_light_specular && material_specular,
+            color_material,
+        }
+    }
+
+    /// The materials of a vertex: `materials` with colour material applied.
+    #[inline]
+    fn resolve<const CM: bool>(&self, materials: &[Material; 2], color: Vec4) -> [Material; 2] {
+        let mut m = *materials;
+        if CM {
+            if let Some((faces, mode)) = self.color_material {
+                for f in 0..2 {
+                    if faces[f] {
+                        mode.apply(&mut m[f], color);
+                    }
+                }
+            }
+        }
+        m
+    }
+
+    /// Lights one vertex: eye position `eye` (w divided out), unit (or, as
+    /// GL says, whatever length the normal modes left) eye normal `normal`,
+    /// current colour `color` (used by colour material). The plain entry
+    /// point the reference tests call; batches use the same code.
+    pub fn shade(&self, materials: &[Material; 2], eye: Vec3, normal: Vec3, color: Vec4) -> Shaded {
+        let m = if self.color_material.is_some() {
+            self.resolve::<true>(materials, color)
+        } else {
+            *materials
+        };
+        macro_rules! go {
+            ($($l:literal $s:literal $t:literal)*) => {
+                match (self.local_viewer, self.specular, self.two_side) {
+                    $(($l, $s, $t) => self.eval::<$l, $s, $t>(&m, eye, normal),)*
+                }
+            };
+        }
+        go!(false false false false false true false true false false true true
+            true false false true false true true true false true true true)
+    }
+
+    /// The equation for both faces (the back one only when `TWO`).
+    #[inline(always)]
+    fn eval<const LOCAL: bool, const SPEC: bool, const TWO: bool>(&self, m: &[Material; 2], v: Vec3, n: Vec3) -> Shaded {
+        let view = if LOCAL { -normalize_or_zero(v) } else { Vec3::Z };
+        let shininess = [m[0].shininess, m[1].shininess];
+        let mut sums = [Sums::default(); 2];
+        let k = &self.kinds;
+        let l = &self.lights;
+        macro_rules! kind {
+            ($kind:expr, $pos:literal, $att:literal, $spot:literal) => {
+                for light in &l[k[$kind].0 as usize..k[$kind].1 as usize] {
+                    accumulate::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, n, v, view, shininess, &mut sums);
+                }
+            };
+        }
+        kind!(DIRECTIONAL, false, false, false);
+        kind!(DIRECTIONAL_SPOT, false, false, true);
+        kind!(POSITIONAL, true, false, false);
+        kind!(POSITIONAL_ATT, true, true, false);
+        kind!(POSITIONAL_SPOT, true, false, true);
+        kind!(POSITIONAL_ATT_SPOT, true, true, true);
+        let (front, front_specular) = self.combine(&m[0], &sums[0]);
+        let (back, back_specular) = if TWO { self.combine(&m[1], &sums[1]) } else { (front, front_specular) };
+        Shaded { front, front_specular, back, back_specular }
+    }
+
+    /// Material × sums, clamped: (primary, secondary).
+    #[inline(always)]
+    fn combine(&self, m: &Material, s: &Sums) -> (Vec4, Vec4) {
+        let a_cm = m.ambient.truncate();
+        let base = m.emission.truncate() + a_cm * (self.model_ambient.truncate() + s.ambient) + m.diffuse.truncate() * s.diffuse;
+        let spec = m.specular.truncate() * s.specular;
+        let alpha = m.diffuse.w;
+        if self.separate_specular {
+            (clamp01(base.extend(alpha)), clamp01(spec.extend(0.0)))
+        } else {
+            (clamp01((base + spec).extend(alpha)), Vec4::ZERO)
+        }
+    }
+}
+
+/// Clamps to [0, 1]; NaN becomes 0 (f32::max returns the non-NaN operand).
+#[inline(always)]
+fn clamp01(c: Vec4) -> Vec4 {
+    Vec4::new(c.x.max(0.0).min(1.0), c.y.max(0.0).min(1.0), c.z.max(0.0).min(1.0), c.w.max(0.0).min(1.0))
+}
+
+/// Adds light `l`'s terms at a vertex `v` with normal `n` to `sums` (front,
+/// and back with −n when `TWO`).
+#[inline(always)]
+fn accumulate<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+    l: &PreparedLight,
+    n: Vec3,
+    v: Vec3,
+    view: Vec3,
+    shininess: [f32; 2],
+    sums: &mut [Sums; 2],
+) {
+    let (vp, distance) = if POS {
+        let d = l.position - v;
+        let len = d.length();
+        (if len > 0.0 { d / len } else { Vec3::ZERO }, len)
+    } else {
+        (l.position, 0.0)
+    };
+    let mut factor = 1.0f32;
+    if ATT {
+        let [k0, k1, k2] = l.attenuation;
+        let denominator = k0 + k1 * distance + k2 * distance * distance;
+        factor = 1.0 / denominator.max(MIN_ATTENUATION_DENOMINATOR);
+    }
+    if SPOT {
+        let cos = (-vp).dot(l.spot_direction).max(0.0);
+        factor *= if cos >= l.spot_cos_cutoff { cos.powf(l.spot_exponent) } else { 0.0 };
+    }
+    let ambient = factor * l.ambient;
+    let n_dot_l = n.dot(vp);
+    let half = if SPEC {
+        if !POS && !LOCAL {
+            l.half
+        } else {
+            normalize_or_zero(vp + view)
+        }
+    } else {
+        Vec3::ZERO
+    };
+    sums[0].ambient += ambient;
+    if n_dot_l > 0.0 {
+        sums[0].diffuse += (factor * n_dot_l) * l.diffuse;
+        if SPEC {
+            let n_dot_h = n.dot(half).max(0.0);
+            sums[0].specular += (factor * n_dot_h.powf(shininess[0])) * l.specular;
+        }
+    }
+    if TWO {
+        sums[1].ambient += ambient;
+        if n_dot_l < 0.0 {
+            sums[1].diffuse += (factor * -n_dot_l) * l.diffuse;
+            if SPEC {
+                let n_dot_h = (-n.dot(half)).max(0.0);
+                sums[1].specular += (factor * n_dot_h.powf(shininess[1])) * l.specular;
+            }
+        }
+    }
+}
+
+/// Per-fragment lighting of one draw (GL_WIN_phong_shading).
+#[derive(Copy, Clone, Debug)]
+pub struct PhongFragments {
+    setup: LightingSetup,
+    materials: [Material; 2],
+}
+
+/// In Phong mode with two-sided lighting, back faces are told apart by an
+/// alpha raised by this much in `attr::BACK_COLOR` (setup copies it into
+/// `attr::COLOR` for back faces; the colour-material colour is in [0, 1]).
+const BACK_FACE_ALPHA_OFFSET: f32 = 2.0;
+
+impl PhongFragments {
+    /// Lights every live fragment of `span` from its interpolated eye normal
+    /// (renormalised), eye position and colour: `attr::COLOR` and
+    /// `attr::SPECULAR` get the result.
+    pub fn shade_span(&self, span: &mut Span) {
+        let s = &self.setup;
+        macro_rules! go {
+            ($($l:literal $sp:literal)*) => {
+                match (s.local_viewer, s.specular) {
+                    $(($l, $sp) => self.shade_span_impl::<$l, $sp>(span),)*
+                }
+            };
+        }
+        go!(false false false true true false true true)
+    }
+
+    fn shade_span_impl<const LOCAL: bool, const SPEC: bool>(&self, span: &mut Span) {
+        for i in 0..span.len {
+            if !span.alive[i] {
+                continue;
+            }
+            let a = &mut span.attrs[i];
+            let n = normalize_or_zero(Vec3::new(a[attr::NORMAL], a[attr::NORMAL + 1], a[attr::NORMAL + 2]));
+            let eye = Vec3::new(a[attr::EYE], a[attr::EYE + 1], a[attr::EYE + 2]);
+            let mut color = Vec4::new(a[attr::COLOR], a[attr::COLOR + 1], a[attr::COLOR + 2], a[attr::COLOR + 3]);
+            let back = self.setup.two_side && color.w > 0.5 * BACK_FACE_ALPHA_OFFSET;
+            if back {
+                color.w -= BACK_FACE_ALPHA_OFFSET;
+            }
+            let m = self.setup.resolve::<true>(&self.materials, color);
+            let (primary, secondary) = if back {
+                let shaded = self.setup.eval::<LOCAL, SPEC, false>(&[m[1], m[1]], eye, -n);
+                (shaded.front, shaded.front_specular)
+            } else {
+                let shaded = self.setup.eval::<LOCAL, SPEC, false>(&m, eye, n);
+                (shaded.front, shaded.front_specular)
+            };
+            a[attr::COLOR..attr::COLOR + 4].copy_from_slice(&primary.to_array());
+            a[attr::SPECULAR..attr::SPECULAR + 4].copy_from_slice(&secondary.to_array());
+        }
+    }
+}
 
 /// Unlit colouring: the vertex's colour, clamped to [0, 1].
 #[inline]
 pub fn shade_unlit(input: &SubmittedVertex, out: &mut ClipVertex) {
-    let color = input.attribs.color.clamp(Vec4::ZERO, Vec4::ONE);
+    let color = clamp01(input.attribs.color);
     out.set_vec4(attr::COLOR, color);
     out.set_vec4(attr::BACK_COLOR, color);
-    let secondary = input.attribs.secondary_color.clamp(Vec4::ZERO, Vec4::ONE);
+    let secondary = clamp01(input.attribs.secondary_color);
     out.set_vec4(attr::SPECULAR, secondary);
     out.set_vec4(attr::BACK_SPECULAR, secondary);
+}
+
+/// Eye position of a clip vertex with w divided out.
+#[inline]
+fn eye_point(v: &ClipVertex) -> Vec3 {
+    let e = v.eye;
+    if e.w != 0.0 && e.w != 1.0 {
+        e.truncate() / e.w
+    } else {
+        e.truncate()
+    }
+}
+
+impl Context {
+    /// Whether lighting is on for the next draw.
+    pub fn lighting_enabled(&self) -> bool {
+        self.enabled.contains(Capability::Lighting)
+    }
+
+    /// Whether fragments are lit per fragment (GL_PHONG_WIN with lighting on).
+    pub fn phong_lighting(&self) -> bool {
+        self.lighting_enabled() && self.raster.shade_model == ShadeModel::PhongWin
+    }
+
+    /// Whether the secondary colour is added to the primary one per fragment.
+    pub fn color_sum(&self) -> bool {
+        if self.lighting_enabled() {
+            self.lighting.model.separate_specular || self.enabled.contains(Capability::ColorSum)
+        } else {
+            self.enabled.contains(Capability::ColorSum)
+        }
+    }
+
+    fn normal_mode(&self, xf: &VertexTransform) -> NormalMode {
+        if self.enabled.contains(Capability::Normalize) {
+            NormalMode::Normalize
+        } else if self.enabled.contains(Capability::RescaleNormal) {
+            let len = xf.normal.z_axis.length();
+            NormalMode::Rescale(if len > 0.0 && len.is_finite() { 1.0 / len } else { 0.0 })
+        } else {
+            NormalMode::AsIs
+        }
+    }
+
+    fn color_material(&self) -> Option<(Face, ColorMaterialMode)> {
+        self.enabled
+            .contains(Capability::ColorMaterial)
+            .then_some((self.lighting.color_material_face, self.lighting.color_material_mode))
+    }
+
+    /// The lighting setup of the next draw.
+    pub fn lighting_setup(&self) -> LightingSetup {
+        let enabled = std::array::from_fn(|i| self.enabled.contains(Capability::light(i)));
+        LightingSetup::new(&self.lighting, enabled, self.color_material())
+    }
+
+    /// The per-fragment lighting of the next draw, if any.
+    pub fn phong_fragments(&self) -> Option<PhongFragments> {
+        self.phong_lighting().then(|| PhongFragments { setup: self.lighting_setup(), materials: self.lighting.materials })
+    }
+
+    /// Colours every vertex of a batch: `out[i]` is `vertices[i]` transformed.
+    pub fn shade_vertices(&self, xf: &VertexTransform, vertices: &[SubmittedVertex], out: &mut [ClipVertex]) {
+        if !self.lighting_enabled() {
+            for (v, o) in vertices.iter().zip(out.iter_mut()) {
+                shade_unlit(v, o);
+            }
+            return;
+        }
+        let mode = self.normal_mode(xf);
+        if self.phong_lighting() {
+            let two_side = self.lighting.model.two_side;
+            for (v, o) in vertices.iter().zip(out.iter_mut()) {
+                let n = mode.apply(xf.eye_normal(v.attribs.normal));
+                let e = eye_point(o);
+                o.attrs[attr::NORMAL..attr::NORMAL + 3].copy_from_slice(&n.to_array());
+                o.attrs[attr::EYE..attr::EYE + 3].copy_from_slice(&e.to_array());
+                let color = clamp01(v.attribs.color);
+                o.set_vec4(attr::COLOR, color);
+                let back_alpha = if two_side { color.w + BACK_FACE_ALPHA_OFFSET } else { color.w };
+                o.set_vec4(attr::BACK_COLOR, color.truncate().extend(back_alpha));
+                o.set_vec4(attr::SPECULAR, Vec4::ZERO);
+                o.set_vec4(attr::BACK_SPECULAR, Vec4::ZERO);
+            }
+            return;
+        }
+        let setup = self.lighting_setup();
+        macro_rules! go {
+            ($($l:literal $s:literal $t:literal $c:literal)*) => {
+                match (setup.local_viewer, setup.specular, setup.two_side, setup.color_material.is_some()) {
+                    $(($l, $s, $t, $c) => self.shade_batch::<$l, $s, $t, $c>(&setup, xf, mode, vertices, out),)*
+                }
+            };
+        }
+        go!(false false false false false false false true false false true false false false true true
+            false true false false false true false true false true true false false true true true
+            true false false false true false false true true false true false true false true true
+            true true false false true true false true true true true false true true true true)
+    }
+
+    fn shade_batch<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM: bool>(
+        &self,
+        setup: &LightingSetup,
+        xf: &VertexTransform,
+        mode: NormalMode,
+        vertices: &[SubmittedVertex],
+        out: &mut [ClipVertex],
+    ) {
+        let mut normals: Vec<Vec3> = vertices.iter().map(|v| xf.eye_normal(v.attribs.normal)).collect();
+        match mode {
+            NormalMode::AsIs => {}
+            NormalMode::Normalize => normals.iter_mut().for_each(|n| *n = normalize_or_zero(*n)),
+            NormalMode::Rescale(f) => normals.iter_mut().for_each(|n| *n *= f),
+        }
+        for ((v, o), n) in vertices.iter().zip(out.iter_mut()).zip(normals) {
+            let materials = self.lighting.materials_at(v.attribs.material);
+            let m = setup.resolve::<CM>(materials, v.attribs.color);
+            let s = setup.eval::<LOCAL, SPEC, TWO>(&m, eye_point(o), n);
+            o.set_vec4(attr::COLOR, s.front);
+            o.set_vec4(attr::BACK_COLOR, s.back);
+            o.set_vec4(attr::SPECULAR, s.front_specular);
+            o.set_vec4(attr::BACK_SPECULAR, s.back_specular);
+        }
+    }
+
+    /// After a lit draw with colour material on, the tracked material
+    /// properties hold the last vertex's colour (the spec's "track").
+    pub fn track_color_material(&mut self, last: Option<&SubmittedVertex>) {
+        if let (Some((face, mode)), Some(v)) = (self.color_material(), last) {
+            for &f in faces(face) {
+                mode.apply(&mut self.lighting.materials[f], v.attribs.color);
+            }
+        }
+    }
+
+    /// glBegin: no vertex refers to an earlier material snapshot any more.
+    pub fn lighting_begin(&mut self) {
+        self.lighting.material_log.clear();
+        self.current.material = 0;
+    }
+
+    // Commands.
+
+    /// glLight{f,i}v: `values` holds `param.count()` floats.
+    pub fn light(&mut self, light: u32, param: LightParam, values: &[f32]) -> GlResult {
+        self.state_change()?;
+        let index = light.wrapping_sub(GL_LIGHT0) as usize;
+        if index >= MAX_LIGHTS {
+            return Err(GlError::InvalidEnum);
+        }
+        let v4 = |d: f32| Vec4::new(values[0], values.get(1).copied().unwrap_or(d), values.get(2).copied().unwrap_or(d), values.get(3).copied().unwrap_or(d));
+        let non_negative = |x: f32| if x >= 0.0 { Ok(x) } else { Err(GlError::InvalidValue) };
+        let mv = *self.transform.modelview.top();
+        let l = &mut self.lighting.lights[index];
+        match param {
+            LightParam::Ambient => l.ambient = v4(0.0),
+            LightParam::Diffuse => l.diffuse = v4(0.0),
+            LightParam::Specular => l.specular = v4(0.0),
+            LightParam::Position => {
+                let p = mv * v4(0.0).as_dvec4();
+                l.position = p.as_vec4();
+            }
+            LightParam::SpotDirection => {
+                let d = glam::DMat3::from_mat4(mv) * v4(0.0).truncate().as_dvec3();
+                l.spot_direction = d.as_vec3();
+            }
+            LightParam::SpotExponent => {
+                let e = values[0];
+                if !(0.0..=MAX_EXPONENT).contains(&e) {
+                    return Err(GlError::InvalidValue);
+                }
+                l.spot_exponent = e;
+            }
+            LightParam::SpotCutoff => {
+                let c = values[0];
+                if !((0.0..=90.0).contains(&c) || c == 180.0) {
+                    return Err(GlError::InvalidValue);
+                }
+                l.spot_cutoff = c;
+            }
+            LightParam::ConstantAttenuation => l.attenuation[0] = non_negative(values[0])?,
+            LightParam::LinearAttenuation => l.attenuation[1] = non_negative(values[0])?,
+            LightParam::QuadraticAttenuation => l.attenuation[2] = non_negative(values[0])?,
+        }
+        Ok(())
+    }
+
+    /// glMaterial{f,i}v. Between glBegin and glEnd it applies to the
+    /// vertices that follow (a snapshot per change, see `material_log`).
+    pub fn material(&mut self, face: Face, param: MaterialParam, values: &[f32]) -> GlResult {
+        if param == MaterialParam::Shininess && !(0.0..=MAX_EXPONENT).contains(&values[0]) {
+            return Err(GlError::InvalidValue);
+        }
+        let inside = self.inside_begin_end();
+        if inside {
+            if self.lighting.material_log.is_empty() {
+                self.lighting.material_log.push(self.lighting.materials);
+            }
+        } else {
+            self.flush_vertices();
+            self.lighting.material_log.clear();
+            self.current.material = 0;
+        }
+        let color = Vec4::new(values[0], values.get(1).copied().unwrap_or(0.0), values.get(2).copied().unwrap_or(0.0), values.get(3).copied().unwrap_or(0.0));
+        for &f in faces(face) {
+            let m = &mut self.lighting.materials[f];
+            match param {
+                MaterialParam::Ambient => m.ambient = color,
+                MaterialParam::Diffuse => m.diffuse = color,
+                MaterialParam::AmbientAndDiffuse => {
+                    m.ambient = color;
+                    m.diffuse = color;
+                }
+                MaterialParam::Specular => m.specular = color,
+                MaterialParam::Emission => m.emission = color,
+                MaterialParam::Shininess => m.shininess = values[0],
+                MaterialParam::ColorIndexes => m.color_indexes = [values[0], values[1], values[2]],
+            }
+        }
+        if inside {
+            self.lighting.material_log.push(self.lighting.materials);
+            self.current.material = (self.lighting.material_log.len() - 1) as u32;
+        }
+        Ok(())
+    }
+
+    /// glLightModel{f,i}v.
+    pub fn light_model(&mut self, param: LightModelParam, values: &[f32]) -> GlResult {
+        self.state_change()?;
+        let m = &mut self.lighting.model;
+        match param {
+            LightModelParam::Ambient => m.ambient = Vec4::new(values[0], values[1], values[2], values[3]),
+            LightModelParam::LocalViewer => m.local_viewer = values[0] != 0.0,
+            LightModelParam::TwoSide => m.two_side = values[0] != 0.0,
+            LightModelParam::ColorControl => {
+                m.separate_specular = if values[0] == GL_SINGLE_COLOR as f32 {
+                    false
+                } else if values[0] == GL_SEPARATE_SPECULAR_COLOR as f32 {
+                    true
+                } else {
+                    return Err(GlError::InvalidEnum);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// glColorMaterial.
+    pub fn color_material_mode(&mut self, face: Face, mode: ColorMaterialMode) -> GlResult {
+        self.state_change()?;
+        self.lighting.color_material_face = face;
+        self.lighting.color_material_mode = mode;
+        Ok(())
+    }
+
+    // Queries.
+
+    /// glGetLight: the value in eye coordinates for positions and directions.
+    pub fn get_light(&self, light: u32, param: LightParam) -> GlResult<Value> {
+        self.require_outside_begin_end()?;
+        let index = light.wrapping_sub(GL_LIGHT0) as usize;
+        let l = self.lighting.lights.get(index).ok_or(GlError::InvalidEnum)?;
+        let v4 = |v: Vec4| v.as_dvec4().to_array().to_vec();
+        Ok(match param {
+            LightParam::Ambient => Value::Normalized(v4(l.ambient)),
+            LightParam::Diffuse => Value::Normalized(v4(l.diffuse)),
+            LightParam::Specular => Value::Normalized(v4(l.specular)),
+            LightParam::Position => Value::Floats(v4(l.position)),
+            LightParam::SpotDirection => Value::Floats(l.spot_direction.as_dvec3().to_array().to_vec()),
+            LightParam::SpotExponent => Value::Floats(vec![l.spot_exponent as f64]),
+            LightParam::SpotCutoff => Value::Floats(vec![l.spot_cutoff as f64]),
+            LightParam::ConstantAttenuation => Value::Floats(vec![l.attenuation[0] as f64]),
+            LightParam::LinearAttenuation => Value::Floats(vec![l.attenuation[1] as f64]),
+            LightParam::QuadraticAttenuation => Value::Floats(vec![l.attenuation[2] as f64]),
+        })
+    }
+
+    /// glGetMaterial (GL_FRONT or GL_BACK). With colour material on, the
+    /// tracked properties are the current colour.
+    pub fn get_material(&self, face: Face, param: MaterialParam) -> GlResult<Value> {
+        self.require_outside_begin_end()?;
+        let f = match face {
+            Face::Front => 0,
+            Face::Back => 1,
+            Face::FrontAndBack => return Err(GlError::InvalidEnum),
+        };
+        let mut m = self.lighting.materials[f];
+        if let Some((cm_face, mode)) = self.color_material() {
+            if faces(cm_face).contains(&f) {
+                mode.apply(&mut m, self.current.color);
+            }
+        }
+        let v4 = |v: Vec4| Value::Normalized(v.as_dvec4().to_array().to_vec());
+        Ok(match param {
+            MaterialParam::Ambient => v4(m.ambient),
+            MaterialParam::Diffuse => v4(m.diffuse),
+            MaterialParam::Specular => v4(m.specular),
+            MaterialParam::Emission => v4(m.emission),
+            MaterialParam::Shininess => Value::Floats(vec![m.shininess as f64]),
+            MaterialParam::ColorIndexes => Value::Floats(m.color_indexes.map(|x| x as f64).to_vec()),
+            MaterialParam::AmbientAndDiffuse => return Err(GlError::InvalidEnum),
+        })
+    }
+
+    /// glGet of the lighting pnames (None: not a lighting pname).
+    pub fn query_lighting(&self, pname: u32) -> Option<Value> {
+        let m = &self.lighting.model;
+        Some(match pname {
+            GL_LIGHT_MODEL_AMBIENT => Value::Normalized(m.ambient.as_dvec4().to_array().to_vec()),
+            GL_LIGHT_MODEL_LOCAL_VIEWER => Value::Bools(vec![m.local_viewer]),
+            GL_LIGHT_MODEL_TWO_SIDE => Value::Bools(vec![m.two_side]),
+            GL_LIGHT_MODEL_COLOR_CONTROL => {
+                Value::Ints(vec![if m.separate_specular { GL_SEPARATE_SPECULAR_COLOR } else { GL_SINGLE_COLOR } as i64])
+            }
+            GL_COLOR_MATERIAL_FACE => Value::Ints(vec![self.lighting.color_material_face.to_gl() as i64]),
+            GL_COLOR_MATERIAL_PARAMETER => Value::Ints(vec![self.lighting.color_material_mode.to_gl() as i64]),
+            GL_MAX_LIGHTS => Value::Ints(vec![MAX_LIGHTS as i64]),
+            _ => return None,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state_with(light: Light, material: Material) -> LightingState {
+        let mut s = LightingState::default();
+        s.lights[0] = light;
+        s.materials = [material; 2];
+        s
+    }
+
+    #[test]
+    fn default_light0_on_default_material() {
+        let s = LightingState::default();
+        let mut on = [false; 8];
+        on[0] = true;
+        let setup = LightingSetup::new(&s, on, None);
+        let c = setup.shade(&s.materials, Vec3::new(0.0, 0.0, -5.0), Vec3::Z, Vec4::ONE);
+        // 0.2·0.2 (scene ambient) + 0.8 (diffuse, n·l = 1); no specular (black material).
+        assert!((c.front.x - (0.04 + 0.8)).abs() < 1e-6, "{:?}", c.front);
+        assert_eq!(c.front.w, 1.0);
+    }
+
+    #[test]
+    fn degenerate_inputs_stay_finite() {
+        let mut light = Light::initial(0);
+        light.position = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        light.attenuation = [0.0, 0.0, 0.0];
+        light.spot_cutoff = 45.0;
+        let material = Material { specular: Vec4::ONE, shininess: 0.0, ..Material::default() };
+        let mut s = state_with(light, material);
+        s.model.local_viewer = true;
+        s.model.two_side = true;
+        let mut on = [false; 8];
+        on[0] = true;
+        let setup = LightingSetup::new(&s, on, None);
+        for (eye, n) in [
+            (Vec3::ZERO, Vec3::ZERO),
+            (Vec3::new(0.0, 0.0, 0.0), Vec3::Z),
+            (Vec3::new(0.0, 0.0, -1.0), Vec3::Z),
+            (Vec3::new(1.0, 0.0, 0.0), Vec3::X),
+        ] {
+            let c = setup.shade(&s.materials, eye, n, Vec4::ONE);
+            for v in [c.front, c.back, c.front_specular, c.back_specular] {
+                assert!(v.is_finite(), "{eye:?} {n:?} → {c:?}");
+            }
+        }
+        // l = −v: a directional light from −z with the infinite viewer: h = 0.
+        let mut light = Light::initial(0);
+        light.position = Vec4::new(0.0, 0.0, -1.0, 0.0);
+        let s = state_with(light, material);
+        let setup = LightingSetup::new(&s, on, None);
+        let c = setup.shade(&s.materials, Vec3::ZERO, -Vec3::Z, Vec4::ONE);
+        assert!(c.front.is_finite());
+    }
+
+    #[test]
+    fn cutoff_90_is_exact() {
+        assert_eq!(cos_cutoff(90.0), 0.0);
+        assert!((cos_cutoff(60.0) - 0.5).abs() < 1e-7);
+    }
 }

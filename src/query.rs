@@ -98,7 +98,7 @@ impl Context {
         if let Ok(cap) = Capability::try_from(pname) {
             return Ok(Value::bool(self.is_enabled(cap)));
         }
-        self.query_core(pname).ok_or(GlError::InvalidEnum)
+        self.query_core(pname).or_else(|| self.query_lighting(pname)).ok_or(GlError::InvalidEnum)
     }
 
     fn query_core(&self, pname: u32) -> Option<Value> {
@@ -125,7 +125,6 @@ impl Context {
             GL_MAX_TEXTURE_STACK_DEPTH => Value::int(t.texture.depth_limit() as i64),
             GL_MAX_VIEWPORT_DIMS => Value::Ints(vec![MAX_VIEWPORT_DIM as i64; 2]),
             GL_MAX_CLIP_PLANES => Value::int(MAX_CLIP_PLANES as i64),
-            GL_MAX_LIGHTS => Value::int(8),
             GL_MAX_LIST_NESTING => Value::int(crate::display_list::MAX_LIST_NESTING as i64),
             GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(16),
             GL_MAX_NAME_STACK_DEPTH => Value::int(64),

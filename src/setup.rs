@@ -235,7 +235,7 @@ impl Setup<'_, '_, '_> {
 impl Context {
     /// Whether back faces take the back colours (GL_LIGHT_MODEL_TWO_SIDE with lighting on).
     pub fn two_sided_lighting(&self) -> bool {
-        false
+        self.lighting.model.two_side && self.lighting_enabled()
     }
 
     pub fn cull_face(&mut self, face: Face) -> GlResult {

@@ -18,6 +18,8 @@ pub struct CurrentAttribs {
     pub tex_coord: Vec4,
     pub fog_coord: f32,
     pub edge_flag: bool,
+    /// Which material snapshot lights this vertex (`LightingState::material_log`).
+    pub material: u32,
 }
 
 impl Default for CurrentAttribs {
@@ -29,6 +31,7 @@ impl Default for CurrentAttribs {
             tex_coord: Vec4::new(0.0, 0.0, 0.0, 1.0),
             fog_coord: 0.0,
             edge_flag: true,
+            material: 0,
         }
     }
 }

@@ -12,6 +12,7 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 mod gl;
+mod lighting;
 mod osmesa;
 mod stubs;
 

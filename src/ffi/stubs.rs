@@ -49,9 +49,6 @@ pub extern "C" fn glClearIndex() {}
 pub extern "C" fn glClientActiveTexture() {}
 
 #[no_mangle]
-pub extern "C" fn glColorMaterial() {}
-
-#[no_mangle]
 pub extern "C" fn glColorPointer() {}
 
 #[no_mangle]
@@ -259,12 +256,6 @@ pub extern "C" fn glGetHistogramParameterfv() {}
 pub extern "C" fn glGetHistogramParameteriv() {}
 
 #[no_mangle]
-pub extern "C" fn glGetLightfv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetLightiv() {}
-
-#[no_mangle]
 pub extern "C" fn glGetMapdv() {}
 
 #[no_mangle]
@@ -272,12 +263,6 @@ pub extern "C" fn glGetMapfv() {}
 
 #[no_mangle]
 pub extern "C" fn glGetMapiv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetMaterialfv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetMaterialiv() {}
 
 #[no_mangle]
 pub extern "C" fn glGetMinmax() {}
@@ -387,30 +372,6 @@ pub extern "C" fn glIsTexture() -> u8 {
 }
 
 #[no_mangle]
-pub extern "C" fn glLightModelf() {}
-
-#[no_mangle]
-pub extern "C" fn glLightModelfv() {}
-
-#[no_mangle]
-pub extern "C" fn glLightModeli() {}
-
-#[no_mangle]
-pub extern "C" fn glLightModeliv() {}
-
-#[no_mangle]
-pub extern "C" fn glLightf() {}
-
-#[no_mangle]
-pub extern "C" fn glLightfv() {}
-
-#[no_mangle]
-pub extern "C" fn glLighti() {}
-
-#[no_mangle]
-pub extern "C" fn glLightiv() {}
-
-#[no_mangle]
 pub extern "C" fn glLineStipple() {}
 
 #[no_mangle]
@@ -442,18 +403,6 @@ pub extern "C" fn glMapGrid2d() {}
 
 #[no_mangle]
 pub extern "C" fn glMapGrid2f() {}
-
-#[no_mangle]
-pub extern "C" fn glMaterialf() {}
-
-#[no_mangle]
-pub extern "C" fn glMaterialfv() {}
-
-#[no_mangle]
-pub extern "C" fn glMateriali() {}
-
-#[no_mangle]
-pub extern "C" fn glMaterialiv() {}
 
 #[no_mangle]
 pub extern "C" fn glMinmax() {}

@@ -186,7 +186,7 @@ mod tests {
     }
 
     fn draw(fb: &mut Framebuffer, tris: &[[WindowVertex; 3]]) {
-        let ops = FragmentOps { depth: None, color_mask: [true; 4] };
+        let ops = FragmentOps { phong: None, color_sum: false, depth: None, color_mask: [true; 4] };
         let bounds = fb.bounds();
         let mut t = RasterTarget::new(fb, ops, bounds, smooth());
         for tri in tris {
@@ -263,7 +263,7 @@ mod tests {
         let mut fb = Framebuffer::owned(ColorFormat::Rgba, 4, 4, 24, 0);
         let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
         let mut tri = [wv(0.0, 0.0, red), wv(8.0, 0.0, red), wv(0.0, 8.0, red)];
-        let ops = FragmentOps { depth: Some(DepthTest { func: CompareFunc::Less, write: true }), color_mask: [true; 4] };
+        let ops = FragmentOps { phong: None, color_sum: false, depth: Some(DepthTest { func: CompareFunc::Less, write: true }), color_mask: [true; 4] };
         let bounds = fb.bounds();
         {
             let mut t = RasterTarget::new(&mut fb, ops, bounds, smooth());
