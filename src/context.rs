@@ -146,7 +146,13 @@ impl Context {
     /// glEnable / glDisable.
     pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
         self.state_change()?;
+        if cap == Capability::ColorMaterial {
+            self.sync_color_material();
+        }
         self.enabled.set(cap, on);
+        if cap == Capability::ColorMaterial {
+            self.sync_color_material();
+        }
         Ok(())
     }
 

@@ -135,9 +135,6 @@ impl Context {
         let clipped = setup.outcodes.iter().any(|&c| c != 0);
         let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
         primitive::assemble(mode, processed.len(), diagonal, |i| processed[i].edge_flag, &mut setup);
-        if self.lighting_enabled() {
-            self.track_color_material(vertices.last());
-        }
     }
 
     /// The attributes the rasterizers interpolate for the next draw.

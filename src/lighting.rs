@@ -549,12 +549,14 @@ impl Context {
         }
     }
 
-    /// After a lit draw with colour material on, the tracked material
-    /// properties hold the last vertex's colour (the spec's "track").
-    pub fn track_color_material(&mut self, last: Option<&SubmittedVertex>) {
-        if let (Some((face, mode)), Some(v)) = (self.color_material(), last) {
+    /// While GL_COLOR_MATERIAL is on, the tracked material properties are
+    /// the current colour: draws and glGetMaterial apply it on the fly, and
+    /// this stores it when tracking starts or stops (glEnable/glDisable,
+    /// glColorMaterial), so the last tracked value stays afterwards.
+    pub fn sync_color_material(&mut self) {
+        if let Some((face, mode)) = self.color_material() {
             for &f in faces(face) {
-                mode.apply(&mut self.lighting.materials[f], v.attribs.color);
+                mode.apply(&mut self.lighting.materials[f], self.current.color);
             }
         }
     }
@@ -674,8 +676,10 @@ impl Context {
     /// glColorMaterial.
     pub fn color_material_mode(&mut self, face: Face, mode: ColorMaterialMode) -> GlResult {
         self.state_change()?;
+        self.sync_color_material();
         self.lighting.color_material_face = face;
         self.lighting.color_material_mode = mode;
+        self.sync_color_material();
         Ok(())
     }
 
