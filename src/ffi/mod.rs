@@ -13,6 +13,7 @@
 
 mod gl;
 mod lighting;
+mod raster;
 mod osmesa;
 mod stubs;
 

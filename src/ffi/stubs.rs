@@ -372,9 +372,6 @@ pub extern "C" fn glIsTexture() -> u8 {
 }
 
 #[no_mangle]
-pub extern "C" fn glLineStipple() {}
-
-#[no_mangle]
 pub extern "C" fn glLoadName() {}
 
 #[no_mangle]
