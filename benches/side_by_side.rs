@@ -120,6 +120,7 @@ fn build(l: &Layout, scene: &Scene, mesa: bool) -> PathBuf {
         cc.arg(format!("-I{}", l.repo.join("include").display()))
             .arg(format!("-L{}", l.deps.display()))
             .arg("-lfixedgl")
+            .arg("-Wl,--disable-new-dtags")
             .arg(format!("-Wl,-rpath,{}", l.gl_dir.display()));
     }
     cc.arg("-lm");

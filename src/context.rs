@@ -144,8 +144,13 @@ impl Context {
     }
 
     /// glEnable / glDisable.
+    /// Like Mesa, a call that changes nothing does not end a merged draw.
     pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
-        self.state_change()?;
+        self.require_outside_begin_end()?;
+        if self.enabled.contains(cap) == on {
+            return Ok(());
+        }
+        self.flush_vertices();
         if cap == Capability::ColorMaterial {
             self.sync_color_material();
         }

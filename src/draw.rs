@@ -30,7 +30,8 @@ use crate::vertex::{attr, ClipVertex, OpenPrimitive, SubmittedVertex};
 impl Context {
     /// glBegin.
     pub fn begin(&mut self, mode: PrimitiveMode) -> GlResult {
-        self.state_change()?;
+        // No flush: a glBegin(GL_QUADS) joins the quads waiting to be drawn.
+        self.require_outside_begin_end()?;
         self.lighting_begin();
         let mut vertices = std::mem::take(&mut self.vertex_pool);
         vertices.clear();
@@ -41,7 +42,9 @@ impl Context {
     /// glEnd: draws the primitive (independent quads wait for the next flush).
     pub fn end(&mut self) -> GlResult {
         let open = self.open_primitive.take().ok_or(GlError::InvalidOperation)?;
-        if open.mode == PrimitiveMode::Quads {
+        // Quads that changed the material mid-primitive are drawn at once:
+        // their vertices refer to this primitive's material snapshots.
+        if open.mode == PrimitiveMode::Quads && self.lighting.material_log.is_empty() {
             let whole = open.vertices.len() / 4 * 4;
             self.deferred_quads.extend_from_slice(&open.vertices[..whole]);
         } else {

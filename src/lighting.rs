@@ -621,6 +621,8 @@ impl Context {
         }
         let inside = self.inside_begin_end();
         if inside {
+            // Waiting quads were specified under the material before this change.
+            self.flush_vertices();
             if self.lighting.material_log.is_empty() {
                 self.lighting.material_log.push(self.lighting.materials);
             }

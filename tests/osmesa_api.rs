@@ -43,8 +43,13 @@ fn dirs() -> Dirs {
     let gl = out.join("lib");
     std::fs::create_dir_all(&gl).unwrap();
     let link = gl.join("libGL.so.1");
-    let _ = std::fs::remove_file(&link);
-    std::os::unix::fs::symlink(deps.join("libfixedgl.so"), &link).unwrap();
+    // Both tests make the same link, maybe at once: an existing one is fine.
+    if std::fs::read_link(&link).ok() != Some(deps.join("libfixedgl.so")) {
+        let _ = std::fs::remove_file(&link);
+        if let Err(e) = std::os::unix::fs::symlink(deps.join("libfixedgl.so"), &link) {
+            assert_eq!(e.kind(), std::io::ErrorKind::AlreadyExists, "link libGL.so.1: {e}");
+        }
+    }
     Dirs { repo, gl, out }
 }
 
@@ -60,6 +65,7 @@ fn build(d: &Dirs, source: &str, mesa: bool) -> PathBuf {
         cc.arg(format!("-I{}", d.repo.join("include").display()))
             .arg(format!("-L{}", deps.display()))
             .arg("-lfixedgl")
+            .arg("-Wl,--disable-new-dtags")
             .arg(format!("-Wl,-rpath,{}", d.gl.display()))
             .arg("-lpthread");
     }

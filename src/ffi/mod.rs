@@ -46,7 +46,9 @@ where
     F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
 {
     command(move |ctx| {
-        ctx.state_change()?;
+        // The core's setters flush deferred drawing themselves, and only when
+        // they change something (as Mesa's do).
+        ctx.require_outside_begin_end()?;
         f(ctx)
     })
 }

@@ -60,6 +60,7 @@ impl Toolchain {
             link_args: vec![
                 format!("-L{lib_dir}"),
                 "-lfixedgl".into(),
+                "-Wl,--disable-new-dtags".into(),
                 format!("-Wl,-rpath,{}", soname_dir.display()),
                 "-lm".into(),
             ],
