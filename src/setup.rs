@@ -38,6 +38,9 @@ pub struct SetupState {
     /// The stipple counter restarts at every line (GL_LINES, polygon edges),
     /// not only at the start of the draw (strips and loops).
     pub stipple_restarts_per_line: bool,
+    /// GL_POINT_SMOOTH and GL_LINE_SMOOTH: which rasterizer variant the draw uses.
+    pub point_smooth: bool,
+    pub line_smooth: bool,
 }
 
 impl SetupState {
@@ -64,6 +67,8 @@ impl SetupState {
             line_width: r.line_width.min(MAX_LINE_WIDTH),
             line_stipple: ctx.enabled.contains(Capability::LineStipple).then_some(r.line_stipple),
             stipple_restarts_per_line: true,
+            point_smooth: ctx.enabled.contains(Capability::PointSmooth),
+            line_smooth: ctx.enabled.contains(Capability::LineSmooth),
         }
     }
 }
@@ -81,6 +86,9 @@ pub struct Setup<'v, 't, 'fb> {
     polygon: Vec<ClipVertex>,
     window: Vec<WindowVertex>,
     stipple: Option<line::Stipple>,
+    /// The point and line rasterizers of this draw (aliased or smooth), chosen once.
+    draw_point: point::PointFn,
+    draw_segment: line::LineFn,
 }
 
 impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
@@ -90,7 +98,9 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             .map(|v| if v.clip.is_finite() && v.eye.is_finite() { state.planes.outcode(v) } else { u32::MAX })
             .collect();
         let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple::new(factor, pattern));
-        Self { state, vertices, outcodes, target, polygon: Vec::new(), window: Vec::new(), stipple }
+        let draw_point: point::PointFn = if state.point_smooth { point::rasterize_smooth } else { point::rasterize };
+        let draw_segment: line::LineFn = if state.line_smooth { line::rasterize_smooth } else { line::rasterize };
+        Self { state, vertices, outcodes, target, polygon: Vec::new(), window: Vec::new(), stipple, draw_point, draw_segment }
     }
 
     fn window_vertex(&self, v: &ClipVertex) -> Option<WindowVertex> {
@@ -132,7 +142,7 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
             return;
         }
         if let Some(w) = self.window_vertex(&self.vertices[v]) {
-            point::rasterize(self.target, &w, self.state.point_size);
+            (self.draw_point)(self.target, &w, self.state.point_size);
         }
     }
 
@@ -187,12 +197,12 @@ impl Setup<'_, '_, '_> {
     /// A line in window space, stippled when GL_LINE_STIPPLE is on.
     fn draw_line(&mut self, a: &WindowVertex, b: &WindowVertex) {
         match self.stipple.as_mut() {
-            None => line::rasterize(self.target, a, b, self.state.line_width),
+            None => (self.draw_segment)(self.target, a, b, self.state.line_width),
             Some(stipple) => {
                 if self.state.stipple_restarts_per_line {
                     stipple.counter = 0;
                 }
-                line::rasterize_stippled(self.target, a, b, self.state.line_width, stipple);
+                line::rasterize_stippled(self.target, a, b, self.state.line_width, stipple, self.draw_segment);
             }
         }
     }
@@ -245,7 +255,7 @@ impl Setup<'_, '_, '_> {
                         if !front && self.state.two_sided {
                             w.attrs.copy_within(attr::BACK_COLOR..attr::BACK_COLOR + 4, attr::COLOR);
                         }
-                        point::rasterize(self.target, &w, self.state.point_size);
+                        (self.draw_point)(self.target, &w, self.state.point_size);
                     }
                 }
             }

@@ -334,6 +334,161 @@ pub fn rasterize(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, 
     }
 }
 
+/// How one segment is drawn, chosen once per draw: [`rasterize`] (aliased)
+/// or [`rasterize_smooth`] (GL_LINE_SMOOTH).
+pub type LineFn = fn(&mut RasterTarget, &WindowVertex, &WindowVertex, f32);
+
+/// A corner of the antialiased line's rectangle: window position and the
+/// coverage coordinates (`s` across the line, `t` along it).
+#[derive(Copy, Clone)]
+struct AaCorner {
+    x: f32,
+    y: f32,
+    s: f32,
+    t: f32,
+}
+
+/// An antialiased (GL_LINE_SMOOTH) segment a→b, as Mesa's draw module
+/// ("aaline" stage) has llvmpipe draw it — measured equal to llvmpipe
+/// (docs/MESA-RASTER.md §6b, `scripts/probes/p15_smooth.c`: 0 footprint
+/// differences and alpha within rounding on 4304 pixels).
+///
+/// The segment becomes a rectangle: half-width `hw` (1 for widths ≤ 1, else
+/// width/2 + 1/2) either side of the line, and extended by 1/2 pixel beyond
+/// each endpoint. It is drawn as two triangles (corners c2 c1 c0 and c3 c1 c2,
+/// c0/c1 at the start, c2/c3 at the end) with the triangle fill rule. Each
+/// fragment's alpha is multiplied by the coverage
+/// `clamp(hw − |s|, 0, 1) · clamp(hl − |t|, 0, 1)`, where `s` runs from −hw
+/// to hw across the rectangle and `t` from −hl to hl along it, with
+/// hl = length/2 + 1/2 (for segments shorter than 1 pixel, hl = length, so
+/// a vanishing segment fades out). The attributes of `a` hold at the start
+/// corners and those of `b` at the end corners, interpolated over each
+/// triangle perspective-correctly; flat attributes come from `b`.
+pub fn rasterize_smooth(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32) {
+    // Mesa builds the rectangle in gallium's window space (y down); which
+    // diagonal splits it matters under perspective.
+    let height = target.fb.height as f32;
+    let (ga, gb) = ((a.x, height - a.y), (b.x, height - b.y));
+    let (dx, dy) = (gb.0 - ga.0, gb.1 - ga.1);
+    let length = (dx * dx + dy * dy).sqrt();
+    if !(length > 0.0) || !length.is_finite() {
+        return;
+    }
+    let (c, s) = (dx / length, dy / length);
+    let half = 0.5 * length;
+    let hl = if half < 0.5 { 2.0 * half } else { half + 0.5 };
+    let hw = if width <= 1.0 { 1.0 } else { 0.5 * width + 0.5 };
+    let (tl, tw) = (0.5f32, hw);
+    let corner = |g: (f32, f32), along: f32, across: f32, cs: f32, ct: f32| AaCorner {
+        x: g.0 + (along * c - across * s),
+        y: height - (g.1 + (along * s + across * c)),
+        s: cs,
+        t: ct,
+    };
+    let corners = [
+        corner(ga, -tl, tw, -hw, -hl),
+        corner(ga, -tl, -tw, hw, -hl),
+        corner(gb, tl, tw, -hw, hl),
+        corner(gb, tl, -tw, hw, hl),
+    ];
+    let owner = [a, a, b, b];
+    for tri in [[2usize, 1, 0], [3, 1, 2]] {
+        smooth_triangle(target, tri.map(|i| corners[i]), tri.map(|i| owner[i]), b, hw, hl);
+    }
+}
+
+/// One triangle of an antialiased line (see [`rasterize_smooth`]): the
+/// triangle rasterizer's snapping and fill rule, attribute planes through the
+/// unsnapped corners, alpha scaled by the coverage.
+fn smooth_triangle(
+    target: &mut RasterTarget,
+    p: [AaCorner; 3],
+    v: [&WindowVertex; 3],
+    provoking: &WindowVertex,
+    hw: f32,
+    hl: f32,
+) {
+    let snapped = p.map(|c| (super::snap(c.x), super::snap(c.y)));
+    let area2 = (snapped[1].0 - snapped[0].0) * (snapped[2].1 - snapped[0].1)
+        - (snapped[2].0 - snapped[0].0) * (snapped[1].1 - snapped[0].1);
+    if area2 == 0 {
+        return;
+    }
+    let order = if area2 > 0 { [0, 1, 2] } else { [0, 2, 1] };
+    let sn = order.map(|i| snapped[i]);
+    let (p, v) = (order.map(|i| p[i]), order.map(|i| v[i]));
+    // Edges of the counter-clockwise triangle: (a, d, bias), inside when
+    // d.x·(Y − a.y) − d.y·(X − a.x) + bias ≥ 0; left and bottom edges (y up)
+    // own the centres on them.
+    let edges: [((i64, i64), (i64, i64), i64); 3] = std::array::from_fn(|k| {
+        let (a, b) = (sn[k], sn[(k + 1) % 3]);
+        let d = (b.0 - a.0, b.1 - a.1);
+        let owned = d.1 < 0 || (d.1 == 0 && d.0 > 0);
+        (a, d, if owned { 0 } else { -1 })
+    });
+
+    let pos = p.map(|c| (c.x as f64, c.y as f64));
+    let fa = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
+    if fa == 0.0 || !fa.is_finite() {
+        return;
+    }
+    let inv = 1.0 / fa;
+    use super::triangle::Plane as TriPlane;
+    let plane = |vals: [f64; 3]| TriPlane::through(pos, vals, inv);
+    let w = v.map(|v| v.inv_w as f64);
+    let depth = plane(v.map(|v| v.z as f64));
+    let inv_w = plane(w);
+    let cov_s = plane([p[0].s as f64 * w[0], p[1].s as f64 * w[1], p[2].s as f64 * w[2]]);
+    let cov_t = plane([p[0].t as f64 * w[0], p[1].t as f64 * w[1], p[2].t as f64 * w[2]]);
+    let mut planes = [TriPlane { c: 0.0, dx: 0.0, dy: 0.0 }; attr::COUNT];
+    for &k in &target.interpolated {
+        planes[k] = plane([0, 1, 2].map(|i| v[i].attrs[k] as f64 * w[i]));
+    }
+
+    let bounds = target.bounds;
+    let min_y = sn.iter().map(|q| q.1).min().unwrap_or(0);
+    let max_y = sn.iter().map(|q| q.1).max().unwrap_or(0);
+    let row_lo = ceil_div(min_y, ONE).max(bounds.y as i64);
+    let row_hi = max_y.div_euclid(ONE).min((bounds.y + bounds.height) as i64 - 1);
+    let (col_lo, col_hi) = (bounds.x as i64, (bounds.x + bounds.width) as i64 - 1);
+    let depth_bits = target.fb.depth_bits;
+    for y in row_lo..=row_hi {
+        let py = y * ONE;
+        let (mut lo, mut hi) = (col_lo, col_hi);
+        for &(a, d, bias) in &edges {
+            // d.x·(py − a.y) + d.y·a.x + bias − d.y·ONE·x ≥ 0
+            let offset = d.0 * (py - a.1) + d.1 * a.0 + bias;
+            let step = -d.1 * ONE;
+            if step > 0 {
+                lo = lo.max(ceil_div(-offset, step));
+            } else if step < 0 {
+                hi = hi.min(offset.div_euclid(-step));
+            } else if offset < 0 {
+                hi = lo - 1;
+            }
+        }
+        let fy = y as f64 + 0.5;
+        let mut x = lo;
+        while x <= hi {
+            let len = ((hi - x + 1) as usize).min(SPAN_MAX);
+            target.span.reset(x as usize, y as usize, len);
+            for i in 0..len {
+                let fx = (x + i as i64) as f64 + 0.5;
+                let z = depth.at(fx, fy) as f32;
+                target.span.depth[i] = quantize_depth(if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) }, depth_bits);
+                let ww = 1.0 / inv_w.at(fx, fy);
+                target.set_fragment(i, provoking, |k| (planes[k].at(fx, fy) * ww) as f32);
+                let (cs, ct) = ((cov_s.at(fx, fy) * ww) as f32, (cov_t.at(fx, fy) * ww) as f32);
+                let coverage = (hw - cs.abs()).clamp(0.0, 1.0) * (hl - ct.abs()).clamp(0.0, 1.0);
+                let alpha = &mut target.span.attrs[i][attr::COLOR + 3];
+                *alpha = if coverage.is_nan() { 0.0 } else { *alpha * coverage };
+            }
+            target.flush_span();
+            x += len as i64;
+        }
+    }
+}
+
 /// glLineStipple state during one draw: the pattern and the running counter.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Stipple {
@@ -376,7 +531,14 @@ fn lerp_vertex(a: &WindowVertex, b: &WindowVertex, t: f32) -> WindowVertex {
 /// 2.3 → 12.8 → 40.1 with pattern 0x00FF lights x 17..24 on its second
 /// segment, which a counter grown by the length 10.5 would put at 18..25). Attributes of the new ends are interpolated
 /// linearly in window space.
-pub fn rasterize_stippled(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32, stipple: &mut Stipple) {
+pub fn rasterize_stippled(
+    target: &mut RasterTarget,
+    a: &WindowVertex,
+    b: &WindowVertex,
+    width: f32,
+    stipple: &mut Stipple,
+    draw: LineFn,
+) {
     let length = (a.x - b.x).abs().max((a.y - b.y).abs());
     if !length.is_finite() {
         return;
@@ -389,7 +551,7 @@ pub fn rasterize_stippled(target: &mut RasterTarget, a: &WindowVertex, b: &Windo
         match (on, run_start) {
             (true, None) => run_start = Some(i as f32),
             (false, Some(s)) => {
-                draw_part(target, a, b, width, s / length, i as f32 / length);
+                draw_part(target, a, b, width, s / length, i as f32 / length, draw);
                 run_start = None;
             }
             _ => {}
@@ -397,19 +559,19 @@ pub fn rasterize_stippled(target: &mut RasterTarget, a: &WindowVertex, b: &Windo
         i += 1;
     }
     if let Some(s) = run_start {
-        draw_part(target, a, b, width, s / length, 1.0);
+        draw_part(target, a, b, width, s / length, 1.0, draw);
     }
     stipple.counter = stipple.counter.saturating_add(i);
 }
 
-fn draw_part(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32, t0: f32, t1: f32) {
+fn draw_part(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32, t0: f32, t1: f32, draw: LineFn) {
     let p = if t0 > 0.0 { lerp_vertex(a, b, t0) } else { *a };
     let mut q = if t1 < 1.0 { lerp_vertex(a, b, t1) } else { *b };
     // The flat attributes stay those of the provoking vertex.
     for &k in &target.constant {
         q.attrs[k] = b.attrs[k];
     }
-    rasterize(target, &p, &q, width);
+    draw(target, &p, &q, width);
 }
 
 impl crate::context::Context {
