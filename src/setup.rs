@@ -97,7 +97,10 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             .iter()
             .map(|v| if v.clip.is_finite() && v.eye.is_finite() { state.planes.outcode(v) } else { u32::MAX })
             .collect();
-        let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple::new(factor, pattern));
+        let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple {
+            euclidean: state.line_smooth,
+            ..line::Stipple::new(factor, pattern)
+        });
         let draw_point: point::PointFn = if state.point_smooth { point::rasterize_smooth } else { point::rasterize };
         let draw_segment: line::LineFn = if state.line_smooth { line::rasterize_smooth } else { line::rasterize };
         Self { state, vertices, outcodes, target, polygon: Vec::new(), window: Vec::new(), stipple, draw_point, draw_segment }

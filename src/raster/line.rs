@@ -497,11 +497,17 @@ pub struct Stipple {
     pub pattern: u16,
     /// Major-axis steps taken since the last reset.
     pub counter: i64,
+    /// Measure a segment by its Euclidean length instead of its major-axis
+    /// extent: what llvmpipe does for smooth lines (measured: a stippled
+    /// smooth line (4.3, 18.2)→(54.6, 25.1), factor 2, 0x33FF, matches on
+    /// every pixel with the Euclidean length and differs on 8 with the major
+    /// extent; aliased lines match only with the major extent).
+    pub euclidean: bool,
 }
 
 impl Stipple {
     pub fn new(factor: i32, pattern: u16) -> Self {
-        Stipple { factor: factor.clamp(1, 256), pattern, counter: 0 }
+        Stipple { factor: factor.clamp(1, 256), pattern, counter: 0, euclidean: false }
     }
 
     #[inline]
@@ -523,6 +529,7 @@ fn lerp_vertex(a: &WindowVertex, b: &WindowVertex, t: f32) -> WindowVertex {
 
 /// A stippled line, as Mesa's draw module stipples before llvmpipe
 /// rasterizes: the segment's length is its major-axis extent in window
+/// units (its Euclidean length for smooth lines, [`Stipple::euclidean`]);
 /// units; step i (0 ≤ i < length) is on when bit ((counter + i) / factor)
 /// mod 16 of the pattern is set; each run of "on" steps [s, e) is drawn as
 /// its own line from a + s/length·(b − a) to a + e/length·(b − a) with the
@@ -539,7 +546,8 @@ pub fn rasterize_stippled(
     stipple: &mut Stipple,
     draw: LineFn,
 ) {
-    let length = (a.x - b.x).abs().max((a.y - b.y).abs());
+    let (dx, dy) = (a.x - b.x, a.y - b.y);
+    let length = if stipple.euclidean { (dx * dx + dy * dy).sqrt() } else { dx.abs().max(dy.abs()) };
     if !length.is_finite() {
         return;
     }
