@@ -530,7 +530,7 @@ fn lerp_vertex(a: &WindowVertex, b: &WindowVertex, t: f32) -> WindowVertex {
 /// A stippled line, as Mesa's draw module stipples before llvmpipe
 /// rasterizes: the segment's length is its major-axis extent in window
 /// units (its Euclidean length for smooth lines, [`Stipple::euclidean`]);
-/// units; step i (0 ≤ i < length) is on when bit ((counter + i) / factor)
+/// step i (0 ≤ i < length) is on when bit ((counter + i) / factor)
 /// mod 16 of the pattern is set; each run of "on" steps [s, e) is drawn as
 /// its own line from a + s/length·(b − a) to a + e/length·(b − a) with the
 /// ordinary rule (so its ends follow the diamond-exit rule); the counter
