@@ -49,13 +49,16 @@ impl ClipPlanes {
         }
     }
 
-    /// Bit k set when `v` is outside plane k.
+    /// Bit k set when `v` is outside plane k (NaN counts as outside).
     pub fn outcode(&self, v: &ClipVertex) -> u32 {
+        let c = v.clip;
+        let view = [c.x + c.w, c.w - c.x, c.y + c.w, c.w - c.y, c.z + c.w, c.w - c.z];
         let mut code = 0;
-        for k in 0..self.count() {
-            if !(self.distance(k, v) >= 0.0) {
-                code |= 1 << k;
-            }
+        for (k, d) in view.iter().enumerate() {
+            code |= ((!(*d >= 0.0)) as u32) << k;
+        }
+        for (k, plane) in self.user.iter().enumerate() {
+            code |= ((!(plane.dot(v.eye) >= 0.0)) as u32) << (6 + k);
         }
         code
     }

@@ -237,6 +237,21 @@ pub fn max_depth_value(bits: u32) -> u32 {
     }
 }
 
+/// Rounds half to even, for |v| < 2^51: adding and removing 1.5·2^52 leaves
+/// the rounding to the FPU's default mode (which is to nearest, ties to even).
+/// `f64::round_ties_even` compiles to a libm call on baseline x86-64; this is
+/// two additions (measured: 27 M of 462 M instructions in the tiny-triangles
+/// benchmark were `rintf` before).
+#[inline(always)]
+pub fn round_half_even(v: f64) -> f64 {
+    const MAGIC: f64 = 6755399441055744.0;
+    if v.abs() < 2251799813685248.0 {
+        (v + MAGIC) - MAGIC
+    } else {
+        v
+    }
+}
+
 /// Depth in [0, 1] as a `bits`-bit unsigned normalized integer: the product
 /// in f32, rounded half to even, as llvmpipe (docs/MESA-RASTER.md §4).
 #[inline]
@@ -244,9 +259,9 @@ pub fn quantize_depth(z: f32, bits: u32) -> u32 {
     let max = max_depth_value(bits);
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
     if bits >= 32 {
-        return (z as f64 * max as f64).round_ties_even() as u32;
+        return round_half_even(z as f64 * max as f64) as u32;
     }
-    ((z * max as f32).round_ties_even() as u32).min(max)
+    (round_half_even((z * max as f32) as f64) as u32).min(max)
 }
 
 /// A colour channel in [0, 1] as an 8-bit value: the product in f32, rounded
@@ -254,7 +269,7 @@ pub fn quantize_depth(z: f32, bits: u32) -> u32 {
 #[inline]
 pub fn quantize_channel(c: f32) -> u8 {
     let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
-    (c * 255.0).round_ties_even() as u8
+    round_half_even((c * 255.0) as f64) as u8
 }
 
 #[cfg(test)]

@@ -125,5 +125,5 @@ impl<'a> RasterTarget<'a> {
 /// rounded half to even, as llvmpipe does (docs/MESA-RASTER.md §1).
 #[inline]
 pub fn snap(v: f32) -> i64 {
-    ((v - 0.5) * (1u32 << crate::state::SUBPIXEL_BITS) as f32).round_ties_even() as i64
+    crate::framebuffer::round_half_even(((v - 0.5) * (1u32 << crate::state::SUBPIXEL_BITS) as f32) as f64) as i64
 }
