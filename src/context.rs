@@ -36,6 +36,9 @@ pub struct Context {
     pub transform: TransformState,
     pub raster: RasterState,
     pub fragment: FragmentState,
+    pub fog: crate::fog::FogState,
+    /// glFogCoordPointer (for the vertex arrays).
+    pub fog_coord_array: crate::fog::FogCoordArray,
     pub hints: Hints,
     pub pixel_store: PixelStore,
     pub current: CurrentAttribs,
@@ -64,6 +67,8 @@ impl Context {
             transform: TransformState::new(0, 0),
             raster: RasterState::default(),
             fragment: FragmentState::new(0, 0),
+            fog: crate::fog::FogState::default(),
+            fog_coord_array: crate::fog::FogCoordArray { ty: crate::consts::GL_FLOAT, ..Default::default() },
             hints: Hints::default(),
             pixel_store: PixelStore::default(),
             current: CurrentAttribs::default(),

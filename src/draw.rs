@@ -19,7 +19,7 @@ use glam::{Vec3, Vec4};
 use crate::context::Context;
 use crate::enums::{Capability, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::error::{GlError, GlResult};
-use crate::fragment::{DepthTest, FragmentOps};
+use crate::fragment::FragmentOps;
 use crate::lighting;
 use crate::primitive::{self, QuadDiagonal};
 use crate::raster::{RasterTarget, Varyings};
@@ -129,8 +129,10 @@ impl Context {
         let varyings = self.varyings();
         let unfilled = setup_state.polygon_mode != (PolygonMode::Fill, PolygonMode::Fill);
         let stippled = self.enabled.contains(Capability::PolygonStipple);
+        let polygon_fill = crate::raster::triangle::PolygonFill::for_draw(self);
         let Some(fb) = self.framebuffer.as_mut() else { return };
         let mut target = RasterTarget::new(fb, ops, bounds, varyings);
+        target.polygon = polygon_fill;
         let mut setup = Setup::new(setup_state, &processed, &mut target);
         let clipped = setup.outcodes.iter().any(|&c| c != 0);
         let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
@@ -139,19 +141,21 @@ impl Context {
 
     /// The attributes the rasterizers interpolate for the next draw.
     pub fn varyings(&self) -> Varyings {
-        Varyings { smooth: self.raster.shade_model != ShadeModel::Flat, ..Varyings::default() }
+        let fog = self.enabled.contains(Capability::Fog);
+        Varyings { smooth: self.raster.shade_model != ShadeModel::Flat, fog, ..Varyings::default() }
     }
 
     /// Transform and lighting of a batch.
     fn process_vertices(&self, vertices: &[SubmittedVertex]) -> Vec<ClipVertex> {
         let xf = VertexTransform::new(self);
+        let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
         vertices
             .iter()
             .map(|v| {
                 let eye = xf.eye(v.position);
                 let mut out = ClipVertex { clip: xf.clip(v.position), eye, attrs: [0.0; attr::COUNT], edge_flag: v.attribs.edge_flag };
                 lighting::shade_unlit(v, &mut out);
-                out.attrs[attr::FOG] = eye.z.abs();
+                out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
                 let tex = if xf.texture_is_identity { v.attribs.tex_coord } else { xf.texture * v.attribs.tex_coord };
                 out.set_vec4(attr::TEX, tex);
                 out
@@ -161,10 +165,7 @@ impl Context {
 
     /// The per-fragment operations of the next draw.
     pub fn fragment_ops(&self) -> FragmentOps {
-        let has_depth = self.framebuffer.as_ref().is_some_and(|fb| fb.depth_bits > 0);
-        let depth = (has_depth && self.enabled.contains(Capability::DepthTest))
-            .then_some(DepthTest { func: self.fragment.depth_func, write: self.fragment.depth_mask });
-        FragmentOps { depth, color_mask: self.fragment.color_mask }
+        crate::fragment::FragmentOps::for_draw(self)
     }
 
     /// The rectangle fragments may be written in: the framebuffer, cut by the scissor box.

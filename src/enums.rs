@@ -159,6 +159,84 @@ gl_enum! {
 }
 
 gl_enum! {
+    /// glFog(GL_FOG_MODE).
+    pub enum FogMode {
+        Linear = GL_LINEAR,
+        Exp = GL_EXP,
+        Exp2 = GL_EXP2,
+    }
+}
+
+gl_enum! {
+    /// Source and destination factors of glBlendFunc (GL 1.4 set, with the
+    /// constant-colour factors of GL 1.4 / the imaging subset).
+    pub enum BlendFactor {
+        Zero = GL_ZERO,
+        One = GL_ONE,
+        SrcColor = GL_SRC_COLOR,
+        OneMinusSrcColor = GL_ONE_MINUS_SRC_COLOR,
+        DstColor = GL_DST_COLOR,
+        OneMinusDstColor = GL_ONE_MINUS_DST_COLOR,
+        SrcAlpha = GL_SRC_ALPHA,
+        OneMinusSrcAlpha = GL_ONE_MINUS_SRC_ALPHA,
+        DstAlpha = GL_DST_ALPHA,
+        OneMinusDstAlpha = GL_ONE_MINUS_DST_ALPHA,
+        ConstantColor = GL_CONSTANT_COLOR,
+        OneMinusConstantColor = GL_ONE_MINUS_CONSTANT_COLOR,
+        ConstantAlpha = GL_CONSTANT_ALPHA,
+        OneMinusConstantAlpha = GL_ONE_MINUS_CONSTANT_ALPHA,
+        SrcAlphaSaturate = GL_SRC_ALPHA_SATURATE,
+    }
+}
+
+gl_enum! {
+    /// glBlendEquation.
+    pub enum BlendEquation {
+        Add = GL_FUNC_ADD,
+        Subtract = GL_FUNC_SUBTRACT,
+        ReverseSubtract = GL_FUNC_REVERSE_SUBTRACT,
+        Min = GL_MIN,
+        Max = GL_MAX,
+    }
+}
+
+gl_enum! {
+    /// glStencilOp actions.
+    pub enum StencilOp {
+        Keep = GL_KEEP,
+        Zero = GL_ZERO,
+        Replace = GL_REPLACE,
+        Incr = GL_INCR,
+        Decr = GL_DECR,
+        Invert = GL_INVERT,
+        IncrWrap = GL_INCR_WRAP,
+        DecrWrap = GL_DECR_WRAP,
+    }
+}
+
+gl_enum! {
+    /// glLogicOp.
+    pub enum LogicOp {
+        Clear = GL_CLEAR,
+        And = GL_AND,
+        AndReverse = GL_AND_REVERSE,
+        Copy = GL_COPY,
+        AndInverted = GL_AND_INVERTED,
+        Noop = GL_NOOP,
+        Xor = GL_XOR,
+        Or = GL_OR,
+        Nor = GL_NOR,
+        Equiv = GL_EQUIV,
+        Invert = GL_INVERT,
+        OrReverse = GL_OR_REVERSE,
+        CopyInverted = GL_COPY_INVERTED,
+        OrInverted = GL_OR_INVERTED,
+        Nand = GL_NAND,
+        Set = GL_SET,
+    }
+}
+
+gl_enum! {
     /// Every server-side capability of GL 1.x that glEnable/glDisable accept.
     ///
     /// Mesa also accepts the client arrays here (`glEnable(GL_VERTEX_ARRAY)`),

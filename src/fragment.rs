@@ -1,18 +1,41 @@
 //! Per-fragment operations, in GL order.
 //!
 //! In: spans of fragments from the rasterizers (window x, y, depth already
-//! quantized to the depth buffer's bits, and the interpolated attributes of
+//! quantized to the depth buffer's bits, the interpolated attributes of
 //! `vertex::attr`: primary RGBA in [0, 1] at `attr::COLOR`, and whichever of
 //! secondary colour, fog coordinate, texture coordinate, normal and eye
-//! position the draw's [`crate::raster::Varyings`] asked for). Out: writes
-//! to the framebuffer for the fragments that survive the tests.
+//! position the draw's [`crate::raster::Varyings`] asked for; optionally a
+//! per-fragment coverage for antialiasing). Out: writes to the colour,
+//! depth and stencil buffers for the fragments that survive the tests.
+//!
+//! The stages, in the order [`FragmentOps::process`] runs them:
+//! 1. *(colour sum: the lighting stage's hook goes here, before fog)*
+//! 2. fog (`crate::fog`), on RGB in float;
+//! 3. coverage application: alpha ×= coverage (smooth primitives);
+//! 4. alpha test, on the colour's and the reference's 8-bit values;
+//! 5. stencil test and depth test, with the stencil operations;
+//! 6. conversion to 8 bits (rounding half to even, as llvmpipe);
+//! 7. blending or logic op, in 8-bit fixed point (see [`mul8`]);
+//! 8. colour mask and write.
 //!
 //! Scissoring is done by the rasterizers (they never emit a fragment outside
-//! the scissor box). What a draw needs is decided once in [`FragmentOps::new`];
-//! each stage then runs over a whole span or not at all, so a disabled test
-//! costs one branch per span, not one per pixel.
+//! the scissor box); dithering is accepted and does nothing (llvmpipe does
+//! not dither). What a draw needs is decided once in
+//! `Context::fragment_ops` (draw.rs); each stage then runs over a whole span
+//! or not at all, and stages whose work depends on an enum (blend factor,
+//! stencil op, logic op, compare function) choose their loop by one `match`
+//! per span, so no per-pixel branch tests state that is fixed for the draw.
+//!
+//! Blending is llvmpipe's arithmetic for 8-bit unorm buffers, measured
+//! (`scripts/probes/fragops/f01_blend.c`, `f01_fit.py`): the source colour and
+//! the blend colour are first rounded to 8 bits; each product is
+//! `t = a·b; (t + (t >> 8) + 128) >> 8` (a rounded a·b/255); sums and
+//! differences saturate to [0, 255]. This model reproduces all 143 360
+//! channel values of the probe (every factor, every equation) exactly; float
+//! blending followed by rounding would be off by up to 2/255 on 20–30 % of them.
 
-use crate::enums::CompareFunc;
+use crate::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilOp};
+use crate::fog::Fog;
 use crate::framebuffer::{quantize_channel, Framebuffer};
 use crate::vertex::attr;
 
@@ -29,11 +52,27 @@ pub struct Span {
     /// Interpolated attributes per fragment, laid out as `vertex::attr`.
     pub attrs: [[f32; attr::COUNT]; SPAN_MAX],
     pub depth: [u32; SPAN_MAX],
+    /// Coverage in [0, 1] per fragment, used when `has_coverage` (smooth
+    /// polygons, lines, points): the fragment's alpha is multiplied by it.
+    pub coverage: [f32; SPAN_MAX],
+    pub has_coverage: bool,
+    /// The colour as 8-bit RGBA, made by the conversion stage.
+    pub rgba: [[u8; 4]; SPAN_MAX],
 }
 
 impl Span {
     pub fn new() -> Self {
-        Self { x: 0, y: 0, len: 0, alive: [true; SPAN_MAX], attrs: [[0.0; attr::COUNT]; SPAN_MAX], depth: [0; SPAN_MAX] }
+        Self {
+            x: 0,
+            y: 0,
+            len: 0,
+            alive: [true; SPAN_MAX],
+            attrs: [[0.0; attr::COUNT]; SPAN_MAX],
+            depth: [0; SPAN_MAX],
+            coverage: [1.0; SPAN_MAX],
+            has_coverage: false,
+            rgba: [[0; 4]; SPAN_MAX],
+        }
     }
 
     /// The primary colour of fragment `i`.
@@ -48,7 +87,7 @@ impl Span {
         self.attrs[i][attr::COLOR..attr::COLOR + 4].copy_from_slice(&c);
     }
 
-    /// Starts a span of `len` fragments at (x, y), all alive.
+    /// Starts a span of `len` fragments at (x, y), all alive, full coverage.
     #[inline]
     pub fn reset(&mut self, x: usize, y: usize, len: usize) {
         debug_assert!(len <= SPAN_MAX);
@@ -56,6 +95,11 @@ impl Span {
         self.y = y;
         self.len = len;
         self.alive[..len].fill(true);
+        self.has_coverage = false;
+    }
+
+    fn any_alive(&self) -> bool {
+        self.alive[..self.len].iter().any(|&a| a)
     }
 }
 
@@ -72,36 +116,362 @@ pub struct DepthTest {
     pub write: bool,
 }
 
+/// The alpha test: `alpha8 FUNC reference8` (both rounded to 8 bits, as
+/// llvmpipe compares them: measured by `f02_misc.c`).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct AlphaTest {
+    pub func: CompareFunc,
+    pub reference: u8,
+}
+
+/// The stencil test and operations of a draw (one set for both faces: GL 1.x).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct StencilTest {
+    pub func: CompareFunc,
+    /// Reference, already clamped to the buffer's range.
+    pub reference: u8,
+    pub value_mask: u8,
+    pub write_mask: u8,
+    /// Stencil test fails / passes but depth fails / both pass.
+    pub fail: StencilOp,
+    pub depth_fail: StencilOp,
+    pub pass: StencilOp,
+}
+
+/// Blending of a draw: factors for RGB and for alpha, the equations, the
+/// blend colour in 8 bits.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Blend {
+    pub src_rgb: BlendFactor,
+    pub dst_rgb: BlendFactor,
+    pub src_alpha: BlendFactor,
+    pub dst_alpha: BlendFactor,
+    pub equation: BlendEquation,
+    pub color: [u8; 4],
+}
+
 /// The per-fragment work a draw needs, decided once per draw.
 #[derive(Copy, Clone, Debug)]
 pub struct FragmentOps {
+    /// `None` when fog is off.
+    pub fog: Option<Fog>,
+    pub alpha: Option<AlphaTest>,
+    /// `None` when the stencil test is off or there is no stencil buffer.
+    pub stencil: Option<StencilTest>,
     /// `None` when the depth test is off or there is no depth buffer.
     pub depth: Option<DepthTest>,
+    /// `None` when blending is off (or a logic op replaces it).
+    pub blend: Option<Blend>,
+    pub logic_op: Option<LogicOp>,
     /// Colour write mask R, G, B, A.
     pub color_mask: [bool; 4],
 }
 
 impl FragmentOps {
+    /// No test, no fog, no blending: fragments are written as they come.
+    pub const REPLACE: FragmentOps =
+        FragmentOps { fog: None, alpha: None, stencil: None, depth: None, blend: None, logic_op: None, color_mask: [true; 4] };
+
+    /// What the context's state asks of the next draw's fragments.
+    pub fn for_draw(ctx: &crate::context::Context) -> FragmentOps {
+        use crate::enums::Capability as C;
+        let on = |cap| ctx.enabled.contains(cap);
+        let f = &ctx.fragment;
+        let (depth_bits, stencil_bits) = ctx.framebuffer.as_ref().map_or((0, 0), |fb| (fb.depth_bits, fb.stencil_bits));
+        let depth = (depth_bits > 0 && on(C::DepthTest)).then_some(DepthTest { func: f.depth_func, write: f.depth_mask });
+        let stencil = (stencil_bits > 0 && on(C::StencilTest)).then(|| {
+            let s = &f.stencil;
+            let max = ((1u32 << stencil_bits.min(8)) - 1) as i32;
+            StencilTest {
+                func: s.func,
+                reference: s.reference.clamp(0, max) as u8,
+                value_mask: s.value_mask as u8,
+                write_mask: s.write_mask as u8,
+                fail: s.fail,
+                depth_fail: s.depth_fail,
+                pass: s.depth_pass,
+            }
+        });
+        let alpha = (on(C::AlphaTest) && f.alpha_func != CompareFunc::Always)
+            .then_some(AlphaTest { func: f.alpha_func, reference: quantize_channel(f.alpha_ref) });
+        let logic_op = (on(C::ColorLogicOp) && f.logic_op != LogicOp::Copy).then_some(f.logic_op);
+        let b = &f.blend;
+        let blend = (on(C::Blend) && !on(C::ColorLogicOp)).then_some(Blend {
+            src_rgb: b.src_rgb,
+            dst_rgb: b.dst_rgb,
+            src_alpha: b.src_alpha,
+            dst_alpha: b.dst_alpha,
+            equation: b.equation,
+            color: b.color.map(quantize_channel),
+        });
+        let fog = on(C::Fog).then(|| Fog::new(&ctx.fog));
+        FragmentOps { fog, alpha, stencil, depth, blend, logic_op, color_mask: f.color_mask }
+    }
+
     /// Runs every enabled operation on `span` and writes the survivors.
     pub fn process(&self, fb: &mut Framebuffer, span: &mut Span) {
-        if let Some(depth) = self.depth {
-            depth_test(fb, span, depth);
+        // (The colour sum of the lighting stage belongs here, before fog.)
+        if let Some(fog) = &self.fog {
+            fog.apply(span);
+        }
+        if span.has_coverage {
+            apply_coverage(span);
+        }
+        if let Some(alpha) = self.alpha {
+            alpha_test(span, alpha);
+        }
+        match (self.stencil, self.depth) {
+            (Some(stencil), depth) => stencil_and_depth(fb, span, stencil, depth),
+            (None, Some(depth)) => depth_test(fb, span, depth),
+            (None, None) => {}
+        }
+        if (self.alpha.is_some() || self.stencil.is_some() || self.depth.is_some()) && !span.any_alive() {
+            return;
+        }
+        to_bytes(span);
+        if let Some(op) = self.logic_op {
+            logic_op(fb, span, op);
+        } else if let Some(blend) = self.blend {
+            blend_span(fb, span, &blend);
         }
         write_color(fb, span, self.color_mask);
     }
 }
 
+fn apply_coverage(span: &mut Span) {
+    for i in 0..span.len {
+        span.attrs[i][attr::COLOR + 3] *= span.coverage[i];
+    }
+}
+
+/// Runs `$body` with `$cmp` bound to the comparison `func` names: one copy
+/// of the loop per function, each with its comparison inlined.
+macro_rules! with_compare {
+    ($func:expr, $cmp:ident => $body:block) => {
+        match $func {
+            CompareFunc::Never => { let $cmp = |_: u32, _: u32| false; $body }
+            CompareFunc::Less => { let $cmp = |a: u32, b: u32| a < b; $body }
+            CompareFunc::Equal => { let $cmp = |a: u32, b: u32| a == b; $body }
+            CompareFunc::Lequal => { let $cmp = |a: u32, b: u32| a <= b; $body }
+            CompareFunc::Greater => { let $cmp = |a: u32, b: u32| a > b; $body }
+            CompareFunc::Notequal => { let $cmp = |a: u32, b: u32| a != b; $body }
+            CompareFunc::Gequal => { let $cmp = |a: u32, b: u32| a >= b; $body }
+            CompareFunc::Always => { let $cmp = |_: u32, _: u32| true; $body }
+        }
+    };
+}
+
+fn alpha_test(span: &mut Span, test: AlphaTest) {
+    let reference = test.reference as u32;
+    with_compare!(test.func, cmp => {
+        for i in 0..span.len {
+            span.alive[i] &= cmp(quantize_channel(span.attrs[i][attr::COLOR + 3]) as u32, reference);
+        }
+    });
+}
+
 fn depth_test(fb: &mut Framebuffer, span: &mut Span, test: DepthTest) {
     let row = span.y * fb.width + span.x;
     let stored = &mut fb.depth[row..row + span.len];
-    for i in 0..span.len {
-        if span.alive[i] {
-            let pass = test.func.test(span.depth[i], stored[i]);
+    with_compare!(test.func, cmp => {
+        for i in 0..span.len {
+            let pass = span.alive[i] && cmp(span.depth[i], stored[i]);
             span.alive[i] = pass;
             if pass && test.write {
                 stored[i] = span.depth[i];
             }
         }
+    });
+}
+
+/// A stencil operation applied to a stored value.
+#[inline(always)]
+fn stencil_value(op: StencilOp, old: u8, reference: u8) -> u8 {
+    match op {
+        StencilOp::Keep => old,
+        StencilOp::Zero => 0,
+        StencilOp::Replace => reference,
+        StencilOp::Incr => old.saturating_add(1),
+        StencilOp::Decr => old.saturating_sub(1),
+        StencilOp::Invert => !old,
+        StencilOp::IncrWrap => old.wrapping_add(1),
+        StencilOp::DecrWrap => old.wrapping_sub(1),
+    }
+}
+
+/// Stencil test, then the depth test for the fragments that pass it, then
+/// the stencil operation each fragment's outcome selects.
+fn stencil_and_depth(fb: &mut Framebuffer, span: &mut Span, st: StencilTest, depth: Option<DepthTest>) {
+    let row = span.y * fb.width + span.x;
+    let len = span.len;
+    // 0: stencil failed, 1: depth failed, 2: both passed; 3: dead already.
+    let mut outcome = [3u8; SPAN_MAX];
+    {
+        let stencil = &fb.stencil[row..row + len];
+        let masked_ref = (st.reference & st.value_mask) as u32;
+        let mask = st.value_mask;
+        with_compare!(st.func, cmp => {
+            for i in 0..len {
+                if span.alive[i] {
+                    let pass = cmp(masked_ref, (stencil[i] & mask) as u32);
+                    outcome[i] = if pass { 2 } else { 0 };
+                    span.alive[i] = pass;
+                }
+            }
+        });
+    }
+    if let Some(depth) = depth {
+        depth_test(fb, span, depth);
+        for i in 0..len {
+            if outcome[i] == 2 && !span.alive[i] {
+                outcome[i] = 1;
+            }
+        }
+    }
+    let ops = [st.fail, st.depth_fail, st.pass];
+    if ops.iter().all(|&op| op == StencilOp::Keep) || st.write_mask == 0 {
+        return;
+    }
+    let stencil = &mut fb.stencil[row..row + len];
+    let wm = st.write_mask;
+    for i in 0..len {
+        if let Some(&op) = ops.get(outcome[i] as usize) {
+            let old = stencil[i];
+            let new = stencil_value(op, old, st.reference);
+            stencil[i] = (old & !wm) | (new & wm);
+        }
+    }
+}
+
+fn to_bytes(span: &mut Span) {
+    for i in 0..span.len {
+        let a = &span.attrs[i];
+        span.rgba[i] = [
+            quantize_channel(a[attr::COLOR]),
+            quantize_channel(a[attr::COLOR + 1]),
+            quantize_channel(a[attr::COLOR + 2]),
+            quantize_channel(a[attr::COLOR + 3]),
+        ];
+    }
+}
+
+/// The destination pixels under `span` as RGBA (alpha 255 without an alpha channel).
+fn read_destination(fb: &Framebuffer, span: &Span, out: &mut [[u8; 4]; SPAN_MAX]) {
+    let layout = fb.layout;
+    let (rgb, alpha) = layout.format.offsets();
+    let bpp = layout.format.bytes_per_pixel();
+    let start = layout.offset(span.x, span.y);
+    let row = &fb.color_bytes()[start..start + span.len * bpp];
+    for (px, o) in row.chunks_exact(bpp).zip(out.iter_mut()) {
+        *o = [px[rgb[0]], px[rgb[1]], px[rgb[2]], alpha.map_or(255, |a| px[a])];
+    }
+}
+
+/// a·b/255 as llvmpipe rounds it for 8-bit unorm values.
+#[inline(always)]
+pub fn mul8(a: u8, b: u8) -> u8 {
+    let t = a as u32 * b as u32;
+    ((t + (t >> 8) + 0x80) >> 8) as u8
+}
+
+/// Fills `out[i][ch]` for `ch` in `channels` with factor `f` (one loop per factor).
+fn blend_factors(
+    f: BlendFactor,
+    channels: std::ops::Range<usize>,
+    len: usize,
+    src: &[[u8; 4]; SPAN_MAX],
+    dst: &[[u8; 4]; SPAN_MAX],
+    constant: [u8; 4],
+    out: &mut [[u8; 4]; SPAN_MAX],
+) {
+    let alpha_slot = channels.start == 3;
+    let (c0, c1) = (channels.start, channels.end);
+    use BlendFactor as F;
+    match f {
+        F::Zero => fill(out, len, c0, c1, |_, _| 0),
+        F::One => fill(out, len, c0, c1, |_, _| 255),
+        F::SrcColor => fill(out, len, c0, c1, |i, ch| src[i][ch]),
+        F::OneMinusSrcColor => fill(out, len, c0, c1, |i, ch| 255 - src[i][ch]),
+        F::DstColor => fill(out, len, c0, c1, |i, ch| dst[i][ch]),
+        F::OneMinusDstColor => fill(out, len, c0, c1, |i, ch| 255 - dst[i][ch]),
+        F::SrcAlpha => fill(out, len, c0, c1, |i, _| src[i][3]),
+        F::OneMinusSrcAlpha => fill(out, len, c0, c1, |i, _| 255 - src[i][3]),
+        F::DstAlpha => fill(out, len, c0, c1, |i, _| dst[i][3]),
+        F::OneMinusDstAlpha => fill(out, len, c0, c1, |i, _| 255 - dst[i][3]),
+        F::ConstantColor => fill(out, len, c0, c1, |_, ch| constant[ch]),
+        F::OneMinusConstantColor => fill(out, len, c0, c1, |_, ch| 255 - constant[ch]),
+        F::ConstantAlpha => fill(out, len, c0, c1, |_, _| constant[3]),
+        F::OneMinusConstantAlpha => fill(out, len, c0, c1, |_, _| 255 - constant[3]),
+        F::SrcAlphaSaturate if alpha_slot => fill(out, len, c0, c1, |_, _| 255),
+        F::SrcAlphaSaturate => fill(out, len, c0, c1, |i, _| src[i][3].min(255 - dst[i][3])),
+    }
+}
+
+/// `out[i][ch] = g(i, ch)` for the span's fragments and channels `c0..c1`.
+#[inline(always)]
+fn fill(out: &mut [[u8; 4]; SPAN_MAX], len: usize, c0: usize, c1: usize, g: impl Fn(usize, usize) -> u8) {
+    for (i, o) in out[..len].iter_mut().enumerate() {
+        for ch in c0..c1 {
+            o[ch] = g(i, ch);
+        }
+    }
+}
+
+fn blend_span(fb: &Framebuffer, span: &mut Span, blend: &Blend) {
+    let len = span.len;
+    let mut dst = [[0u8; 4]; SPAN_MAX];
+    read_destination(fb, span, &mut dst);
+    let src = span.rgba;
+    let (mut sf, mut df) = ([[0u8; 4]; SPAN_MAX], [[0u8; 4]; SPAN_MAX]);
+    if !matches!(blend.equation, BlendEquation::Min | BlendEquation::Max) {
+        blend_factors(blend.src_rgb, 0..3, len, &src, &dst, blend.color, &mut sf);
+        blend_factors(blend.src_alpha, 3..4, len, &src, &dst, blend.color, &mut sf);
+        blend_factors(blend.dst_rgb, 0..3, len, &src, &dst, blend.color, &mut df);
+        blend_factors(blend.dst_alpha, 3..4, len, &src, &dst, blend.color, &mut df);
+    }
+    let out = &mut span.rgba;
+    match blend.equation {
+        BlendEquation::Add => fill(out, len, 0, 4, |i, c| mul8(src[i][c], sf[i][c]).saturating_add(mul8(dst[i][c], df[i][c]))),
+        BlendEquation::Subtract => {
+            fill(out, len, 0, 4, |i, c| mul8(src[i][c], sf[i][c]).saturating_sub(mul8(dst[i][c], df[i][c])))
+        }
+        BlendEquation::ReverseSubtract => {
+            fill(out, len, 0, 4, |i, c| mul8(dst[i][c], df[i][c]).saturating_sub(mul8(src[i][c], sf[i][c])))
+        }
+        // GL 1.4: MIN and MAX ignore the factors.
+        BlendEquation::Min => fill(out, len, 0, 4, |i, c| src[i][c].min(dst[i][c])),
+        BlendEquation::Max => fill(out, len, 0, 4, |i, c| src[i][c].max(dst[i][c])),
+    }
+}
+
+fn logic_op(fb: &Framebuffer, span: &mut Span, op: LogicOp) {
+    let len = span.len;
+    let mut dst = [[0u8; 4]; SPAN_MAX];
+    read_destination(fb, span, &mut dst);
+    let src = span.rgba;
+    let out = &mut span.rgba;
+    #[inline(always)]
+    fn run(out: &mut [[u8; 4]; SPAN_MAX], len: usize, src: &[[u8; 4]; SPAN_MAX], dst: &[[u8; 4]; SPAN_MAX], f: impl Fn(u8, u8) -> u8) {
+        fill(out, len, 0, 4, |i, c| f(src[i][c], dst[i][c]))
+    }
+    use LogicOp as L;
+    match op {
+        L::Clear => run(out, len, &src, &dst, |_, _| 0),
+        L::And => run(out, len, &src, &dst, |s, d| s & d),
+        L::AndReverse => run(out, len, &src, &dst, |s, d| s & !d),
+        L::Copy => run(out, len, &src, &dst, |s, _| s),
+        L::AndInverted => run(out, len, &src, &dst, |s, d| !s & d),
+        L::Noop => run(out, len, &src, &dst, |_, d| d),
+        L::Xor => run(out, len, &src, &dst, |s, d| s ^ d),
+        L::Or => run(out, len, &src, &dst, |s, d| s | d),
+        L::Nor => run(out, len, &src, &dst, |s, d| !(s | d)),
+        L::Equiv => run(out, len, &src, &dst, |s, d| !(s ^ d)),
+        L::Invert => run(out, len, &src, &dst, |_, d| !d),
+        L::OrReverse => run(out, len, &src, &dst, |s, d| s | !d),
+        L::CopyInverted => run(out, len, &src, &dst, |s, _| !s),
+        L::OrInverted => run(out, len, &src, &dst, |s, d| !s | d),
+        L::Nand => run(out, len, &src, &dst, |s, d| !(s & d)),
+        L::Set => run(out, len, &src, &dst, |_, _| 255),
     }
 }
 
@@ -117,22 +487,22 @@ fn write_color(fb: &mut Framebuffer, span: &Span, mask: [bool; 4]) {
         if !span.alive[i] {
             continue;
         }
-        let c = span.color(i);
+        let c = span.rgba[i];
         if all {
-            px[rgb[0]] = quantize_channel(c[0]);
-            px[rgb[1]] = quantize_channel(c[1]);
-            px[rgb[2]] = quantize_channel(c[2]);
+            px[rgb[0]] = c[0];
+            px[rgb[1]] = c[1];
+            px[rgb[2]] = c[2];
             if let Some(a) = alpha {
-                px[a] = quantize_channel(c[3]);
+                px[a] = c[3];
             }
         } else {
             for ch in 0..3 {
                 if mask[ch] {
-                    px[rgb[ch]] = quantize_channel(c[ch]);
+                    px[rgb[ch]] = c[ch];
                 }
             }
             if let (Some(a), true) = (alpha, mask[3]) {
-                px[a] = quantize_channel(c[3]);
+                px[a] = c[3];
             }
         }
     }
@@ -143,11 +513,19 @@ mod tests {
     use super::*;
     use crate::framebuffer::ColorFormat;
 
+    fn one(fb: &mut Framebuffer, ops: &FragmentOps, x: usize, color: [f32; 4], depth: u32) {
+        let mut span = Span::new();
+        span.reset(x, 0, 1);
+        span.depth[0] = depth;
+        span.set_color(0, color);
+        ops.process(fb, &mut span);
+    }
+
     #[test]
     fn depth_test_kills_and_writes() {
         let mut fb = Framebuffer::owned(ColorFormat::Rgba, 4, 1, 16, 0);
         fb.depth[1] = 100;
-        let ops = FragmentOps { depth: Some(DepthTest { func: CompareFunc::Less, write: true }), color_mask: [true; 4] };
+        let ops = FragmentOps { depth: Some(DepthTest { func: CompareFunc::Less, write: true }), ..FragmentOps::REPLACE };
         let mut span = Span::new();
         span.reset(0, 0, 2);
         span.depth[0] = 200;
@@ -164,12 +542,140 @@ mod tests {
     #[test]
     fn color_mask_keeps_masked_channels() {
         let mut fb = Framebuffer::owned(ColorFormat::Rgb, 2, 1, 0, 0);
-        let ops = FragmentOps { depth: None, color_mask: [false, true, false, true] };
+        let ops = FragmentOps { color_mask: [false, true, false, true], ..FragmentOps::REPLACE };
         let mut span = Span::new();
         span.reset(1, 0, 1);
         span.set_color(0, [1.0, 0.5, 1.0, 1.0]);
         ops.process(&mut fb, &mut span);
         assert_eq!(fb.read_rgba(1, 0), [0, 128, 0, 255]);
+    }
+
+    #[test]
+    fn mul8_is_a_rounded_product() {
+        for a in 0..=255u32 {
+            for b in 0..=255u32 {
+                let exact = (a * b) as f64 / 255.0;
+                let got = mul8(a as u8, b as u8) as f64;
+                assert!((got - exact).abs() <= 0.5 + 1e-9, "{a}·{b}: {got} vs {exact}");
+            }
+        }
+        assert_eq!(mul8(255, 255), 255);
+        assert_eq!(mul8(255, 0), 0);
+    }
+
+    #[test]
+    fn blending_source_alpha_over() {
+        let mut fb = Framebuffer::owned(ColorFormat::Rgba, 1, 1, 0, 0);
+        fb.clear_color(fb.bounds(), [200, 100, 0, 255], [true; 4]);
+        let blend = Blend {
+            src_rgb: BlendFactor::SrcAlpha,
+            dst_rgb: BlendFactor::OneMinusSrcAlpha,
+            src_alpha: BlendFactor::One,
+            dst_alpha: BlendFactor::Zero,
+            equation: BlendEquation::Add,
+            color: [0; 4],
+        };
+        let ops = FragmentOps { blend: Some(blend), ..FragmentOps::REPLACE };
+        one(&mut fb, &ops, 0, [0.0, 0.0, 1.0, 0.5], 0);
+        // s = (0, 0, 255, 128): 255·128/255 + 200·127/255 ...
+        assert_eq!(fb.read_rgba(0, 0), [mul8(200, 127), mul8(100, 127), mul8(255, 128), 128]);
+    }
+
+    #[test]
+    fn stencil_ops_follow_the_outcome() {
+        let mut fb = Framebuffer::owned(ColorFormat::Rgba, 3, 1, 24, 8);
+        fb.stencil.copy_from_slice(&[1, 5, 5]);
+        fb.depth[2] = 0;
+        let st = StencilTest {
+            func: CompareFunc::Equal,
+            reference: 5,
+            value_mask: 0xff,
+            write_mask: 0x0f,
+            fail: StencilOp::Invert,
+            depth_fail: StencilOp::Zero,
+            pass: StencilOp::Incr,
+        };
+        let ops = FragmentOps {
+            stencil: Some(st),
+            depth: Some(DepthTest { func: CompareFunc::Less, write: true }),
+            ..FragmentOps::REPLACE
+        };
+        let mut span = Span::new();
+        span.reset(0, 0, 3);
+        span.depth[..3].fill(100);
+        ops.process(&mut fb, &mut span);
+        // 0: stencil fails → invert under mask 0x0f: 1 → 0x0e; 1: passes both → 6;
+        // 2: depth fails (stored 0) → zero.
+        assert_eq!(fb.stencil, vec![0x0e, 6, 0]);
+        assert_eq!(span.alive[..3], [false, true, false]);
+    }
+
+    #[test]
+    fn alpha_test_compares_8_bit_values() {
+        let mut fb = Framebuffer::owned(ColorFormat::Rgba, 2, 1, 0, 0);
+        let ops = FragmentOps { alpha: Some(AlphaTest { func: CompareFunc::Equal, reference: 128 }), ..FragmentOps::REPLACE };
+        one(&mut fb, &ops, 0, [1.0, 1.0, 1.0, 128.0 / 255.0], 0);
+        one(&mut fb, &ops, 1, [1.0, 1.0, 1.0, 0.4], 0);
+        assert_eq!(fb.read_rgba(0, 0)[0], 255);
+        assert_eq!(fb.read_rgba(1, 0)[0], 0);
+    }
+
+    #[test]
+    fn logic_op_xor() {
+        let mut fb = Framebuffer::owned(ColorFormat::Rgba, 1, 1, 0, 0);
+        fb.clear_color(fb.bounds(), [0x0f, 0xff, 0x00, 0xaa], [true; 4]);
+        let ops = FragmentOps { logic_op: Some(LogicOp::Xor), ..FragmentOps::REPLACE };
+        one(&mut fb, &ops, 0, [1.0, 1.0, 0.0, 0.0], 0);
+        assert_eq!(fb.read_rgba(0, 0), [0xf0, 0x00, 0x00, 0xaa]);
+    }
+}
+
+mod queries {
+    use crate::consts::*;
+    use crate::context::Context;
+    use crate::fog::FogSource;
+    use crate::query::Value;
+
+    impl Context {
+        /// glGet pnames of fog and the per-fragment operations.
+        pub fn query_fragment(&self, pname: u32) -> Option<Value> {
+            let f = &self.fragment;
+            let s = &f.stencil;
+            let b = &f.blend;
+            let fog = &self.fog;
+            let mask = |m: u32| Value::int(m as i32 as i64);
+            Some(match pname {
+                GL_FOG_MODE => Value::enum_(fog.mode.to_gl()),
+                GL_FOG_DENSITY => Value::float(fog.density as f64),
+                GL_FOG_START => Value::float(fog.start as f64),
+                GL_FOG_END => Value::float(fog.end as f64),
+                GL_FOG_INDEX => Value::float(fog.index as f64),
+                GL_FOG_COLOR => Value::Normalized(fog.color.map(|c| c as f64).to_vec()),
+                GL_FOG_COORD_SRC => Value::enum_(match fog.source {
+                    FogSource::FragmentDepth => GL_FRAGMENT_DEPTH,
+                    FogSource::FogCoord => GL_FOG_COORD,
+                }),
+                GL_FOG_COORD_ARRAY_TYPE => Value::enum_(self.fog_coord_array.ty),
+                GL_FOG_COORD_ARRAY_STRIDE => Value::int(self.fog_coord_array.stride as i64),
+                GL_ALPHA_TEST_FUNC => Value::enum_(f.alpha_func.to_gl()),
+                GL_ALPHA_TEST_REF => Value::Normalized(vec![f.alpha_ref as f64]),
+                GL_STENCIL_FUNC => Value::enum_(s.func.to_gl()),
+                GL_STENCIL_REF => Value::int(s.reference as i64),
+                GL_STENCIL_VALUE_MASK => mask(s.value_mask),
+                GL_STENCIL_WRITEMASK => mask(s.write_mask),
+                GL_STENCIL_FAIL => Value::enum_(s.fail.to_gl()),
+                GL_STENCIL_PASS_DEPTH_FAIL => Value::enum_(s.depth_fail.to_gl()),
+                GL_STENCIL_PASS_DEPTH_PASS => Value::enum_(s.depth_pass.to_gl()),
+                GL_BLEND_SRC | GL_BLEND_SRC_RGB => Value::enum_(b.src_rgb.to_gl()),
+                GL_BLEND_DST | GL_BLEND_DST_RGB => Value::enum_(b.dst_rgb.to_gl()),
+                GL_BLEND_SRC_ALPHA => Value::enum_(b.src_alpha.to_gl()),
+                GL_BLEND_DST_ALPHA => Value::enum_(b.dst_alpha.to_gl()),
+                GL_BLEND_EQUATION => Value::enum_(b.equation.to_gl()),
+                GL_BLEND_COLOR => Value::Normalized(b.color.map(|c| c as f64).to_vec()),
+                GL_LOGIC_OP_MODE => Value::enum_(f.logic_op.to_gl()),
+                _ => return None,
+            })
+        }
     }
 }
 
@@ -178,7 +684,7 @@ mod commands {
 
     use crate::consts::*;
     use crate::context::Context;
-    use crate::enums::CompareFunc;
+    use crate::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilOp};
     use crate::error::{GlError, GlResult};
     use crate::framebuffer::{quantize_channel, quantize_depth};
     use crate::state::Rect;
@@ -230,6 +736,69 @@ mod commands {
             Ok(())
         }
 
+        /// glAlphaFunc (the reference is clamped to [0, 1]).
+        pub fn alpha_func(&mut self, func: CompareFunc, reference: f32) -> GlResult {
+            self.state_change()?;
+            self.fragment.alpha_func = func;
+            self.fragment.alpha_ref = if reference.is_nan() { 0.0 } else { reference.clamp(0.0, 1.0) };
+            Ok(())
+        }
+
+        pub fn stencil_func(&mut self, func: CompareFunc, reference: i32, mask: u32) -> GlResult {
+            self.state_change()?;
+            let s = &mut self.fragment.stencil;
+            s.func = func;
+            s.reference = reference;
+            s.value_mask = mask;
+            Ok(())
+        }
+
+        pub fn stencil_op(&mut self, fail: StencilOp, depth_fail: StencilOp, depth_pass: StencilOp) -> GlResult {
+            self.state_change()?;
+            let s = &mut self.fragment.stencil;
+            s.fail = fail;
+            s.depth_fail = depth_fail;
+            s.depth_pass = depth_pass;
+            Ok(())
+        }
+
+        pub fn stencil_mask(&mut self, mask: u32) -> GlResult {
+            self.state_change()?;
+            self.fragment.stencil.write_mask = mask;
+            Ok(())
+        }
+
+        /// glBlendFuncSeparate (glBlendFunc sets both pairs). GL 1.4 allows
+        /// SRC_ALPHA_SATURATE only as a source factor.
+        pub fn blend_func(&mut self, src_rgb: BlendFactor, dst_rgb: BlendFactor, src_alpha: BlendFactor, dst_alpha: BlendFactor) -> GlResult {
+            self.state_change()?;
+            if dst_rgb == BlendFactor::SrcAlphaSaturate || dst_alpha == BlendFactor::SrcAlphaSaturate {
+                return Err(GlError::InvalidEnum);
+            }
+            let b = &mut self.fragment.blend;
+            (b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha) = (src_rgb, dst_rgb, src_alpha, dst_alpha);
+            Ok(())
+        }
+
+        pub fn blend_equation(&mut self, equation: BlendEquation) -> GlResult {
+            self.state_change()?;
+            self.fragment.blend.equation = equation;
+            Ok(())
+        }
+
+        /// glBlendColor (clamped to [0, 1], as GL 1.x says).
+        pub fn blend_color(&mut self, color: [f32; 4]) -> GlResult {
+            self.state_change()?;
+            self.fragment.blend.color = color.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
+            Ok(())
+        }
+
+        pub fn logic_op(&mut self, op: LogicOp) -> GlResult {
+            self.state_change()?;
+            self.fragment.logic_op = op;
+            Ok(())
+        }
+
         /// glClear: the buffers in `mask`, inside the scissor box when it is on.
         pub fn clear(&mut self, mask: u32) -> GlResult {
             self.state_change()?;
@@ -242,7 +811,7 @@ mod commands {
                 return Ok(());
             }
             let state = self.fragment;
-            let stencil_mask = 0xff;
+            let stencil_mask = state.stencil.write_mask as u8;
             let Some(fb) = self.framebuffer.as_mut() else { return Ok(()) };
             if mask & GL_COLOR_BUFFER_BIT != 0 {
                 let c = state.clear_color.to_array().map(quantize_channel);

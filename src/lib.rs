@@ -19,6 +19,7 @@ pub mod display_list;
 pub mod draw;
 pub mod enums;
 pub mod error;
+pub mod fog;
 pub mod fragment;
 pub mod framebuffer;
 pub mod lighting;

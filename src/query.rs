@@ -26,16 +26,16 @@ pub enum Value {
 }
 
 impl Value {
-    fn int(v: i64) -> Self {
+    pub fn int(v: i64) -> Self {
         Value::Ints(vec![v])
     }
-    fn enum_(v: u32) -> Self {
+    pub fn enum_(v: u32) -> Self {
         Value::Ints(vec![v as i64])
     }
-    fn bool(v: bool) -> Self {
+    pub fn bool(v: bool) -> Self {
         Value::Bools(vec![v])
     }
-    fn float(v: f64) -> Self {
+    pub fn float(v: f64) -> Self {
         Value::Floats(vec![v])
     }
 
@@ -98,7 +98,7 @@ impl Context {
         if let Ok(cap) = Capability::try_from(pname) {
             return Ok(Value::bool(self.is_enabled(cap)));
         }
-        self.query_core(pname).ok_or(GlError::InvalidEnum)
+        self.query_core(pname).or_else(|| self.query_fragment(pname)).ok_or(GlError::InvalidEnum)
     }
 
     fn query_core(&self, pname: u32) -> Option<Value> {

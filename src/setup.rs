@@ -33,6 +33,8 @@ pub struct SetupState {
     pub two_sided: bool,
     pub point_size: f32,
     pub line_width: f32,
+    /// glPolygonOffset and which polygon modes it applies to.
+    pub offset: triangle::PolygonOffset,
 }
 
 impl SetupState {
@@ -57,6 +59,7 @@ impl SetupState {
             two_sided: ctx.two_sided_lighting(),
             point_size: r.point_size.min(MAX_POINT_SIZE),
             line_width: r.line_width.min(MAX_LINE_WIDTH),
+            offset: triangle::PolygonOffset::for_draw(ctx),
         }
     }
 }
@@ -202,6 +205,18 @@ impl Setup<'_, '_, '_> {
                 }
             }
             let mode = if front { self.state.polygon_mode.0 } else { self.state.polygon_mode.1 };
+            let o = &self.state.offset;
+            let offset = match mode {
+                PolygonMode::Fill => o.fill,
+                PolygonMode::Line => o.line,
+                PolygonMode::Point => o.point,
+            };
+            let dz = if offset { o.delta(&window) } else { 0.0 };
+            if dz != 0.0 {
+                for w in window.iter_mut() {
+                    w.z += dz;
+                }
+            }
             match mode {
                 PolygonMode::Fill => {
                     for i in 1..window.len() - 1 {
@@ -220,6 +235,7 @@ impl Setup<'_, '_, '_> {
                 PolygonMode::Point => {
                     for w in points.iter().flatten() {
                         let mut w = *w;
+                        w.z += dz;
                         if !front && self.state.two_sided {
                             w.attrs.copy_within(attr::BACK_COLOR..attr::BACK_COLOR + 4, attr::COLOR);
                         }

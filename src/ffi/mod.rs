@@ -11,6 +11,7 @@
 #![allow(unsafe_code)]
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
+mod fragment;
 mod gl;
 mod osmesa;
 mod stubs;

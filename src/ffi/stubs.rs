@@ -11,9 +11,6 @@ pub extern "C" fn glAccum() {}
 pub extern "C" fn glActiveTexture() {}
 
 #[no_mangle]
-pub extern "C" fn glAlphaFunc() {}
-
-#[no_mangle]
 pub extern "C" fn glAreTexturesResident() -> u8 {
     0
 }
@@ -26,18 +23,6 @@ pub extern "C" fn glBindTexture() {}
 
 #[no_mangle]
 pub extern "C" fn glBitmap() {}
-
-#[no_mangle]
-pub extern "C" fn glBlendColor() {}
-
-#[no_mangle]
-pub extern "C" fn glBlendEquation() {}
-
-#[no_mangle]
-pub extern "C" fn glBlendFunc() {}
-
-#[no_mangle]
-pub extern "C" fn glBlendFuncSeparate() {}
 
 #[no_mangle]
 pub extern "C" fn glClearAccum() {}
@@ -199,33 +184,6 @@ pub extern "C" fn glEvalPoint2() {}
 pub extern "C" fn glFeedbackBuffer() {}
 
 #[no_mangle]
-pub extern "C" fn glFogCoordPointer() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordd() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoorddv() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordf() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordfv() {}
-
-#[no_mangle]
-pub extern "C" fn glFogf() {}
-
-#[no_mangle]
-pub extern "C" fn glFogfv() {}
-
-#[no_mangle]
-pub extern "C" fn glFogi() {}
-
-#[no_mangle]
-pub extern "C" fn glFogiv() {}
-
-#[no_mangle]
 pub extern "C" fn glGenTextures() {}
 
 #[no_mangle]
@@ -299,9 +257,6 @@ pub extern "C" fn glGetPixelMapusv() {}
 
 #[no_mangle]
 pub extern "C" fn glGetPointerv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetPolygonStipple() {}
 
 #[no_mangle]
 pub extern "C" fn glGetSeparableFilter() {}
@@ -415,9 +370,6 @@ pub extern "C" fn glLineStipple() {}
 
 #[no_mangle]
 pub extern "C" fn glLoadName() {}
-
-#[no_mangle]
-pub extern "C" fn glLogicOp() {}
 
 #[no_mangle]
 pub extern "C" fn glMap1d() {}
@@ -597,12 +549,6 @@ pub extern "C" fn glPointParameteri() {}
 pub extern "C" fn glPointParameteriv() {}
 
 #[no_mangle]
-pub extern "C" fn glPolygonOffset() {}
-
-#[no_mangle]
-pub extern "C" fn glPolygonStipple() {}
-
-#[no_mangle]
 pub extern "C" fn glPopAttrib() {}
 
 #[no_mangle]
@@ -768,15 +714,6 @@ pub extern "C" fn glSelectBuffer() {}
 
 #[no_mangle]
 pub extern "C" fn glSeparableFilter2D() {}
-
-#[no_mangle]
-pub extern "C" fn glStencilFunc() {}
-
-#[no_mangle]
-pub extern "C" fn glStencilMask() {}
-
-#[no_mangle]
-pub extern "C" fn glStencilOp() {}
 
 #[no_mangle]
 pub extern "C" fn glTexCoordPointer() {}

@@ -89,13 +89,15 @@ pub struct RasterTarget<'a> {
     pub interpolated: Vec<usize>,
     pub constant: Vec<usize>,
     pub span: Box<Span>,
+    /// Polygon stipple and smoothing of filled polygons (`triangle.rs`).
+    pub polygon: triangle::PolygonFill,
 }
 
 impl<'a> RasterTarget<'a> {
     pub fn new(fb: &'a mut Framebuffer, ops: FragmentOps, bounds: Rect, varyings: Varyings) -> Self {
         let (mut interpolated, mut constant) = (Vec::new(), Vec::new());
         varyings.indices(&mut interpolated, &mut constant);
-        Self { fb, ops, bounds, varyings, interpolated, constant, span: Box::new(Span::new()) }
+        Self { fb, ops, bounds, varyings, interpolated, constant, span: Box::new(Span::new()), polygon: triangle::PolygonFill::default() }
     }
 
     /// Writes fragment `i` of the span: the constant attributes from `v`, the

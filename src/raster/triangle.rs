@@ -15,7 +15,11 @@
 //! perspective-correctly (both as llvmpipe).
 
 use super::{snap, RasterTarget, WindowVertex};
+use crate::context::Context;
+use crate::enums::Capability;
+use crate::error::GlResult;
 use crate::fragment::SPAN_MAX;
+use crate::state::PixelStoreModes;
 use crate::framebuffer::quantize_depth;
 use crate::vertex::attr;
 
@@ -95,9 +99,142 @@ fn div_ceil(a: i64, b: i64) -> i64 {
     -((-a).div_euclid(b))
 }
 
+/// How a draw fills polygons beyond plain coverage, decided once per draw.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub struct PolygonFill {
+    /// GL_POLYGON_STIPPLE: row `y mod 32` of the pattern, bit `x mod 32` set
+    /// where fragments survive (window coordinates).
+    pub stipple: Option<[u32; 32]>,
+    /// GL_POLYGON_SMOOTH: coverage of each pixel square goes to alpha.
+    pub smooth: bool,
+}
+
+impl PolygonFill {
+    pub fn for_draw(ctx: &Context) -> Self {
+        let stipple = ctx.enabled.contains(Capability::PolygonStipple).then_some(ctx.raster.polygon_stipple);
+        // An all-ones pattern changes nothing: no per-fragment work.
+        let stipple = stipple.filter(|rows| rows.iter().any(|&r| r != !0));
+        PolygonFill { stipple, smooth: ctx.enabled.contains(Capability::PolygonSmooth) }
+    }
+}
+
+/// Kills the fragments of the span that the stipple pattern masks.
+#[inline]
+fn stipple_span(target: &mut RasterTarget, rows: &[u32; 32]) {
+    let span = &mut target.span;
+    let row = rows[span.y % 32];
+    for i in 0..span.len {
+        span.alive[i] &= (row >> ((span.x + i) % 32)) & 1 != 0;
+    }
+}
+
+/// The 32×32 stipple bitmap in `bytes` (laid out as the unpack `modes` say,
+/// rows `stride` bytes apart) as rows of bits, bit x = pixel x.
+pub fn unpack_stipple(bytes: &[u8], stride: usize, modes: &PixelStoreModes) -> [u32; 32] {
+    let skip = modes.skip_rows.max(0) as usize * stride * 8 + modes.skip_pixels.max(0) as usize;
+    let mut rows = [0u32; 32];
+    for (r, row) in rows.iter_mut().enumerate() {
+        for x in 0..32 {
+            let bit = skip + r * stride * 8 + x;
+            let Some(&byte) = bytes.get(bit / 8) else { continue };
+            let shift = if modes.lsb_first { bit % 8 } else { 7 - bit % 8 };
+            if (byte >> shift) & 1 != 0 {
+                *row |= 1 << x;
+            }
+        }
+    }
+    rows
+}
+
+/// glPolygonOffset for one draw: which polygon modes it applies to and
+/// its two terms in window-depth units.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct PolygonOffset {
+    /// GL_POLYGON_OFFSET_FILL, _LINE, _POINT.
+    pub fill: bool,
+    pub line: bool,
+    pub point: bool,
+    pub factor: f64,
+    /// units · r, r the depth buffer's resolvable difference.
+    pub units: f64,
+}
+
+/// The minimum resolvable difference r of a `bits`-bit depth buffer, as
+/// Mesa's llvmpipe applies it (measured, `scripts/probes/fragops/f02_misc.c`):
+/// one unit moves depth by 2/2²⁴ in Z24 buffers and by 2/65535 in Z16
+/// buffers, i.e. two steps of the stored value. (GL leaves r to the
+/// implementation; it only has to be resolvable.)
+pub fn resolvable_difference(bits: u32) -> f64 {
+    match bits {
+        0 => 0.0,
+        1..=16 => 2.0 / ((1u64 << bits) - 1) as f64,
+        _ => 2.0 / (1u64 << 24) as f64,
+    }
+}
+
+impl PolygonOffset {
+    pub fn for_draw(ctx: &Context) -> Self {
+        let on = |c| ctx.enabled.contains(c);
+        let bits = ctx.framebuffer.as_ref().map_or(0, |fb| fb.depth_bits);
+        let (factor, units) = ctx.raster.polygon_offset;
+        PolygonOffset {
+            fill: on(Capability::PolygonOffsetFill),
+            line: on(Capability::PolygonOffsetLine),
+            point: on(Capability::PolygonOffsetPoint),
+            factor: factor as f64,
+            units: units as f64 * resolvable_difference(bits),
+        }
+    }
+
+    /// The offset for a polygon through `window` (≥ 3 vertices): factor ·
+    /// max(|∂z/∂x|, |∂z/∂y|) + units · r, the slope taken from the fan
+    /// triangle of largest area (all give the same for a planar polygon).
+    pub fn delta(&self, window: &[WindowVertex]) -> f32 {
+        let mut best = (0.0f64, 0usize);
+        for i in 1..window.len().saturating_sub(1) {
+            let (a, b, c) = (&window[0], &window[i], &window[i + 1]);
+            let area = ((b.x - a.x) as f64 * (c.y - a.y) as f64 - (c.x - a.x) as f64 * (b.y - a.y) as f64).abs();
+            if area > best.0 {
+                best = (area, i);
+            }
+        }
+        let mut slope = 0.0;
+        if best.0 > 0.0 && self.factor != 0.0 {
+            let (a, b, c) = (&window[0], &window[best.1], &window[best.1 + 1]);
+            let pos = [a, b, c].map(|v| (v.x as f64, v.y as f64));
+            let area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
+            let plane = Plane::through(pos, [a.z as f64, b.z as f64, c.z as f64], 1.0 / area2);
+            slope = plane.dx.abs().max(plane.dy.abs());
+        }
+        let d = self.factor * slope + self.units;
+        if d.is_finite() {
+            d as f32
+        } else {
+            0.0
+        }
+    }
+}
+
+impl Context {
+    pub fn polygon_offset(&mut self, factor: f32, units: f32) -> GlResult {
+        self.state_change()?;
+        self.raster.polygon_offset = (factor, units);
+        Ok(())
+    }
+
+    pub fn polygon_stipple(&mut self, rows: [u32; 32]) -> GlResult {
+        self.state_change()?;
+        self.raster.polygon_stipple = rows;
+        Ok(())
+    }
+}
+
 /// Rasterizes one triangle. The attributes the target's varyings name are
 /// interpolated; the constant ones (flat colours) are taken from `v[0]`.
 pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
+    if target.polygon.smooth {
+        return rasterize_smooth(target, v);
+    }
     let snapped = v.map(|v| (snap(v.x), snap(v.y)));
     let area2 = (snapped[1].0 - snapped[0].0) * (snapped[2].1 - snapped[0].1)
         - (snapped[2].0 - snapped[0].0) * (snapped[1].1 - snapped[0].1);
@@ -160,6 +297,113 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
                 let w = 1.0 / inv_w.at(px, py);
                 target.set_fragment(i, first, |k| (planes[k].at(px, py) * w) as f32);
             }
+            if let Some(rows) = &target.polygon.stipple {
+                let rows = *rows;
+                stipple_span(target, &rows);
+            }
+            target.flush_span();
+            x += len as i64;
+        }
+    }
+}
+
+/// Sub-samples per pixel side for polygon smoothing (8 × 8 = 64 samples).
+const SMOOTH_GRID: usize = 8;
+
+/// GL_POLYGON_SMOOTH: every pixel whose square the triangle touches gets a
+/// fragment whose coverage is the share of 8 × 8 sample points of the square
+/// inside the triangle (exact for pixels wholly inside). Attributes are
+/// evaluated at the pixel centre, as for aliased triangles.
+fn rasterize_smooth(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
+    let p = v.map(|v| (v.x as f64, v.y as f64));
+    let area2 = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+    if area2 == 0.0 || !area2.is_finite() {
+        return;
+    }
+    let order = if area2 > 0.0 { [0, 1, 2] } else { [0, 2, 1] };
+    let w = order.map(|i| v[i]);
+    let pos = w.map(|v| (v.x as f64, v.y as f64));
+    // Edge a→b of the CCW triangle: inside where e(x, y) ≥ 0.
+    let edges: [(f64, f64, f64); 3] = std::array::from_fn(|k| {
+        let (a, b) = (pos[k], pos[(k + 1) % 3]);
+        let (nx, ny) = (-(b.1 - a.1), b.0 - a.0);
+        (nx, ny, -(nx * a.0 + ny * a.1))
+    });
+    let inside = |x: f64, y: f64| edges.iter().all(|&(nx, ny, c)| nx * x + ny * y + c >= 0.0);
+    let inv_area2 = 1.0 / area2.abs();
+    let depth = Plane::through(pos, w.map(|v| v.z as f64), inv_area2);
+    let inv_w = Plane::through(pos, w.map(|v| v.inv_w as f64), inv_area2);
+    let mut planes = [Plane { c: 0.0, dx: 0.0, dy: 0.0 }; attr::COUNT];
+    for &k in &target.interpolated {
+        planes[k] = Plane::through(pos, w.map(|v| v.attrs[k] as f64 * v.inv_w as f64), inv_area2);
+    }
+    let bounds = target.bounds;
+    let min_y = pos.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let max_y = pos.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    let row_lo = (min_y.floor() as i64).max(bounds.y as i64);
+    let row_hi = ((max_y.ceil() as i64) - 1).min((bounds.y + bounds.height) as i64 - 1);
+    let depth_bits = target.fb.depth_bits;
+    let first = v[0];
+    let step = 1.0 / SMOOTH_GRID as f64;
+    for y in row_lo..=row_hi {
+        // The triangle's x extent within the strip y .. y + 1.
+        let (y0, y1) = (y as f64, y as f64 + 1.0);
+        let (mut x_min, mut x_max) = (f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..3 {
+            let (a, b) = (pos[k], pos[(k + 1) % 3]);
+            if a.1 >= y0 && a.1 <= y1 {
+                x_min = x_min.min(a.0);
+                x_max = x_max.max(a.0);
+            }
+            for yy in [y0, y1] {
+                if (a.1 - yy) * (b.1 - yy) < 0.0 {
+                    let x = a.0 + (yy - a.1) / (b.1 - a.1) * (b.0 - a.0);
+                    x_min = x_min.min(x);
+                    x_max = x_max.max(x);
+                }
+            }
+        }
+        if !(x_min <= x_max) {
+            continue;
+        }
+        let col_lo = (x_min.floor() as i64).max(bounds.x as i64);
+        let col_hi = ((x_max.ceil() as i64) - 1).max(x_min.floor() as i64).min((bounds.x + bounds.width) as i64 - 1);
+        let py = y as f64 + 0.5;
+        let mut x = col_lo;
+        while x <= col_hi {
+            let len = ((col_hi - x + 1) as usize).min(SPAN_MAX);
+            target.span.reset(x as usize, y as usize, len);
+            target.span.has_coverage = true;
+            for i in 0..len {
+                let xi = (x + i as i64) as f64;
+                let corners = [(xi, y0), (xi + 1.0, y0), (xi, y1), (xi + 1.0, y1)];
+                let coverage = if corners.iter().all(|&(cx, cy)| inside(cx, cy)) {
+                    1.0
+                } else {
+                    let mut n = 0;
+                    for sy in 0..SMOOTH_GRID {
+                        for sx in 0..SMOOTH_GRID {
+                            n += inside(xi + (sx as f64 + 0.5) * step, y0 + (sy as f64 + 0.5) * step) as u32;
+                        }
+                    }
+                    n as f32 / (SMOOTH_GRID * SMOOTH_GRID) as f32
+                };
+                target.span.coverage[i] = coverage;
+                target.span.alive[i] = coverage > 0.0;
+                let px = xi + 0.5;
+                target.span.depth[i] = quantize_depth(depth.at(px, py) as f32, depth_bits);
+                let iw = inv_w.at(px, py);
+                if iw > 0.0 && iw.is_finite() {
+                    let w = 1.0 / iw;
+                    target.set_fragment(i, first, |k| (planes[k].at(px, py) * w) as f32);
+                } else {
+                    target.set_fragment(i, first, |k| first.attrs[k]);
+                }
+            }
+            if let Some(rows) = &target.polygon.stipple {
+                let rows = *rows;
+                stipple_span(target, &rows);
+            }
             target.flush_span();
             x += len as i64;
         }
@@ -186,7 +430,7 @@ mod tests {
     }
 
     fn draw(fb: &mut Framebuffer, tris: &[[WindowVertex; 3]]) {
-        let ops = FragmentOps { depth: None, color_mask: [true; 4] };
+        let ops = FragmentOps::REPLACE;
         let bounds = fb.bounds();
         let mut t = RasterTarget::new(fb, ops, bounds, smooth());
         for tri in tris {
@@ -263,7 +507,7 @@ mod tests {
         let mut fb = Framebuffer::owned(ColorFormat::Rgba, 4, 4, 24, 0);
         let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
         let mut tri = [wv(0.0, 0.0, red), wv(8.0, 0.0, red), wv(0.0, 8.0, red)];
-        let ops = FragmentOps { depth: Some(DepthTest { func: CompareFunc::Less, write: true }), color_mask: [true; 4] };
+        let ops = FragmentOps { depth: Some(DepthTest { func: CompareFunc::Less, write: true }), ..FragmentOps::REPLACE };
         let bounds = fb.bounds();
         {
             let mut t = RasterTarget::new(&mut fb, ops, bounds, smooth());

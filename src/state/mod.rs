@@ -8,7 +8,7 @@ pub mod matrix;
 
 use glam::{DVec4, Vec4};
 
-use crate::enums::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel};
+use crate::enums::{BlendEquation, BlendFactor, CompareFunc, Face, LogicOp, StencilOp, FrontFace, HintMode, PolygonMode, ShadeModel};
 use matrix::MatrixStack;
 
 /// Depth of the modelview stack (the spec's minimum is 32).
@@ -134,6 +134,63 @@ pub struct FragmentState {
     pub clear_color: Vec4,
     pub clear_depth: f64,
     pub clear_stencil: i32,
+    pub alpha_func: CompareFunc,
+    /// glAlphaFunc reference, clamped to [0, 1].
+    pub alpha_ref: f32,
+    pub stencil: StencilState,
+    pub blend: BlendState,
+    pub logic_op: LogicOp,
+}
+
+/// glStencilFunc, glStencilOp, glStencilMask (one set for both faces, GL 1.x).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct StencilState {
+    pub func: CompareFunc,
+    pub reference: i32,
+    pub value_mask: u32,
+    pub write_mask: u32,
+    pub fail: StencilOp,
+    pub depth_fail: StencilOp,
+    pub depth_pass: StencilOp,
+}
+
+impl Default for StencilState {
+    fn default() -> Self {
+        Self {
+            func: CompareFunc::Always,
+            reference: 0,
+            value_mask: !0,
+            write_mask: !0,
+            fail: StencilOp::Keep,
+            depth_fail: StencilOp::Keep,
+            depth_pass: StencilOp::Keep,
+        }
+    }
+}
+
+/// glBlendFunc(Separate), glBlendEquation, glBlendColor.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct BlendState {
+    pub src_rgb: BlendFactor,
+    pub dst_rgb: BlendFactor,
+    pub src_alpha: BlendFactor,
+    pub dst_alpha: BlendFactor,
+    pub equation: BlendEquation,
+    /// Clamped to [0, 1].
+    pub color: [f32; 4],
+}
+
+impl Default for BlendState {
+    fn default() -> Self {
+        Self {
+            src_rgb: BlendFactor::One,
+            dst_rgb: BlendFactor::Zero,
+            src_alpha: BlendFactor::One,
+            dst_alpha: BlendFactor::Zero,
+            equation: BlendEquation::Add,
+            color: [0.0; 4],
+        }
+    }
 }
 
 impl FragmentState {
@@ -146,6 +203,11 @@ impl FragmentState {
             clear_color: Vec4::ZERO,
             clear_depth: 1.0,
             clear_stencil: 0,
+            alpha_func: CompareFunc::Always,
+            alpha_ref: 0.0,
+            stencil: StencilState::default(),
+            blend: BlendState::default(),
+            logic_op: LogicOp::Copy,
         }
     }
 }

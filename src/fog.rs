@@ -1,0 +1,314 @@
+//! Fog: its state (glFog), the fog factor, and the fog stage of a span.
+//!
+//! In: per fragment the interpolated fog coordinate `c` at `attr::FOG` (the
+//! eye-space |z| of the fragment, or the glFogCoord value when
+//! GL_FOG_COORD_SRC is GL_FOG_COORD; chosen per draw in `draw.rs`), and the
+//! colour after the colour sum. Out: the colour blended towards the fog
+//! colour, `C' = f·C + (1 − f)·C_fog` on R, G, B (alpha untouched), with
+//! f clamped to [0, 1]:
+//! - GL_LINEAR: f = (end − c) / (end − start); with start = end there is no
+//!   ramp and GL's formula divides by zero: we take f = 1 where c < end and
+//!   f = 0 where c ≥ end (the limit of the ramp as it gets steep), never NaN.
+//! - GL_EXP: f = e^(−density·c); GL_EXP2: f = e^(−(density·c)²).
+//!
+//! The factor is evaluated per fragment (as Mesa's llvmpipe does, in f32) for
+//! every fog hint. (GL_FASTEST is allowed to evaluate it per vertex; not done:
+//! see docs/FRAGMENT.md for why it would not pay.)
+
+use crate::enums::FogMode;
+use crate::fragment::Span;
+use crate::vertex::attr;
+
+/// Where the fog coordinate comes from (GL_FOG_COORD_SRC).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum FogSource {
+    /// The eye-space distance |z_eye| of the fragment.
+    FragmentDepth,
+    /// The vertices' glFogCoord values, interpolated.
+    FogCoord,
+}
+
+/// glFog state.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct FogState {
+    pub mode: FogMode,
+    pub density: f32,
+    pub start: f32,
+    pub end: f32,
+    /// Clamped to [0, 1] when set.
+    pub color: [f32; 4],
+    /// Colour-index fog (stored only: OSMesa contexts here are RGBA).
+    pub index: f32,
+    pub source: FogSource,
+}
+
+impl Default for FogState {
+    fn default() -> Self {
+        Self {
+            mode: FogMode::Exp,
+            density: 1.0,
+            start: 0.0,
+            end: 1.0,
+            color: [0.0; 4],
+            index: 0.0,
+            source: FogSource::FragmentDepth,
+        }
+    }
+}
+
+/// The fog of one draw: the factor's formula and the fog colour.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Fog {
+    pub factor: FogFactor,
+    pub color: [f32; 3],
+}
+
+/// The fog factor as a function of the fog coordinate, with its constants
+/// folded once per draw.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub enum FogFactor {
+    /// f = (end − c) · scale, scale = 1 / (end − start).
+    Linear { end: f32, scale: f32 },
+    /// start = end: f = 1 below `end`, 0 from `end` on.
+    Step { end: f32 },
+    /// f = e^(−density·c).
+    Exp { density: f32 },
+    /// f = e^(−(density·c)²).
+    Exp2 { density: f32 },
+}
+
+impl FogFactor {
+    pub fn new(state: &FogState) -> Self {
+        match state.mode {
+            FogMode::Linear => {
+                let range = state.end - state.start;
+                let scale = 1.0 / range;
+                if range == 0.0 || !scale.is_finite() {
+                    FogFactor::Step { end: state.end }
+                } else {
+                    FogFactor::Linear { end: state.end, scale }
+                }
+            }
+            FogMode::Exp => FogFactor::Exp { density: state.density },
+            FogMode::Exp2 => FogFactor::Exp2 { density: state.density },
+        }
+    }
+
+    /// The factor at coordinate `c`, clamped to [0, 1] (0 for a NaN coordinate).
+    #[inline(always)]
+    pub fn at(self, c: f32) -> f32 {
+        let f = match self {
+            FogFactor::Linear { end, scale } => (end - c) * scale,
+            FogFactor::Step { end } => {
+                if c < end {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            FogFactor::Exp { density } => (-(density * c)).exp(),
+            FogFactor::Exp2 { density } => {
+                let t = density * c;
+                (-(t * t)).exp()
+            }
+        };
+        // `max` first: a NaN factor becomes 0 (full fog), never reaching the colour.
+        f.max(0.0).min(1.0)
+    }
+}
+
+impl Fog {
+    pub fn new(state: &FogState) -> Self {
+        Self { factor: FogFactor::new(state), color: [state.color[0], state.color[1], state.color[2]] }
+    }
+
+    /// The fog stage over the live fragments of `span`. The formula is chosen
+    /// once per span; the loop inside is branch-free.
+    pub fn apply(&self, span: &mut Span) {
+        match self.factor {
+            FogFactor::Linear { .. } => self.apply_with(span, |c| self.factor.at(c)),
+            FogFactor::Step { .. } => self.apply_with(span, |c| self.factor.at(c)),
+            FogFactor::Exp { .. } => self.apply_with(span, |c| self.factor.at(c)),
+            FogFactor::Exp2 { .. } => self.apply_with(span, |c| self.factor.at(c)),
+        }
+    }
+
+    #[inline(always)]
+    fn apply_with(&self, span: &mut Span, factor: impl Fn(f32) -> f32) {
+        let fog = self.color;
+        for a in span.attrs[..span.len].iter_mut() {
+            let f = factor(a[attr::FOG]);
+            let g = 1.0 - f;
+            for ch in 0..3 {
+                a[attr::COLOR + ch] = f * a[attr::COLOR + ch] + g * fog[ch];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state(mode: FogMode, density: f32, start: f32, end: f32) -> FogState {
+        FogState { mode, density, start, end, ..FogState::default() }
+    }
+
+    fn close(a: f32, b: f64) -> bool {
+        (a as f64 - b).abs() < 1e-6
+    }
+
+    #[test]
+    fn linear_at_start_end_before_and_beyond() {
+        let f = FogFactor::new(&state(FogMode::Linear, 1.0, 2.0, 10.0));
+        assert!(close(f.at(2.0), 1.0));
+        assert!(close(f.at(10.0), 0.0));
+        assert!(close(f.at(6.0), 0.5));
+        assert!(close(f.at(4.0), 0.75));
+        // Before the start and beyond the end the factor is clamped.
+        assert_eq!(f.at(0.0), 1.0);
+        assert_eq!(f.at(-5.0), 1.0);
+        assert_eq!(f.at(11.0), 0.0);
+        assert_eq!(f.at(1e30), 0.0);
+        // Reversed range (start > end): the formula still holds.
+        let r = FogFactor::new(&state(FogMode::Linear, 1.0, 10.0, 2.0));
+        assert!(close(r.at(4.0), (2.0 - 4.0) / (2.0 - 10.0)));
+    }
+
+    #[test]
+    fn linear_with_start_equal_to_end_does_not_divide_by_zero() {
+        let f = FogFactor::new(&state(FogMode::Linear, 1.0, 5.0, 5.0));
+        assert_eq!(f, FogFactor::Step { end: 5.0 });
+        assert_eq!(f.at(4.999), 1.0);
+        assert_eq!(f.at(5.0), 0.0);
+        assert_eq!(f.at(6.0), 0.0);
+        assert!(f.at(f32::NAN).is_finite());
+    }
+
+    #[test]
+    fn exp_and_exp2_follow_the_formulas() {
+        for &d in &[0.0f32, 0.05, 0.5, 2.0] {
+            let e = FogFactor::new(&state(FogMode::Exp, d, 0.0, 1.0));
+            let e2 = FogFactor::new(&state(FogMode::Exp2, d, 0.0, 1.0));
+            for &c in &[0.0f32, 0.5, 1.0, 3.0, 20.0] {
+                let (d64, c64) = (d as f64, c as f64);
+                assert!(close(e.at(c), (-d64 * c64).exp()), "exp d={d} c={c}");
+                assert!(close(e2.at(c), (-(d64 * c64) * (d64 * c64)).exp()), "exp2 d={d} c={c}");
+            }
+        }
+        // Density 0: no fog at any distance.
+        let none = FogFactor::new(&state(FogMode::Exp, 0.0, 0.0, 1.0));
+        assert_eq!(none.at(1e6), 1.0);
+        assert_eq!(FogFactor::new(&state(FogMode::Exp2, 0.0, 0.0, 1.0)).at(1e6), 1.0);
+        // A negative coordinate (glFogCoord) gives e^(+x), clamped to 1.
+        assert_eq!(FogFactor::new(&state(FogMode::Exp, 1.0, 0.0, 1.0)).at(-3.0), 1.0);
+    }
+
+    #[test]
+    fn nan_and_infinite_coordinates_stay_finite() {
+        for mode in [FogMode::Linear, FogMode::Exp, FogMode::Exp2] {
+            let f = FogFactor::new(&state(mode, 1.0, 0.0, 1.0));
+            for c in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+                let v = f.at(c);
+                assert!((0.0..=1.0).contains(&v), "{mode:?} {c}: {v}");
+            }
+        }
+    }
+
+    #[test]
+    fn fog_blends_rgb_and_keeps_alpha() {
+        let mut st = state(FogMode::Linear, 1.0, 0.0, 4.0);
+        st.color = [1.0, 0.0, 0.0, 0.25];
+        let fog = Fog::new(&st);
+        let mut span = Span::new();
+        span.reset(0, 0, 2);
+        span.set_color(0, [0.0, 1.0, 0.0, 0.5]);
+        span.attrs[0][attr::FOG] = 1.0; // f = 0.75
+        span.set_color(1, [0.0, 1.0, 0.0, 0.5]);
+        span.attrs[1][attr::FOG] = 8.0; // f = 0
+        fog.apply(&mut span);
+        assert_eq!(span.color(0), [0.25, 0.75, 0.0, 0.5]);
+        assert_eq!(span.color(1), [1.0, 0.0, 0.0, 0.5]);
+    }
+}
+
+/// glFogCoordPointer's array state. Drawing from it belongs to the vertex
+/// arrays (their engineer reads these fields); fog only stores them.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub struct FogCoordArray {
+    /// GL_FLOAT or GL_DOUBLE (0 until set; GL's initial value is GL_FLOAT).
+    pub ty: u32,
+    pub stride: i32,
+    /// The application's address, never dereferenced by the core.
+    pub pointer: usize,
+}
+
+mod commands {
+    use super::{FogCoordArray, FogSource};
+    use crate::consts::*;
+    use crate::context::Context;
+    use crate::enums::FogMode;
+    use crate::error::{GlError, GlResult};
+
+    impl Context {
+        /// glFog{f,i}[v]: `values` holds one value, or four for GL_FOG_COLOR
+        /// (`vector` tells whether the application used a v form).
+        pub fn fog_param(&mut self, pname: u32, values: [f32; 4], vector: bool) -> GlResult {
+            self.state_change()?;
+            let v = values[0];
+            let f = &mut self.fog;
+            match pname {
+                GL_FOG_MODE => f.mode = FogMode::try_from(enum_value(v)?)?,
+                GL_FOG_DENSITY => {
+                    if !(v >= 0.0) {
+                        return Err(GlError::InvalidValue);
+                    }
+                    f.density = v;
+                }
+                GL_FOG_START => f.start = finite(v)?,
+                GL_FOG_END => f.end = finite(v)?,
+                GL_FOG_INDEX => f.index = finite(v)?,
+                GL_FOG_COLOR if vector => {
+                    f.color = values.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
+                }
+                GL_FOG_COORD_SRC => {
+                    f.source = match enum_value(v)? {
+                        GL_FRAGMENT_DEPTH => FogSource::FragmentDepth,
+                        GL_FOG_COORD => FogSource::FogCoord,
+                        _ => return Err(GlError::InvalidEnum),
+                    }
+                }
+                _ => return Err(GlError::InvalidEnum),
+            }
+            Ok(())
+        }
+
+        /// glFogCoordPointer (client state: never compiled into a display list).
+        pub fn fog_coord_pointer(&mut self, ty: u32, stride: i32, pointer: usize) -> GlResult {
+            self.require_outside_begin_end()?;
+            if ty != GL_FLOAT && ty != GL_DOUBLE {
+                return Err(GlError::InvalidEnum);
+            }
+            if stride < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            self.fog_coord_array = FogCoordArray { ty, stride, pointer };
+            Ok(())
+        }
+    }
+
+    /// A GLenum passed as a float parameter.
+    fn enum_value(v: f32) -> GlResult<u32> {
+        if v.is_finite() && v >= 0.0 && v <= u32::MAX as f32 && v.fract() == 0.0 {
+            Ok(v as u32)
+        } else {
+            Err(GlError::InvalidEnum)
+        }
+    }
+
+    /// Start, end and index take any value; `FogFactor` keeps a NaN or an
+    /// infinity out of the colours.
+    fn finite(v: f32) -> GlResult<f32> {
+        Ok(v)
+    }
+}
