@@ -6,9 +6,12 @@
 //! colour after the colour sum. Out: the colour blended towards the fog
 //! colour, `C' = f·C + (1 − f)·C_fog` on R, G, B (alpha untouched), with
 //! f clamped to [0, 1]:
-//! - GL_LINEAR: f = (end − c) / (end − start); with start = end there is no
-//!   ramp and GL's formula divides by zero: we take f = 1 where c < end and
-//!   f = 0 where c ≥ end (the limit of the ramp as it gets steep), never NaN.
+//! - GL_LINEAR: f = (end − c) / (end − start). With start = end GL's formula
+//!   divides by zero and the spec gives no answer; we do what Mesa's llvmpipe
+//!   does there (measured, `scripts/probes/fragops/f03_fog.c`): f = c − end,
+//!   clamped, i.e. full fog up to `end`, a one-unit ramp to no fog beyond.
+//!   (Odd — the limit of a steepening ramp would be the reverse step — but
+//!   any finite answer is allowed, and this one matches the reference.)
 //! - GL_EXP: f = e^(−density·c); GL_EXP2: f = e^(−(density·c)²).
 //!
 //! The factor is evaluated per fragment (as Mesa's llvmpipe does, in f32) for
@@ -69,7 +72,7 @@ pub struct Fog {
 pub enum FogFactor {
     /// f = (end − c) · scale, scale = 1 / (end − start).
     Linear { end: f32, scale: f32 },
-    /// start = end: f = 1 below `end`, 0 from `end` on.
+    /// start = end: f = c − end (clamped), as Mesa.
     Step { end: f32 },
     /// f = e^(−density·c).
     Exp { density: f32 },
@@ -99,13 +102,7 @@ impl FogFactor {
     pub fn at(self, c: f32) -> f32 {
         let f = match self {
             FogFactor::Linear { end, scale } => (end - c) * scale,
-            FogFactor::Step { end } => {
-                if c < end {
-                    1.0
-                } else {
-                    0.0
-                }
-            }
+            FogFactor::Step { end } => c - end,
             FogFactor::Exp { density } => (-(density * c)).exp(),
             FogFactor::Exp2 { density } => {
                 let t = density * c;
@@ -179,9 +176,12 @@ mod tests {
     fn linear_with_start_equal_to_end_does_not_divide_by_zero() {
         let f = FogFactor::new(&state(FogMode::Linear, 1.0, 5.0, 5.0));
         assert_eq!(f, FogFactor::Step { end: 5.0 });
-        assert_eq!(f.at(4.999), 1.0);
+        // Mesa's answer (f = c − end): full fog up to `end`, none one unit beyond.
+        assert_eq!(f.at(0.0), 0.0);
         assert_eq!(f.at(5.0), 0.0);
-        assert_eq!(f.at(6.0), 0.0);
+        assert_eq!(f.at(5.5), 0.5);
+        assert_eq!(f.at(6.0), 1.0);
+        assert_eq!(f.at(100.0), 1.0);
         assert!(f.at(f32::NAN).is_finite());
     }
 

@@ -29,7 +29,7 @@
 //! Blending is llvmpipe's arithmetic for 8-bit unorm buffers, measured
 //! (`scripts/probes/fragops/f01_blend.c`, `f01_fit.py`): the source colour and
 //! the blend colour are first rounded to 8 bits; each product is
-//! `t = a·b; (t + (t >> 8) + 128) >> 8` (a rounded a·b/255); sums and
+//! `t = a·b; (t + (t >> 8) + 128) >> 8` (≈ a rounded a·b/255); sums and
 //! differences saturate to [0, 255]. This model reproduces all 143 360
 //! channel values of the probe (every factor, every equation) exactly; float
 //! blending followed by rounding would be off by up to 2/255 on 20–30 % of them.
@@ -367,7 +367,8 @@ fn read_destination(fb: &Framebuffer, span: &Span, out: &mut [[u8; 4]; SPAN_MAX]
     }
 }
 
-/// a·b/255 as llvmpipe rounds it for 8-bit unorm values.
+/// a·b/255 as llvmpipe rounds it for 8-bit unorm values (within 0.51 of the
+/// exact quotient; not always the nearest integer).
 #[inline(always)]
 pub fn mul8(a: u8, b: u8) -> u8 {
     let t = a as u32 * b as u32;
@@ -556,7 +557,8 @@ mod tests {
             for b in 0..=255u32 {
                 let exact = (a * b) as f64 / 255.0;
                 let got = mul8(a as u8, b as u8) as f64;
-                assert!((got - exact).abs() <= 0.5 + 1e-9, "{a}·{b}: {got} vs {exact}");
+                // Not always the nearest value (152·229/255 = 136.502 gives 136), never far.
+                assert!((got - exact).abs() < 0.51, "{a}·{b}: {got} vs {exact}");
             }
         }
         assert_eq!(mul8(255, 255), 255);

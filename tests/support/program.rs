@@ -54,6 +54,10 @@ impl Toolchain {
                 format!("-L{lib_dir}"),
                 "-lfixedgl".into(),
                 format!("-Wl,-rpath,{lib_dir}"),
+                // DT_RPATH, not DT_RUNPATH: cargo's LD_LIBRARY_PATH lists
+                // <target>/<profile> first, where a stale libfixedgl.so from an
+                // older `cargo build` would otherwise win over deps/.
+                "-Wl,--disable-new-dtags".into(),
                 "-lm".into(),
             ],
             out_dir: out_dir.join("fixedgl"),
