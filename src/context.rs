@@ -40,6 +40,7 @@ pub struct Context {
     /// glFogCoordPointer (for the vertex arrays).
     pub fog_coord_array: crate::fog::FogCoordArray,
     pub hints: Hints,
+    pub lighting: crate::state::lighting::LightingState,
     pub pixel_store: PixelStore,
     pub current: CurrentAttribs,
     /// The primitive between glBegin and glEnd, if any.
@@ -70,6 +71,7 @@ impl Context {
             fog: crate::fog::FogState::default(),
             fog_coord_array: crate::fog::FogCoordArray { ty: crate::consts::GL_FLOAT, ..Default::default() },
             hints: Hints::default(),
+            lighting: Default::default(),
             pixel_store: PixelStore::default(),
             current: CurrentAttribs::default(),
             open_primitive: None,
@@ -149,7 +151,13 @@ impl Context {
     /// glEnable / glDisable.
     pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
         self.state_change()?;
+        if cap == Capability::ColorMaterial {
+            self.sync_color_material();
+        }
         self.enabled.set(cap, on);
+        if cap == Capability::ColorMaterial {
+            self.sync_color_material();
+        }
         Ok(())
     }
 

@@ -20,7 +20,6 @@ use crate::context::Context;
 use crate::enums::{Capability, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::error::{GlError, GlResult};
 use crate::fragment::FragmentOps;
-use crate::lighting;
 use crate::primitive::{self, QuadDiagonal};
 use crate::raster::{RasterTarget, Varyings};
 use crate::setup::{Setup, SetupState};
@@ -32,6 +31,7 @@ impl Context {
     /// glBegin.
     pub fn begin(&mut self, mode: PrimitiveMode) -> GlResult {
         self.state_change()?;
+        self.lighting_begin();
         let mut vertices = std::mem::take(&mut self.vertex_pool);
         vertices.clear();
         self.open_primitive = Some(OpenPrimitive { mode, vertices });
@@ -123,7 +123,8 @@ impl Context {
             return;
         }
         let processed = self.process_vertices(vertices);
-        let setup_state = SetupState::new(self);
+        let mut setup_state = SetupState::new(self);
+        setup_state.stipple_restarts_per_line = !matches!(mode, PrimitiveMode::LineStrip | PrimitiveMode::LineLoop);
         let ops = self.fragment_ops();
         let bounds = self.fragment_bounds();
         let varyings = self.varyings();
@@ -141,26 +142,33 @@ impl Context {
 
     /// The attributes the rasterizers interpolate for the next draw.
     pub fn varyings(&self) -> Varyings {
-        let fog = self.enabled.contains(Capability::Fog);
-        Varyings { smooth: self.raster.shade_model != ShadeModel::Flat, fog, ..Varyings::default() }
+        let phong = self.phong_lighting();
+        Varyings {
+            smooth: self.raster.shade_model != ShadeModel::Flat,
+            specular: self.color_sum() && !phong,
+            phong,
+            fog: self.enabled.contains(Capability::Fog),
+            ..Varyings::default()
+        }
     }
 
     /// Transform and lighting of a batch.
     fn process_vertices(&self, vertices: &[SubmittedVertex]) -> Vec<ClipVertex> {
         let xf = VertexTransform::new(self);
         let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
-        vertices
+        let mut processed: Vec<ClipVertex> = vertices
             .iter()
             .map(|v| {
                 let eye = xf.eye(v.position);
                 let mut out = ClipVertex { clip: xf.clip(v.position), eye, attrs: [0.0; attr::COUNT], edge_flag: v.attribs.edge_flag };
-                lighting::shade_unlit(v, &mut out);
                 out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
                 let tex = if xf.texture_is_identity { v.attribs.tex_coord } else { xf.texture * v.attribs.tex_coord };
                 out.set_vec4(attr::TEX, tex);
                 out
             })
-            .collect()
+            .collect();
+        self.shade_vertices(&xf, vertices, &mut processed);
+        processed
     }
 
     /// The per-fragment operations of the next draw.

@@ -9,7 +9,8 @@
 //! depth and stencil buffers for the fragments that survive the tests.
 //!
 //! The stages, in the order [`FragmentOps::process`] runs them:
-//! 1. *(colour sum: the lighting stage's hook goes here, before fog)*
+//! 1. per-fragment (Phong) lighting when asked for, then the colour sum
+//!    (secondary colour added: separate specular), both from `lighting`;
 //! 2. fog (`crate::fog`), on RGB in float;
 //! 3. coverage application: alpha ×= coverage (smooth primitives);
 //! 4. alpha test, on the colour's and the reference's 8-bit values;
@@ -153,6 +154,11 @@ pub struct Blend {
 /// The per-fragment work a draw needs, decided once per draw.
 #[derive(Copy, Clone, Debug)]
 pub struct FragmentOps {
+    /// Per-fragment lighting (GL_WIN_phong_shading): the first stage.
+    pub phong: Option<crate::lighting::PhongFragments>,
+    /// Colour sum: the secondary colour added to the primary (after
+    /// texturing, before fog).
+    pub color_sum: bool,
     /// `None` when fog is off.
     pub fog: Option<Fog>,
     pub alpha: Option<AlphaTest>,
@@ -169,8 +175,17 @@ pub struct FragmentOps {
 
 impl FragmentOps {
     /// No test, no fog, no blending: fragments are written as they come.
-    pub const REPLACE: FragmentOps =
-        FragmentOps { fog: None, alpha: None, stencil: None, depth: None, blend: None, logic_op: None, color_mask: [true; 4] };
+    pub const REPLACE: FragmentOps = FragmentOps {
+        phong: None,
+        color_sum: false,
+        fog: None,
+        alpha: None,
+        stencil: None,
+        depth: None,
+        blend: None,
+        logic_op: None,
+        color_mask: [true; 4],
+    };
 
     /// What the context's state asks of the next draw's fragments.
     pub fn for_draw(ctx: &crate::context::Context) -> FragmentOps {
@@ -205,12 +220,27 @@ impl FragmentOps {
             color: b.color.map(quantize_channel),
         });
         let fog = on(C::Fog).then(|| Fog::new(&ctx.fog));
-        FragmentOps { fog, alpha, stencil, depth, blend, logic_op, color_mask: f.color_mask }
+        FragmentOps {
+            phong: ctx.phong_fragments(),
+            color_sum: ctx.color_sum(),
+            fog,
+            alpha,
+            stencil,
+            depth,
+            blend,
+            logic_op,
+            color_mask: f.color_mask,
+        }
     }
 
     /// Runs every enabled operation on `span` and writes the survivors.
     pub fn process(&self, fb: &mut Framebuffer, span: &mut Span) {
-        // (The colour sum of the lighting stage belongs here, before fog.)
+        if let Some(phong) = &self.phong {
+            phong.shade_span(span);
+        }
+        if self.color_sum {
+            color_sum(span);
+        }
         if let Some(fog) = &self.fog {
             fog.apply(span);
         }
@@ -268,6 +298,16 @@ fn alpha_test(span: &mut Span, test: AlphaTest) {
             span.alive[i] &= cmp(quantize_channel(span.attrs[i][attr::COLOR + 3]) as u32, reference);
         }
     });
+}
+
+/// The colour sum: primary RGB += secondary RGB, clamped to [0, 1].
+fn color_sum(span: &mut Span) {
+    for i in 0..span.len {
+        let a = &mut span.attrs[i];
+        for ch in 0..3 {
+            a[attr::COLOR + ch] = (a[attr::COLOR + ch] + a[attr::SPECULAR + ch]).min(1.0);
+        }
+    }
 }
 
 fn depth_test(fb: &mut Framebuffer, span: &mut Span, test: DepthTest) {

@@ -13,6 +13,8 @@
 
 mod fragment;
 mod gl;
+mod lighting;
+mod raster;
 mod osmesa;
 mod stubs;
 
