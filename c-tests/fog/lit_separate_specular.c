@@ -32,7 +32,10 @@ void scene(void)
     static const GLfloat fog_color[4] = {0.5f, 0.5f, 0.55f, 1.0f};
     static const GLfloat light_pos[4] = {2.0f, 3.0f, 4.0f, 0.0f};
     static const GLfloat white[4] = {1, 1, 1, 1};
-    static const GLfloat red[4] = {0.7f, 0.1f, 0.1f, 1};
+    /* primary + secondary stays <= 1: GL clamps the colour sum before fog,
+     * Mesa does not (docs/FRAGMENT.md), and this test is about the order. */
+    static const GLfloat red[4] = {0.45f, 0.08f, 0.08f, 1};
+    static const GLfloat grey[4] = {0.45f, 0.45f, 0.45f, 1};
     glClearColor(0.5f, 0.5f, 0.55f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
@@ -46,7 +49,7 @@ void scene(void)
     glLightfv(GL_LIGHT0, GL_POSITION, light_pos);
     glLightfv(GL_LIGHT0, GL_SPECULAR, white);
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, red);
-    glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, grey);
     glMaterialf(GL_FRONT, GL_SHININESS, 30.0f);
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
     glEnable(GL_FOG);
