@@ -60,6 +60,7 @@ impl Toolchain {
             link_args: vec![
                 format!("-L{lib_dir}"),
                 "-lfixedgl".into(),
+                "-Wl,--disable-new-dtags".into(),
                 format!("-Wl,-rpath,{}", soname_dir.display()),
                 // DT_RPATH, not DT_RUNPATH: with RUNPATH, cargo's LD_LIBRARY_PATH
                 // would win, and it lists <target>/<profile> (a stale copy of the
