@@ -36,6 +36,9 @@ pub struct Context {
     pub transform: TransformState,
     pub raster: RasterState,
     pub fragment: FragmentState,
+    pub fog: crate::fog::FogState,
+    /// glFogCoordPointer (for the vertex arrays).
+    pub fog_coord_array: crate::fog::FogCoordArray,
     pub hints: Hints,
     pub lighting: crate::state::lighting::LightingState,
     pub pixel_store: PixelStore,
@@ -65,6 +68,8 @@ impl Context {
             transform: TransformState::new(0, 0),
             raster: RasterState::default(),
             fragment: FragmentState::new(0, 0),
+            fog: crate::fog::FogState::default(),
+            fog_coord_array: crate::fog::FogCoordArray { ty: crate::consts::GL_FLOAT, ..Default::default() },
             hints: Hints::default(),
             lighting: Default::default(),
             pixel_store: PixelStore::default(),

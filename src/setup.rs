@@ -39,6 +39,8 @@ pub struct SetupState {
     pub two_sided: bool,
     pub point_size: f32,
     pub line_width: f32,
+    /// glPolygonOffset and which polygon modes it applies to.
+    pub offset: triangle::PolygonOffset,
     /// GL_LINE_STIPPLE on: (factor, pattern).
     pub line_stipple: Option<(i32, u16)>,
     /// The stipple counter restarts at every line (GL_LINES, polygon edges),
@@ -75,6 +77,7 @@ impl SetupState {
             two_sided: ctx.two_sided_lighting(),
             point_size: r.point_size.min(MAX_POINT_SIZE),
             line_width: r.line_width.min(MAX_LINE_WIDTH),
+            offset: triangle::PolygonOffset::for_draw(ctx),
             line_stipple: ctx.enabled.contains(Capability::LineStipple).then_some(r.line_stipple),
             stipple_restarts_per_line: true,
             point_smooth: ctx.enabled.contains(Capability::PointSmooth),
@@ -309,6 +312,18 @@ impl Setup<'_, '_, '_> {
                 }
             }
             let mode = if front { self.state.polygon_mode.0 } else { self.state.polygon_mode.1 };
+            let o = &self.state.offset;
+            let offset = match mode {
+                PolygonMode::Fill => o.fill,
+                PolygonMode::Line => o.line,
+                PolygonMode::Point => o.point,
+            };
+            let dz = if offset { o.delta(&window) } else { 0.0 };
+            if dz != 0.0 {
+                for w in window.iter_mut() {
+                    w.z += dz;
+                }
+            }
             match mode {
                 PolygonMode::Fill => {
                     for i in 1..window.len() - 1 {
@@ -327,6 +342,7 @@ impl Setup<'_, '_, '_> {
                 PolygonMode::Point => {
                     for w in points.iter().flatten() {
                         let mut w = *w;
+                        w.z += dz;
                         if !front && self.state.two_sided {
                             w.attrs.copy_within(attr::BACK_COLOR..attr::BACK_COLOR + 4, attr::COLOR);
                         }

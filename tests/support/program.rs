@@ -62,6 +62,10 @@ impl Toolchain {
                 "-lfixedgl".into(),
                 "-Wl,--disable-new-dtags".into(),
                 format!("-Wl,-rpath,{}", soname_dir.display()),
+                // DT_RPATH, not DT_RUNPATH: with RUNPATH, cargo's LD_LIBRARY_PATH
+                // would win, and it lists <target>/<profile> (a stale copy of the
+                // library after an older `cargo build`) and system folders.
+                "-Wl,--disable-new-dtags".into(),
                 "-lm".into(),
             ],
             out_dir: out_dir.join("fixedgl"),
