@@ -95,7 +95,10 @@ impl Context {
     /// glGetError: returns and clears the pending error (0 for none).
     pub fn take_error(&mut self) -> u32 {
         if self.inside_begin_end() {
-            return GlError::InvalidOperation.code();
+            // Not allowed between glBegin and glEnd: the call itself is the
+            // error, reported by the next glGetError (as Mesa does).
+            self.record(Err(GlError::InvalidOperation));
+            return 0;
         }
         self.error.take().map_or(0, GlError::code)
     }
