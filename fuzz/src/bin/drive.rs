@@ -1,0 +1,44 @@
+//! A bounded random-input driver on stable Rust, with the libFuzzer target's
+//! decoder: `cargo run --release --manifest-path fuzz/Cargo.toml --bin drive --
+//! <seconds> [first-seed]`. Input i is 16..4096 bytes from a xorshift generator
+//! seeded with first-seed + i, so a failure is replayed by its seed; the
+//! input being run is kept in fuzz/artifacts/drive-<seed>.bin until it passes.
+extern crate fixedgl;
+
+#[path = "../decode.rs"]
+mod decode;
+
+use std::time::{Duration, Instant};
+
+fn input(seed: u64) -> Vec<u8> {
+    let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+    let mut next = || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x
+    };
+    let len = 16 + (next() % 4080) as usize;
+    (0..len).map(|_| next() as u8).collect()
+}
+
+fn main() {
+    // Any panic, in the decoder's checks or caught at the library's C boundary, aborts;
+    // the input being run stays on disk.
+    decode::install_panic_abort();
+    let args: Vec<String> = std::env::args().collect();
+    let seconds: u64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(60);
+    let first: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
+    let deadline = Instant::now() + Duration::from_secs(seconds);
+    let mut seed = first;
+    while Instant::now() < deadline {
+        let data = input(seed);
+        let _ = std::fs::create_dir_all("fuzz/artifacts");
+        let path = format!("fuzz/artifacts/drive-{seed}.bin");
+        std::fs::write(&path, &data).expect("write the current input");
+        decode::run(&data);
+        let _ = std::fs::remove_file(&path);
+        seed += 1;
+    }
+    println!("drive: {} inputs, seeds {first}..{}", seed - first, seed);
+}
