@@ -24,6 +24,21 @@ const VIEW_PLANES: [Vec4; 6] = [
     Vec4::new(0.0, 0.0, -1.0, 1.0),
 ];
 
+/// Outcode bits of the view volume's planes.
+const VIEW_PLANE_BITS: u32 = 0x3f;
+
+/// Moves a clipped vertex onto the view volume where rounding left it
+/// outside. Every vertex the clipper returns is inside in exact arithmetic,
+/// but an f32 intersection carries an error relative to the *input's*
+/// magnitude: cutting an edge from 1e30 to the origin can leave a vertex with
+/// w ≈ 1e-30 and x ≈ 1e23, which the perspective divide would send 1e53
+/// pixels away (found by tests/stress.rs, "huge-coordinates": an i64 overflow
+/// in the rasterizer's edge functions). Clamping only removes rounding error.
+fn into_view_volume(v: &mut ClipVertex) {
+    let w = v.clip.w.max(0.0);
+    v.clip = Vec4::new(v.clip.x.max(-w).min(w), v.clip.y.max(-w).min(w), v.clip.z.max(-w).min(w), w);
+}
+
 /// Most vertices a clipped triangle can have: 3 + one per plane.
 pub const MAX_CLIPPED_VERTICES: usize = 3 + 12;
 
@@ -99,6 +114,9 @@ impl ClipPlanes {
                 return;
             }
         }
+        if outcodes & VIEW_PLANE_BITS != 0 {
+            poly.iter_mut().for_each(into_view_volume);
+        }
     }
 
     /// Clips the segment a–b; `None` when nothing is left.
@@ -122,8 +140,12 @@ impl ClipPlanes {
         if !(t0 <= t1) {
             return None;
         }
-        let start = if t0 > 0.0 { ClipVertex::lerp(a, b, t0) } else { *a };
-        let end = if t1 < 1.0 { ClipVertex::lerp(a, b, t1) } else { *b };
+        let mut start = if t0 > 0.0 { ClipVertex::lerp(a, b, t0) } else { *a };
+        let mut end = if t1 < 1.0 { ClipVertex::lerp(a, b, t1) } else { *b };
+        if outcodes & VIEW_PLANE_BITS != 0 {
+            into_view_volume(&mut start);
+            into_view_volume(&mut end);
+        }
         Some((start, end))
     }
 }

@@ -89,13 +89,16 @@ pub struct RasterTarget<'a> {
     pub interpolated: Vec<usize>,
     pub constant: Vec<usize>,
     pub span: Box<Span>,
+    /// Rows a triangle scan has visited in this target: a measure of work for
+    /// tests (tests/stress.rs bounds it by the visible rows).
+    pub rows_visited: u64,
 }
 
 impl<'a> RasterTarget<'a> {
     pub fn new(fb: &'a mut Framebuffer, ops: FragmentOps, bounds: Rect, varyings: Varyings) -> Self {
         let (mut interpolated, mut constant) = (Vec::new(), Vec::new());
         varyings.indices(&mut interpolated, &mut constant);
-        Self { fb, ops, bounds, varyings, interpolated, constant, span: Box::new(Span::new()) }
+        Self { fb, ops, bounds, varyings, interpolated, constant, span: Box::new(Span::new()), rows_visited: 0 }
     }
 
     /// Writes fragment `i` of the span: the constant attributes from `v`, the

@@ -141,6 +141,7 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     let depth_bits = target.fb.depth_bits;
     let first = v[0];
 
+    target.rows_visited += (row_hi - row_lo + 1) as u64;
     for y in row_lo..=row_hi {
         let py_fixed = y * unit;
         let (mut lo, mut hi) = (col_lo, col_hi);
