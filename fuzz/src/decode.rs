@@ -428,10 +428,10 @@ unsafe fn call(fz: &mut Fuzz, r: &mut Reader) {
             43 => glPopMatrix(),
             44 => glViewport(r.i(), r.i(), r.i(), r.i()),
             45 => glDepthRange(r.d(), r.d()),
-            46 => glClipPlane(0x3000 + r.n(7) as u32, r.doubles::<4>().as_ptr()),
+            46 => glClipPlane(0x3000u32.wrapping_add(r.n(7) as u32), r.doubles::<4>().as_ptr()),
             47 => {
                 let mut eq = [0.0f64; 4];
-                glGetClipPlane(0x3000 + r.n(7) as u32, eq.as_mut_ptr());
+                glGetClipPlane(0x3000u32.wrapping_add(r.n(7) as u32), eq.as_mut_ptr());
             }
             48 | 49 => glEnable(r.e(CAPS)),
             50 => glDisable(r.e(CAPS)),
@@ -553,7 +553,7 @@ unsafe fn call(fz: &mut Fuzz, r: &mut Reader) {
             103 => glStencilOp(r.e(STENCIL_OPS), r.e(STENCIL_OPS), r.e(STENCIL_OPS)),
             104 => {
                 glStencilMask(r.i() as u32);
-                glLogicOp(0x1500 + r.n(15) as u32);
+                glLogicOp(0x1500u32.wrapping_add(r.n(15) as u32));
             }
             105 => {
                 // Client arrays: float data that lives as long as the context.
