@@ -91,13 +91,26 @@ pub struct RasterTarget<'a> {
     pub span: Box<Span>,
     /// Polygon stipple and smoothing of filled polygons (`triangle.rs`).
     pub polygon: triangle::PolygonFill,
+    /// Rows a triangle scan has visited in this target: a measure of work for
+    /// tests (tests/stress.rs bounds it by the visible rows).
+    pub rows_visited: u64,
 }
 
 impl<'a> RasterTarget<'a> {
     pub fn new(fb: &'a mut Framebuffer, ops: FragmentOps, bounds: Rect, varyings: Varyings) -> Self {
         let (mut interpolated, mut constant) = (Vec::new(), Vec::new());
         varyings.indices(&mut interpolated, &mut constant);
-        Self { fb, ops, bounds, varyings, interpolated, constant, span: Box::new(Span::new()), polygon: triangle::PolygonFill::default() }
+        Self {
+            fb,
+            ops,
+            bounds,
+            varyings,
+            interpolated,
+            constant,
+            span: Box::new(Span::new()),
+            polygon: triangle::PolygonFill::default(),
+            rows_visited: 0,
+        }
     }
 
     /// Writes fragment `i` of the span: the constant attributes from `v`, the
