@@ -11,6 +11,8 @@
 use std::cell::RefCell;
 use std::sync::{Arc, Mutex};
 
+use crate::arrays::{ClientArray, ClientArrays};
+use crate::attrib::AttribStacks;
 use crate::display_list::DisplayLists;
 use crate::enums::{Capability, CapabilitySet, HintMode, HintTarget, StringName};
 use crate::error::{GlError, GlResult};
@@ -46,6 +48,10 @@ pub struct Context {
     /// Vertices of glBegin(GL_QUADS) blocks not drawn yet (see `draw`).
     pub deferred_quads: Vec<SubmittedVertex>,
     pub lists: DisplayLists,
+    /// Vertex-array state (client state, with the arrays' enables).
+    pub arrays: ClientArrays,
+    /// glPushAttrib / glPushClientAttrib stacks.
+    pub attrib: AttribStacks,
     /// The drawable; `None` until the context is first made current.
     pub framebuffer: Option<Framebuffer>,
     /// Whether the viewport and scissor were sized to a drawable yet.
@@ -71,6 +77,8 @@ impl Context {
             vertex_pool: Vec::new(),
             deferred_quads: Vec::new(),
             lists: DisplayLists::default(),
+            arrays: ClientArrays::default(),
+            attrib: AttribStacks::default(),
             framebuffer: None,
             sized_to_drawable: false,
             osmesa_row_length: 0,
@@ -144,12 +152,18 @@ impl Context {
     /// glEnable / glDisable.
     pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
         self.state_change()?;
+        if let Some(array) = ClientArray::from_capability(cap) {
+            return self.client_state(array, on);
+        }
         self.enabled.set(cap, on);
         Ok(())
     }
 
     /// glIsEnabled.
     pub fn is_enabled(&self, cap: Capability) -> bool {
+        if let Some(array) = ClientArray::from_capability(cap) {
+            return self.arrays.is_enabled(array);
+        }
         self.enabled.contains(cap)
     }
 

@@ -12,6 +12,8 @@
 //! Everything but `ffi` is safe Rust.
 #![deny(unsafe_code)]
 
+pub mod arrays;
+pub mod attrib;
 pub mod clip;
 pub mod consts;
 pub mod context;

@@ -98,7 +98,7 @@ impl Context {
         if let Ok(cap) = Capability::try_from(pname) {
             return Ok(Value::bool(self.is_enabled(cap)));
         }
-        self.query_core(pname).ok_or(GlError::InvalidEnum)
+        self.query_core(pname).or_else(|| self.query_arrays(pname)).ok_or(GlError::InvalidEnum)
     }
 
     fn query_core(&self, pname: u32) -> Option<Value> {
@@ -127,7 +127,7 @@ impl Context {
             GL_MAX_CLIP_PLANES => Value::int(MAX_CLIP_PLANES as i64),
             GL_MAX_LIGHTS => Value::int(8),
             GL_MAX_LIST_NESTING => Value::int(crate::display_list::MAX_LIST_NESTING as i64),
-            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(16),
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(crate::attrib::MAX_ATTRIB_STACK_DEPTH as i64),
             GL_MAX_NAME_STACK_DEPTH => Value::int(64),
             GL_MAX_EVAL_ORDER => Value::int(30),
             GL_MAX_TEXTURE_SIZE => Value::int(4096),
@@ -181,6 +181,8 @@ impl Context {
             GL_GENERATE_MIPMAP_HINT => hint(self.hints.generate_mipmap),
             GL_TEXTURE_COMPRESSION_HINT => hint(self.hints.texture_compression),
             GL_PHONG_HINT_WIN => hint(self.hints.phong),
+            GL_ATTRIB_STACK_DEPTH => Value::int(self.attrib.depth() as i64),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => Value::int(self.attrib.client_depth() as i64),
             GL_LIST_BASE => Value::int(self.lists.base as i64),
             GL_LIST_INDEX => Value::int(self.lists.compiling_list().map_or(0, |l| l.0) as i64),
             GL_LIST_MODE => Value::enum_(match self.lists.compiling_list() {

@@ -11,6 +11,8 @@
 #![allow(unsafe_code)]
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
+mod arrays;
+mod attrib;
 mod gl;
 mod osmesa;
 mod stubs;

@@ -19,9 +19,6 @@ pub extern "C" fn glAreTexturesResident() -> u8 {
 }
 
 #[no_mangle]
-pub extern "C" fn glArrayElement() {}
-
-#[no_mangle]
 pub extern "C" fn glBindTexture() {}
 
 #[no_mangle]
@@ -50,9 +47,6 @@ pub extern "C" fn glClientActiveTexture() {}
 
 #[no_mangle]
 pub extern "C" fn glColorMaterial() {}
-
-#[no_mangle]
-pub extern "C" fn glColorPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glColorSubTable() {}
@@ -136,28 +130,10 @@ pub extern "C" fn glCopyTexSubImage3D() {}
 pub extern "C" fn glDeleteTextures() {}
 
 #[no_mangle]
-pub extern "C" fn glDisableClientState() {}
-
-#[no_mangle]
-pub extern "C" fn glDrawArrays() {}
-
-#[no_mangle]
 pub extern "C" fn glDrawBuffer() {}
 
 #[no_mangle]
-pub extern "C" fn glDrawElements() {}
-
-#[no_mangle]
 pub extern "C" fn glDrawPixels() {}
-
-#[no_mangle]
-pub extern "C" fn glDrawRangeElements() {}
-
-#[no_mangle]
-pub extern "C" fn glEdgeFlagPointer() {}
-
-#[no_mangle]
-pub extern "C" fn glEnableClientState() {}
 
 #[no_mangle]
 pub extern "C" fn glEvalCoord1d() {}
@@ -197,9 +173,6 @@ pub extern "C" fn glEvalPoint2() {}
 
 #[no_mangle]
 pub extern "C" fn glFeedbackBuffer() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glFogCoordd() {}
@@ -298,9 +271,6 @@ pub extern "C" fn glGetPixelMapuiv() {}
 pub extern "C" fn glGetPixelMapusv() {}
 
 #[no_mangle]
-pub extern "C" fn glGetPointerv() {}
-
-#[no_mangle]
 pub extern "C" fn glGetPolygonStipple() {}
 
 #[no_mangle]
@@ -343,9 +313,6 @@ pub extern "C" fn glHistogram() {}
 pub extern "C" fn glIndexMask() {}
 
 #[no_mangle]
-pub extern "C" fn glIndexPointer() {}
-
-#[no_mangle]
 pub extern "C" fn glIndexd() {}
 
 #[no_mangle]
@@ -377,9 +344,6 @@ pub extern "C" fn glIndexubv() {}
 
 #[no_mangle]
 pub extern "C" fn glInitNames() {}
-
-#[no_mangle]
-pub extern "C" fn glInterleavedArrays() {}
 
 #[no_mangle]
 pub extern "C" fn glIsTexture() -> u8 {
@@ -457,12 +421,6 @@ pub extern "C" fn glMaterialiv() {}
 
 #[no_mangle]
 pub extern "C" fn glMinmax() {}
-
-#[no_mangle]
-pub extern "C" fn glMultiDrawArrays() {}
-
-#[no_mangle]
-pub extern "C" fn glMultiDrawElements() {}
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord1d() {}
@@ -561,9 +519,6 @@ pub extern "C" fn glMultiTexCoord4s() {}
 pub extern "C" fn glMultiTexCoord4sv() {}
 
 #[no_mangle]
-pub extern "C" fn glNormalPointer() {}
-
-#[no_mangle]
 pub extern "C" fn glPassThrough() {}
 
 #[no_mangle]
@@ -603,22 +558,10 @@ pub extern "C" fn glPolygonOffset() {}
 pub extern "C" fn glPolygonStipple() {}
 
 #[no_mangle]
-pub extern "C" fn glPopAttrib() {}
-
-#[no_mangle]
-pub extern "C" fn glPopClientAttrib() {}
-
-#[no_mangle]
 pub extern "C" fn glPopName() {}
 
 #[no_mangle]
 pub extern "C" fn glPrioritizeTextures() {}
-
-#[no_mangle]
-pub extern "C" fn glPushAttrib() {}
-
-#[no_mangle]
-pub extern "C" fn glPushClientAttrib() {}
 
 #[no_mangle]
 pub extern "C" fn glPushName() {}
@@ -761,9 +704,6 @@ pub extern "C" fn glSecondaryColor3us() {}
 pub extern "C" fn glSecondaryColor3usv() {}
 
 #[no_mangle]
-pub extern "C" fn glSecondaryColorPointer() {}
-
-#[no_mangle]
 pub extern "C" fn glSelectBuffer() {}
 
 #[no_mangle]
@@ -777,9 +717,6 @@ pub extern "C" fn glStencilMask() {}
 
 #[no_mangle]
 pub extern "C" fn glStencilOp() {}
-
-#[no_mangle]
-pub extern "C" fn glTexCoordPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glTexEnvf() {}
@@ -840,9 +777,6 @@ pub extern "C" fn glTexSubImage2D() {}
 
 #[no_mangle]
 pub extern "C" fn glTexSubImage3D() {}
-
-#[no_mangle]
-pub extern "C" fn glVertexPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glWindowPos2d() {}
