@@ -666,7 +666,8 @@ unsafe fn list_names(n: GLsizei, ty: GLenum, lists: *const c_void) -> Result<Vec
         return Ok(Vec::new());
     }
     if lists.is_null() {
-        return Err(GlError::InvalidValue);
+        // No error in the spec; Mesa ignores the call too.
+        return Ok(Vec::new());
     }
     // SAFETY: GL's contract: `lists` holds n values of `ty`.
     let bytes = unsafe { std::slice::from_raw_parts(lists as *const u8, n * size) };
