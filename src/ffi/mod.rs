@@ -14,6 +14,7 @@
 mod arrays;
 mod attrib;
 mod gl;
+mod raster;
 mod osmesa;
 mod stubs;
 
