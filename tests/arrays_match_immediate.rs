@@ -25,7 +25,7 @@ struct Arena(Vec<u8>);
 
 impl Arena {
     fn push<T: Copy>(&mut self, values: &[T], to_bytes: impl Fn(T) -> Vec<u8>) -> ClientPointer {
-        while self.0.len() % 8 != 0 {
+        while !self.0.len().is_multiple_of(8) {
             self.0.push(0);
         }
         let at = self.0.len();

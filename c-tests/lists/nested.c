@@ -1,7 +1,7 @@
 /* Display lists as a course program uses them: glGenLists, a square list
  * called by a row list (nesting), a COMPILE_AND_EXECUTE list, glCallLists
- * with glListBase and several name types, a list holding glDrawArrays that
- * keeps the array values of compile time, a list that calls itself (it stops
+ * with glListBase and several name types, a list holding glDrawArrays and one
+ * holding glArrayElement that keep the array values of compile time, a list that calls itself (it stops
  * at GL_MAX_LIST_NESTING = 64), and the display-list errors. */
 #include "harness.h"
 
@@ -12,8 +12,9 @@ static GLubyte tri_colours[3][4] = { {255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 
 
 void scene(void)
 {
-    GLuint base, square, row, live, arrays_list, self;
+    GLuint base, square, row, live, arrays_list, elements_list, self;
     GLint v;
+    GLfloat current[4];
     static const GLubyte byte_names[3] = { 0, 1, 2 };
     static const GLubyte two_byte_names[4] = { 0, 2, 0, 1 }; /* 2 and 1 */
     static const GLint int_names[2] = { 1, 0 };
@@ -29,6 +30,7 @@ void scene(void)
     row = glGenLists(1);
     live = glGenLists(1);
     arrays_list = glGenLists(1);
+    elements_list = glGenLists(1);
     self = glGenLists(1);
 
     /* base + 0..2: a coloured square each, then a move right. */
@@ -100,6 +102,11 @@ void scene(void)
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glTranslatef(20, 0, 0);
     glEndList();
+    glNewList(elements_list, GL_COMPILE); /* glArrayElement: values read now, too */
+    glBegin(GL_TRIANGLES);
+    glArrayElement(2); glArrayElement(0); glArrayElement(1);
+    glEnd();
+    glEndList();
     tri[2][1] = 2.0f;            /* changed after compiling: not seen by the list */
     tri_colours[0][0] = 0;
     glDisableClientState(GL_COLOR_ARRAY);
@@ -108,7 +115,12 @@ void scene(void)
     glTranslatef(4, 64, 0);
     glCallList(arrays_list);
     glCallList(arrays_list);
+    glColor3f(1, 1, 1);
+    glCallList(elements_list);
     glPopMatrix();
+    glGetFloatv(GL_CURRENT_COLOR, current);
+    CHECK(current[0] == 0.0f && current[1] == 1.0f && current[2] == 0.0f,
+          "the list's glArrayElement set the current colour %g %g %g", current[0], current[1], current[2]);
 
     /* Row 5: a list calling itself: 64 small squares, then it stops. */
     glNewList(self, GL_COMPILE);

@@ -85,6 +85,7 @@ fn run_batch(c: &mut Context, batch: &Option<ArrayBatch>) -> GlResult {
     }
 }
 
+#[allow(clippy::ptr_arg, reason = "`fetch_then` passes its value by reference")]
 fn run_batches(c: &mut Context, batches: &Vec<ArrayBatch>) -> GlResult {
     c.state_change()?;
     batches.iter().try_for_each(|b| c.draw_array_batch(b))
