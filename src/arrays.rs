@@ -604,7 +604,9 @@ impl Context {
             let bytes = memory.bytes(a.pointer, offset, len).ok_or(GlError::InvalidOperation)?;
             Ok(Some(Column { bytes, base: min as usize, stride, size: a.size as usize, ty: a.ty, normalized: array.normalized() }))
         };
-        let blank = SubmittedVertex { position: Vec4::new(0.0, 0.0, 0.0, 1.0), attribs: CurrentAttribs::default() };
+        // Attributes without an array start as the current values, so a draw
+        // executed at once needs no second pass (a display list patches them).
+        let blank = SubmittedVertex { position: Vec4::new(0.0, 0.0, 0.0, 1.0), attribs: self.current };
         let mut out = Vec::new();
         out.try_reserve_exact(indices.len()).map_err(|_| GlError::OutOfMemory)?;
         out.resize(indices.len(), blank);
@@ -750,8 +752,24 @@ impl Context {
         Ok(Indices::List(list))
     }
 
-    /// Draws a batch an array draw read (at once or from a display list):
-    /// attributes without an array take the current values now.
+    /// Draws a batch just read, not compiled: its attributes without an array
+    /// already hold the current values, and its storage is reused.
+    pub fn draw_array_batch_now(&mut self, batch: ArrayBatch) -> GlResult {
+        self.state_change()?;
+        let mut vertices = batch.vertices;
+        if batch.mode == PrimitiveMode::Quads {
+            vertices.truncate(vertices.len() / 4 * 4);
+        }
+        self.draw(batch.mode, &vertices);
+        if vertices.capacity() > self.vertex_pool.capacity() {
+            self.vertex_pool = vertices;
+        }
+        Ok(())
+    }
+
+    /// Draws a batch an array draw read, from a display list (or compiling
+    /// with GL_COMPILE_AND_EXECUTE): attributes without an array take the
+    /// current values now.
     pub fn draw_array_batch(&mut self, batch: &ArrayBatch) -> GlResult {
         self.state_change()?;
         let mut vertices = std::mem::take(&mut self.vertex_pool);

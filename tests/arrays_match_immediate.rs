@@ -183,8 +183,11 @@ fn every_array_path_matches_immediate_mode() {
             let arena = arrays(&mut c, &m);
             clear(&mut c);
             let batch = elements_batch(&c, &arena, gl_mode, &indices);
-            c.draw_array_batch(&batch).unwrap();
+            c.draw_array_batch_now(batch.clone()).unwrap();
             assert!(pixels(&mut c) == reference, "{what}: glDrawElements differs");
+            clear(&mut c);
+            c.draw_array_batch(&batch).unwrap();
+            assert!(pixels(&mut c) == reference, "{what}: glDrawElements (as from a list) differs");
 
             // glArrayElement between glBegin and glEnd.
             clear(&mut c);
@@ -233,7 +236,7 @@ fn draw_arrays_and_interleaved_match_immediate_mode() {
     assert!(c.is_enabled(Capability::ColorArray) && !c.is_enabled(Capability::NormalArray));
     clear(&mut c);
     let batch = c.fetch_draw_arrays(GL_TRIANGLE_STRIP, 0, order.len() as i32, &arena).unwrap().unwrap();
-    c.draw_array_batch(&batch).unwrap();
+    c.draw_array_batch_now(batch).unwrap();
     assert!(pixels(&mut c) == reference, "glInterleavedArrays(GL_C4UB_V3F) + glDrawArrays differs");
 }
 

@@ -64,31 +64,54 @@ unsafe fn read_vec<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
     Some((0..n).map(|i| unsafe { p.add(i).read_unaligned() }).collect())
 }
 
-/// Reads what a draw needs now, then submits it as a command (executed,
-/// compiled or both); a read error becomes a command raising it.
+/// Reads what a draw needs now, then runs it at once with `now` (which may
+/// consume it), or, while a list is compiled, submits it as a command
+/// holding the values (`run`); a read error becomes a command raising it.
 fn fetch_then<B: Send + Sync + 'static>(
     fetch: impl FnOnce(&Context, &AppMemory) -> GlResult<B>,
     run: fn(&mut Context, &B) -> GlResult,
+    now: fn(&mut Context, B) -> GlResult,
 ) {
     guard(|| {
         with_current(|ctx| match fetch(ctx, &AppMemory) {
+            Ok(b) if !ctx.lists.is_compiling() => {
+                let result = now(ctx, b);
+                ctx.record(result);
+            }
             Ok(b) => ctx.submit(move |c| run(c, &b)),
             Err(e) => ctx.submit(move |_| Err(e)),
         });
     })
 }
 
-fn run_batch(c: &mut Context, batch: &Option<ArrayBatch>) -> GlResult {
-    match batch {
-        Some(b) => c.draw_array_batch(b),
-        None => c.state_change(),
-    }
-}
+/// The draw commands' `run` and `now`.
+mod draws {
+    use super::*;
 
-#[allow(clippy::ptr_arg, reason = "`fetch_then` passes its value by reference")]
-fn run_batches(c: &mut Context, batches: &Vec<ArrayBatch>) -> GlResult {
-    c.state_change()?;
-    batches.iter().try_for_each(|b| c.draw_array_batch(b))
+    pub fn one(c: &mut Context, batch: &Option<ArrayBatch>) -> GlResult {
+        match batch {
+            Some(b) => c.draw_array_batch(b),
+            None => c.state_change(),
+        }
+    }
+
+    pub fn one_now(c: &mut Context, batch: Option<ArrayBatch>) -> GlResult {
+        match batch {
+            Some(b) => c.draw_array_batch_now(b),
+            None => c.state_change(),
+        }
+    }
+
+    #[allow(clippy::ptr_arg, reason = "`fetch_then` passes its value by reference")]
+    pub fn many(c: &mut Context, batches: &Vec<ArrayBatch>) -> GlResult {
+        c.state_change()?;
+        batches.iter().try_for_each(|b| c.draw_array_batch(b))
+    }
+
+    pub fn many_now(c: &mut Context, batches: Vec<ArrayBatch>) -> GlResult {
+        c.state_change()?;
+        batches.into_iter().try_for_each(|b| c.draw_array_batch_now(b))
+    }
 }
 
 fn pointer(array: ClientArray, size: GLint, ty: GLenum, stride: GLsizei, p: *const c_void) {
@@ -166,18 +189,18 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) 
 
 #[no_mangle]
 pub extern "C" fn glArrayElement(i: GLint) {
-    fetch_then(move |c, m| c.fetch_element(i, m), |c, (v, mask)| c.array_element(v, *mask))
+    fetch_then(move |c, m| c.fetch_element(i, m), |c, (v, mask)| c.array_element(v, *mask), |c, (v, mask)| c.array_element(&v, mask))
 }
 
 #[no_mangle]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
-    fetch_then(move |c, m| c.fetch_draw_arrays(mode, first, count, m), run_batch)
+    fetch_then(move |c, m| c.fetch_draw_arrays(mode, first, count, m), draws::one, draws::one_now)
 }
 
 #[no_mangle]
 pub extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void) {
     let indices = client_pointer(indices);
-    fetch_then(move |c, m| c.fetch_draw_elements(mode, count, ty, indices, m), run_batch)
+    fetch_then(move |c, m| c.fetch_draw_elements(mode, count, ty, indices, m), draws::one, draws::one_now)
 }
 
 #[no_mangle]
@@ -197,7 +220,8 @@ pub extern "C" fn glDrawRangeElements(
             }
             c.fetch_draw_elements(mode, count, ty, indices, m)
         },
-        run_batch,
+        draws::one,
+        draws::one_now,
     )
 }
 
@@ -216,7 +240,8 @@ pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, co
             };
             c.fetch_multi_draw_arrays(mode, &firsts, &counts, m)
         },
-        run_batches,
+        draws::many,
+        draws::many_now,
     )
 }
 
@@ -242,6 +267,7 @@ pub unsafe extern "C" fn glMultiDrawElements(
             };
             c.fetch_multi_draw_elements(mode, &counts, ty, &pointers, m)
         },
-        run_batches,
+        draws::many,
+        draws::many_now,
     )
 }
