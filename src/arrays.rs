@@ -17,7 +17,15 @@
 //! disabled take the current value when the draw *executes*.
 //!
 //! Decoding goes array by array (one `match` on the type per array and draw,
-//! then a monomorphised loop over the vertices).
+//! then a monomorphised loop over the vertices). Attributes without an array
+//! start as the current values, so a draw executed at once is drawn from the
+//! vertices as read, moved, not copied; only a display list's copy is patched
+//! with the current values when it runs. Measured (release, 256×256, a
+//! 128×128 grid, 32 258 triangles, colour + normal arrays, glDrawElements of
+//! GL_UNSIGNED_INT, per frame): fixedgl 55 ms with arrays vs 60 ms for the same
+//! vertices in immediate mode; Mesa llvmpipe 53 ms vs 32 ms. An earlier
+//! version that copied the batch and patched it in six passes took 2.1× the
+//! immediate-mode time (at opt-level 1).
 //!
 //! Differences from Mesa, by choice: a draw reading an enabled array whose
 //! pointer is null draws nothing and raises GL_INVALID_OPERATION (the spec
@@ -809,6 +817,122 @@ impl Context {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::context::Visual;
+    use crate::framebuffer::ColorFormat;
+
+    /// Test memory: one buffer at address `at`.
+    struct Buffer(Vec<u8>, usize);
+
+    impl ClientMemory for Buffer {
+        fn bytes(&self, pointer: ClientPointer, offset: usize, len: usize) -> Option<&[u8]> {
+            let start = (pointer.addr() + offset).checked_sub(self.1)?;
+            self.0.get(start..start + len)
+        }
+        fn offset(&self, pointer: ClientPointer, offset: usize) -> ClientPointer {
+            ClientPointer::from_addr(pointer.addr() + offset)
+        }
+    }
+
+    /// `values` (as f64) encoded as `ty`, native byte order.
+    fn encode(ty: ScalarType, values: &[f64]) -> Vec<u8> {
+        values
+            .iter()
+            .flat_map(|&v| match ty {
+                T::Byte => (v as i8).to_ne_bytes().to_vec(),
+                T::UnsignedByte => (v as u8).to_ne_bytes().to_vec(),
+                T::Short => (v as i16).to_ne_bytes().to_vec(),
+                T::UnsignedShort => (v as u16).to_ne_bytes().to_vec(),
+                T::Int => (v as i32).to_ne_bytes().to_vec(),
+                T::UnsignedInt => (v as u32).to_ne_bytes().to_vec(),
+                T::Float => (v as f32).to_ne_bytes().to_vec(),
+                T::Double => v.to_ne_bytes().to_vec(),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn every_allowed_type_of_every_array_decodes() {
+        let all = [T::Byte, T::UnsignedByte, T::Short, T::UnsignedShort, T::Int, T::UnsignedInt, T::Float, T::Double];
+        for array in ClientArray::ALL {
+            if array == ClientArray::EdgeFlag {
+                continue;
+            }
+            for ty in all {
+                let mut c = Context::new(Visual { format: ColorFormat::Rgba, depth_bits: 0, stencil_bits: 0, accum_bits: 0 });
+                let size = *array.sizes().last().unwrap();
+                let allowed = array.types().contains(&ty);
+                let result = c.array_pointer(array, size, ty.to_gl(), 0, ClientPointer::from_addr(1));
+                assert_eq!(result.is_ok(), allowed, "{array:?} {ty:?}");
+                if !allowed {
+                    assert_eq!(result, Err(GlError::InvalidEnum));
+                    continue;
+                }
+                // Element 1 holds 1, 2, 3, 4 (or the type's maximum for normalised integers).
+                let max = match ty {
+                    T::Byte => 127.0,
+                    T::UnsignedByte => 255.0,
+                    T::Short => 32767.0,
+                    T::UnsignedShort => 65535.0,
+                    T::Int => i32::MAX as f64,
+                    T::UnsignedInt => u32::MAX as f64,
+                    _ => 1.0,
+                };
+                let norm = array.normalized();
+                let element: Vec<f64> = (1..=size).map(|k| if norm { max } else { k as f64 }).collect();
+                let mut values = vec![0.0; size as usize];
+                values.extend(&element);
+                let memory = Buffer(encode(ty, &values), 1);
+                c.client_state(array, true).unwrap();
+                let (v, mask) = c.fetch_element(1, &memory).unwrap();
+                let a = &v.attribs;
+                let got: Vec<f32> = match array {
+                    ClientArray::Vertex => v.position.to_array()[..size as usize].to_vec(),
+                    ClientArray::Normal => a.normal.to_array().to_vec(),
+                    ClientArray::Color => a.color.to_array().to_vec(),
+                    ClientArray::SecondaryColor => a.secondary_color.to_array()[..3].to_vec(),
+                    ClientArray::TexCoord => a.tex_coord.to_array().to_vec(),
+                    ClientArray::FogCoord => vec![a.fog_coord],
+                    _ => continue, // the index array feeds nothing in RGBA mode
+                };
+                let want: Vec<f32> = element.iter().map(|&e| if norm { 1.0 } else { e as f32 }).collect();
+                assert_eq!(got, want, "{array:?} {ty:?}");
+                assert!(mask.color == (array == ClientArray::Color) && mask.position == (array == ClientArray::Vertex));
+            }
+        }
+    }
+
+    #[test]
+    fn short_elements_get_the_default_components() {
+        let mut c = Context::new(Visual { format: ColorFormat::Rgba, depth_bits: 0, stencil_bits: 0, accum_bits: 0 });
+        let memory = Buffer(encode(T::Float, &[0.5, 0.25, 0.75, 3.0, 4.0]), 1);
+        c.array_pointer(ClientArray::Color, 3, GL_FLOAT, 0, ClientPointer::from_addr(1)).unwrap();
+        c.array_pointer(ClientArray::Vertex, 2, GL_FLOAT, 0, ClientPointer::from_addr(13)).unwrap();
+        c.array_pointer(ClientArray::TexCoord, 1, GL_FLOAT, 0, ClientPointer::from_addr(1)).unwrap();
+        for a in [ClientArray::Color, ClientArray::Vertex, ClientArray::TexCoord] {
+            c.client_state(a, true).unwrap();
+        }
+        let (v, _) = c.fetch_element(0, &memory).unwrap();
+        assert_eq!(v.attribs.color, Vec4::new(0.5, 0.25, 0.75, 1.0));
+        assert_eq!(v.position, Vec4::new(3.0, 4.0, 0.0, 1.0));
+        assert_eq!(v.attribs.tex_coord, Vec4::new(0.5, 0.0, 0.0, 1.0));
+        // glArrayElement sets the current colour; the vertex is dropped outside glBegin.
+        c.array_element(&v, AttribMask { color: true, ..AttribMask::default() }).unwrap();
+        assert_eq!(c.current.color, Vec4::new(0.5, 0.25, 0.75, 1.0));
+    }
+
+    #[test]
+    fn a_draw_reads_only_the_referenced_range() {
+        let mut c = Context::new(Visual { format: ColorFormat::Rgba, depth_bits: 0, stencil_bits: 0, accum_bits: 0 });
+        // Only elements 5 and 6 of the array exist in memory (8 bytes each).
+        let memory = Buffer(encode(T::Float, &[5.0, 5.0, 6.0, 6.0]), 1 + 5 * 8);
+        c.array_pointer(ClientArray::Vertex, 2, GL_FLOAT, 0, ClientPointer::from_addr(1)).unwrap();
+        c.client_state(ClientArray::Vertex, true).unwrap();
+        let b = c.fetch_draw_arrays(GL_LINES, 5, 2, &memory).unwrap().unwrap();
+        assert_eq!(b.vertices[1].position, Vec4::new(6.0, 6.0, 0.0, 1.0));
+        // Element 4 or 7 is outside the memory: the read fails, nothing is drawn.
+        assert_eq!(c.fetch_draw_arrays(GL_LINES, 4, 2, &memory).err(), Some(GlError::InvalidOperation));
+        assert_eq!(c.fetch_draw_arrays(GL_LINES, 6, 2, &memory).err(), Some(GlError::InvalidOperation));
+    }
 
     #[test]
     fn normalisation_follows_table_2_9() {
