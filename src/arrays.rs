@@ -805,6 +805,8 @@ impl Context {
         if !m.edge_flag {
             fill(&mut vertices, &|a| a.edge_flag = cur.edge_flag);
         }
+        // glMaterial snapshot index: the one in effect now.
+        fill(&mut vertices, &|a| a.material = cur.material);
         if batch.mode == PrimitiveMode::Quads {
             vertices.truncate(vertices.len() / 4 * 4);
         }

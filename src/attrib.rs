@@ -12,7 +12,9 @@
 //! push. So a new subsystem joins a group by adding its state struct (which
 //! must be `Clone + Send`) to that group's line, e.g. `lighting` to
 //! GL_LIGHTING_BIT. State that needs more than an assignment on restore
-//! (derived data to mark dirty) should recompute it lazily from the fields.
+//! (derived data to mark dirty) should recompute it lazily from the fields,
+//! or be fixed up at the end of [`Context::pop_attrib`] (as the glMaterial
+//! snapshots of glBegin/glEnd are).
 //!
 //! The client arrays' enables are client state (GL_CLIENT_VERTEX_ARRAY_BIT),
 //! kept in [`crate::arrays::ClientArrays`], never in the capability set, so
@@ -62,7 +64,7 @@ attrib_groups! {
         { raster.cull_face, raster.front_face, raster.polygon_mode_front, raster.polygon_mode_back, raster.polygon_offset };
     GL_POLYGON_STIPPLE_BIT => [] { raster.polygon_stipple };
     GL_LIGHTING_BIT => [Lighting, ColorMaterial, Light0, Light1, Light2, Light3, Light4, Light5, Light6, Light7]
-        { raster.shade_model };
+        { lighting, raster.shade_model };
     GL_FOG_BIT => [Fog] {};
     GL_DEPTH_BUFFER_BIT => [DepthTest] { fragment.depth_func, fragment.depth_mask, fragment.clear_depth };
     GL_ACCUM_BUFFER_BIT => [] {};
@@ -143,6 +145,11 @@ impl Context {
                 self.enabled.set(cap, frame.enabled.contains(cap));
             }
         }
+        // Material snapshots only serve the vertices of an open glBegin/glEnd
+        // (none now: deferred quads were drawn by `state_change`); a restored
+        // log would not match the current vertex's snapshot index.
+        self.lighting.material_log.clear();
+        self.current.material = 0;
         Ok(())
     }
 
@@ -219,6 +226,22 @@ mod tests {
         c.pop_attrib().unwrap();
         assert!(!c.enabled.contains(Capability::DepthTest));
         assert!(c.enabled.contains(Capability::CullFace));
+    }
+
+    #[test]
+    fn lighting_bit_restores_lights_materials_and_shade_model() {
+        let mut c = context();
+        c.push_attrib(GL_LIGHTING_BIT).unwrap();
+        c.lighting.lights[2].diffuse = glam::Vec4::new(0.1, 0.2, 0.3, 1.0);
+        c.lighting.materials[1].shininess = 50.0;
+        c.lighting.model.two_side = true;
+        c.raster.shade_model = crate::enums::ShadeModel::Flat;
+        c.enabled.set(Capability::Light2, true);
+        c.pop_attrib().unwrap();
+        let fresh = context();
+        assert_eq!(c.lighting, fresh.lighting);
+        assert_eq!(c.raster.shade_model, crate::enums::ShadeModel::Smooth);
+        assert!(!c.enabled.contains(Capability::Light2));
     }
 
     #[test]

@@ -39,6 +39,7 @@ pub struct Context {
     pub raster: RasterState,
     pub fragment: FragmentState,
     pub hints: Hints,
+    pub lighting: crate::state::lighting::LightingState,
     pub pixel_store: PixelStore,
     pub current: CurrentAttribs,
     /// The primitive between glBegin and glEnd, if any.
@@ -71,6 +72,7 @@ impl Context {
             raster: RasterState::default(),
             fragment: FragmentState::new(0, 0),
             hints: Hints::default(),
+            lighting: Default::default(),
             pixel_store: PixelStore::default(),
             current: CurrentAttribs::default(),
             open_primitive: None,
@@ -150,12 +152,23 @@ impl Context {
     }
 
     /// glEnable / glDisable.
+    /// Like Mesa, a call that changes nothing does not end a merged draw.
     pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
-        self.state_change()?;
+        self.require_outside_begin_end()?;
         if let Some(array) = ClientArray::from_capability(cap) {
             return self.client_state(array, on);
         }
+        if self.enabled.contains(cap) == on {
+            return Ok(());
+        }
+        self.flush_vertices();
+        if cap == Capability::ColorMaterial {
+            self.sync_color_material();
+        }
         self.enabled.set(cap, on);
+        if cap == Capability::ColorMaterial {
+            self.sync_color_material();
+        }
         Ok(())
     }
 

@@ -20,7 +20,6 @@ use crate::context::Context;
 use crate::enums::{Capability, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::error::{GlError, GlResult};
 use crate::fragment::{DepthTest, FragmentOps};
-use crate::lighting;
 use crate::primitive::{self, QuadDiagonal};
 use crate::raster::{RasterTarget, Varyings};
 use crate::setup::{Setup, SetupState};
@@ -31,7 +30,9 @@ use crate::vertex::{attr, ClipVertex, OpenPrimitive, SubmittedVertex};
 impl Context {
     /// glBegin.
     pub fn begin(&mut self, mode: PrimitiveMode) -> GlResult {
-        self.state_change()?;
+        // No flush: a glBegin(GL_QUADS) joins the quads waiting to be drawn.
+        self.require_outside_begin_end()?;
+        self.lighting_begin();
         let mut vertices = std::mem::take(&mut self.vertex_pool);
         vertices.clear();
         self.open_primitive = Some(OpenPrimitive { mode, vertices });
@@ -41,7 +42,9 @@ impl Context {
     /// glEnd: draws the primitive (independent quads wait for the next flush).
     pub fn end(&mut self) -> GlResult {
         let open = self.open_primitive.take().ok_or(GlError::InvalidOperation)?;
-        if open.mode == PrimitiveMode::Quads {
+        // Quads that changed the material mid-primitive are drawn at once:
+        // their vertices refer to this primitive's material snapshots.
+        if open.mode == PrimitiveMode::Quads && self.lighting.material_log.is_empty() {
             let whole = open.vertices.len() / 4 * 4;
             self.deferred_quads.extend_from_slice(&open.vertices[..whole]);
         } else {
@@ -140,24 +143,31 @@ impl Context {
 
     /// The attributes the rasterizers interpolate for the next draw.
     pub fn varyings(&self) -> Varyings {
-        Varyings { smooth: self.raster.shade_model != ShadeModel::Flat, ..Varyings::default() }
+        let phong = self.phong_lighting();
+        Varyings {
+            smooth: self.raster.shade_model != ShadeModel::Flat,
+            specular: self.color_sum() && !phong,
+            phong,
+            ..Varyings::default()
+        }
     }
 
     /// Transform and lighting of a batch.
     fn process_vertices(&self, vertices: &[SubmittedVertex]) -> Vec<ClipVertex> {
         let xf = VertexTransform::new(self);
-        vertices
+        let mut processed: Vec<ClipVertex> = vertices
             .iter()
             .map(|v| {
                 let eye = xf.eye(v.position);
                 let mut out = ClipVertex { clip: xf.clip(v.position), eye, attrs: [0.0; attr::COUNT], edge_flag: v.attribs.edge_flag };
-                lighting::shade_unlit(v, &mut out);
                 out.attrs[attr::FOG] = eye.z.abs();
                 let tex = if xf.texture_is_identity { v.attribs.tex_coord } else { xf.texture * v.attribs.tex_coord };
                 out.set_vec4(attr::TEX, tex);
                 out
             })
-            .collect()
+            .collect();
+        self.shade_vertices(&xf, vertices, &mut processed);
+        processed
     }
 
     /// The per-fragment operations of the next draw.
@@ -165,7 +175,7 @@ impl Context {
         let has_depth = self.framebuffer.as_ref().is_some_and(|fb| fb.depth_bits > 0);
         let depth = (has_depth && self.enabled.contains(Capability::DepthTest))
             .then_some(DepthTest { func: self.fragment.depth_func, write: self.fragment.depth_mask });
-        FragmentOps { depth, color_mask: self.fragment.color_mask }
+        FragmentOps { phong: self.phong_fragments(), color_sum: self.color_sum(), depth, color_mask: self.fragment.color_mask }
     }
 
     /// The rectangle fragments may be written in: the framebuffer, cut by the scissor box.
