@@ -32,7 +32,7 @@
 //! leaves it undefined; Mesa reads address 0); signed integer colours and
 //! normals map to [−1, 1] by (2c + 1)/(2^b − 1) as GL 1.x says, where
 //! llvmpipe's vertex fetch uses c/(2^(b−1) − 1); glInterleavedArrays also
-//! disables the secondary-colour and fog-coordinate arrays (GL 1.4 §2.8),
+//! disables the secondary-colour and fog-coordinate arrays (GL 2.1 §2.8),
 //! which Mesa leaves alone.
 
 use glam::Vec4;
