@@ -11,6 +11,8 @@
 use std::cell::RefCell;
 use std::sync::{Arc, Mutex};
 
+use crate::arrays::{ClientArray, ClientArrays};
+use crate::attrib::AttribStacks;
 use crate::display_list::DisplayLists;
 use crate::enums::{Capability, CapabilitySet, HintMode, HintTarget, StringName};
 use crate::error::{GlError, GlResult};
@@ -38,7 +40,6 @@ pub struct Context {
     pub fragment: FragmentState,
     pub fog: crate::fog::FogState,
     /// glFogCoordPointer (for the vertex arrays).
-    pub fog_coord_array: crate::fog::FogCoordArray,
     pub hints: Hints,
     pub lighting: crate::state::lighting::LightingState,
     pub pixel_store: PixelStore,
@@ -50,6 +51,10 @@ pub struct Context {
     /// Vertices of glBegin(GL_QUADS) blocks not drawn yet (see `draw`).
     pub deferred_quads: Vec<SubmittedVertex>,
     pub lists: DisplayLists,
+    /// Vertex-array state (client state, with the arrays' enables).
+    pub arrays: ClientArrays,
+    /// glPushAttrib / glPushClientAttrib stacks.
+    pub attrib: AttribStacks,
     /// The drawable; `None` until the context is first made current.
     pub framebuffer: Option<Framebuffer>,
     /// Whether the viewport and scissor were sized to a drawable yet.
@@ -69,7 +74,6 @@ impl Context {
             raster: RasterState::default(),
             fragment: FragmentState::new(0, 0),
             fog: crate::fog::FogState::default(),
-            fog_coord_array: crate::fog::FogCoordArray { ty: crate::consts::GL_FLOAT, ..Default::default() },
             hints: Hints::default(),
             lighting: Default::default(),
             pixel_store: PixelStore::default(),
@@ -78,6 +82,8 @@ impl Context {
             vertex_pool: Vec::new(),
             deferred_quads: Vec::new(),
             lists: DisplayLists::default(),
+            arrays: ClientArrays::default(),
+            attrib: AttribStacks::default(),
             framebuffer: None,
             sized_to_drawable: false,
             osmesa_row_length: 0,
@@ -155,6 +161,9 @@ impl Context {
     /// Like Mesa, a call that changes nothing does not end a merged draw.
     pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
         self.require_outside_begin_end()?;
+        if let Some(array) = ClientArray::from_capability(cap) {
+            return self.client_state(array, on);
+        }
         if self.enabled.contains(cap) == on {
             return Ok(());
         }
@@ -171,6 +180,9 @@ impl Context {
 
     /// glIsEnabled.
     pub fn is_enabled(&self, cap: Capability) -> bool {
+        if let Some(array) = ClientArray::from_capability(cap) {
+            return self.arrays.is_enabled(array);
+        }
         self.enabled.contains(cap)
     }
 

@@ -232,19 +232,8 @@ mod tests {
     }
 }
 
-/// glFogCoordPointer's array state. Drawing from it belongs to the vertex
-/// arrays (their engineer reads these fields); fog only stores them.
-#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
-pub struct FogCoordArray {
-    /// GL_FLOAT or GL_DOUBLE (0 until set; GL's initial value is GL_FLOAT).
-    pub ty: u32,
-    pub stride: i32,
-    /// The application's address, never dereferenced by the core.
-    pub pointer: usize,
-}
-
 mod commands {
-    use super::{FogCoordArray, FogSource};
+    use super::FogSource;
     use crate::consts::*;
     use crate::context::Context;
     use crate::enums::FogMode;
@@ -283,18 +272,6 @@ mod commands {
             Ok(())
         }
 
-        /// glFogCoordPointer (client state: never compiled into a display list).
-        pub fn fog_coord_pointer(&mut self, ty: u32, stride: i32, pointer: usize) -> GlResult {
-            self.require_outside_begin_end()?;
-            if ty != GL_FLOAT && ty != GL_DOUBLE {
-                return Err(GlError::InvalidEnum);
-            }
-            if stride < 0 {
-                return Err(GlError::InvalidValue);
-            }
-            self.fog_coord_array = FogCoordArray { ty, stride, pointer };
-            Ok(())
-        }
     }
 
     /// A GLenum passed as a float parameter.

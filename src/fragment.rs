@@ -697,8 +697,6 @@ mod queries {
                     FogSource::FragmentDepth => GL_FRAGMENT_DEPTH,
                     FogSource::FogCoord => GL_FOG_COORD,
                 }),
-                GL_FOG_COORD_ARRAY_TYPE => Value::enum_(self.fog_coord_array.ty),
-                GL_FOG_COORD_ARRAY_STRIDE => Value::int(self.fog_coord_array.stride as i64),
                 GL_ALPHA_TEST_FUNC => Value::enum_(f.alpha_func.to_gl()),
                 GL_ALPHA_TEST_REF => Value::Normalized(vec![f.alpha_ref as f64]),
                 GL_STENCIL_FUNC => Value::enum_(s.func.to_gl()),

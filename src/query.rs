@@ -101,6 +101,7 @@ impl Context {
         self.query_core(pname)
             .or_else(|| self.query_lighting(pname))
             .or_else(|| self.query_fragment(pname))
+            .or_else(|| self.query_arrays(pname))
             .ok_or(GlError::InvalidEnum)
     }
 
@@ -129,7 +130,7 @@ impl Context {
             GL_MAX_VIEWPORT_DIMS => Value::Ints(vec![MAX_VIEWPORT_DIM as i64; 2]),
             GL_MAX_CLIP_PLANES => Value::int(MAX_CLIP_PLANES as i64),
             GL_MAX_LIST_NESTING => Value::int(crate::display_list::MAX_LIST_NESTING as i64),
-            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(16),
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(crate::attrib::MAX_ATTRIB_STACK_DEPTH as i64),
             GL_MAX_NAME_STACK_DEPTH => Value::int(64),
             GL_MAX_EVAL_ORDER => Value::int(30),
             GL_MAX_TEXTURE_SIZE => Value::int(4096),
@@ -183,6 +184,8 @@ impl Context {
             GL_GENERATE_MIPMAP_HINT => hint(self.hints.generate_mipmap),
             GL_TEXTURE_COMPRESSION_HINT => hint(self.hints.texture_compression),
             GL_PHONG_HINT_WIN => hint(self.hints.phong),
+            GL_ATTRIB_STACK_DEPTH => Value::int(self.attrib.depth() as i64),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => Value::int(self.attrib.client_depth() as i64),
             GL_LIST_BASE => Value::int(self.lists.base as i64),
             GL_LIST_INDEX => Value::int(self.lists.compiling_list().map_or(0, |l| l.0) as i64),
             GL_LIST_MODE => Value::enum_(match self.lists.compiling_list() {

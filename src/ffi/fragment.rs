@@ -2,16 +2,14 @@
 //! glAlphaFunc, glStencil*, glBlend*, glLogicOp, glPolygonOffset,
 //! glPolygonStipple / glGetPolygonStipple.
 
-use std::ffi::c_void;
 
-use super::{command, immediate, out_slice, query, read, state_command};
+use super::{command, out_slice, query, read, state_command};
 use crate::consts::*;
 use crate::enums::*;
 
 type GLenum = u32;
 type GLint = i32;
 type GLuint = u32;
-type GLsizei = i32;
 type GLfloat = f32;
 type GLdouble = f64;
 type GLclampf = f32;
@@ -83,12 +81,6 @@ pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
     if let Some([v]) = unsafe { read::<GLdouble, 1>(coord) } {
         glFogCoordd(v)
     }
-}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, pointer: *const c_void) {
-    let address = pointer as usize;
-    immediate(move |c| c.fog_coord_pointer(ty, stride, address))
 }
 
 #[no_mangle]

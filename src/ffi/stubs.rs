@@ -16,9 +16,6 @@ pub extern "C" fn glAreTexturesResident() -> u8 {
 }
 
 #[no_mangle]
-pub extern "C" fn glArrayElement() {}
-
-#[no_mangle]
 pub extern "C" fn glBindTexture() {}
 
 #[no_mangle]
@@ -32,9 +29,6 @@ pub extern "C" fn glClearIndex() {}
 
 #[no_mangle]
 pub extern "C" fn glClientActiveTexture() {}
-
-#[no_mangle]
-pub extern "C" fn glColorPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glColorSubTable() {}
@@ -118,28 +112,10 @@ pub extern "C" fn glCopyTexSubImage3D() {}
 pub extern "C" fn glDeleteTextures() {}
 
 #[no_mangle]
-pub extern "C" fn glDisableClientState() {}
-
-#[no_mangle]
-pub extern "C" fn glDrawArrays() {}
-
-#[no_mangle]
 pub extern "C" fn glDrawBuffer() {}
 
 #[no_mangle]
-pub extern "C" fn glDrawElements() {}
-
-#[no_mangle]
 pub extern "C" fn glDrawPixels() {}
-
-#[no_mangle]
-pub extern "C" fn glDrawRangeElements() {}
-
-#[no_mangle]
-pub extern "C" fn glEdgeFlagPointer() {}
-
-#[no_mangle]
-pub extern "C" fn glEnableClientState() {}
 
 #[no_mangle]
 pub extern "C" fn glEvalCoord1d() {}
@@ -241,9 +217,6 @@ pub extern "C" fn glGetPixelMapuiv() {}
 pub extern "C" fn glGetPixelMapusv() {}
 
 #[no_mangle]
-pub extern "C" fn glGetPointerv() {}
-
-#[no_mangle]
 pub extern "C" fn glGetSeparableFilter() {}
 
 #[no_mangle]
@@ -283,9 +256,6 @@ pub extern "C" fn glHistogram() {}
 pub extern "C" fn glIndexMask() {}
 
 #[no_mangle]
-pub extern "C" fn glIndexPointer() {}
-
-#[no_mangle]
 pub extern "C" fn glIndexd() {}
 
 #[no_mangle]
@@ -317,9 +287,6 @@ pub extern "C" fn glIndexubv() {}
 
 #[no_mangle]
 pub extern "C" fn glInitNames() {}
-
-#[no_mangle]
-pub extern "C" fn glInterleavedArrays() {}
 
 #[no_mangle]
 pub extern "C" fn glIsTexture() -> u8 {
@@ -355,12 +322,6 @@ pub extern "C" fn glMapGrid2f() {}
 
 #[no_mangle]
 pub extern "C" fn glMinmax() {}
-
-#[no_mangle]
-pub extern "C" fn glMultiDrawArrays() {}
-
-#[no_mangle]
-pub extern "C" fn glMultiDrawElements() {}
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord1d() {}
@@ -459,9 +420,6 @@ pub extern "C" fn glMultiTexCoord4s() {}
 pub extern "C" fn glMultiTexCoord4sv() {}
 
 #[no_mangle]
-pub extern "C" fn glNormalPointer() {}
-
-#[no_mangle]
 pub extern "C" fn glPassThrough() {}
 
 #[no_mangle]
@@ -495,22 +453,10 @@ pub extern "C" fn glPointParameteri() {}
 pub extern "C" fn glPointParameteriv() {}
 
 #[no_mangle]
-pub extern "C" fn glPopAttrib() {}
-
-#[no_mangle]
-pub extern "C" fn glPopClientAttrib() {}
-
-#[no_mangle]
 pub extern "C" fn glPopName() {}
 
 #[no_mangle]
 pub extern "C" fn glPrioritizeTextures() {}
-
-#[no_mangle]
-pub extern "C" fn glPushAttrib() {}
-
-#[no_mangle]
-pub extern "C" fn glPushClientAttrib() {}
 
 #[no_mangle]
 pub extern "C" fn glPushName() {}
@@ -653,16 +599,10 @@ pub extern "C" fn glSecondaryColor3us() {}
 pub extern "C" fn glSecondaryColor3usv() {}
 
 #[no_mangle]
-pub extern "C" fn glSecondaryColorPointer() {}
-
-#[no_mangle]
 pub extern "C" fn glSelectBuffer() {}
 
 #[no_mangle]
 pub extern "C" fn glSeparableFilter2D() {}
-
-#[no_mangle]
-pub extern "C" fn glTexCoordPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glTexEnvf() {}
@@ -723,9 +663,6 @@ pub extern "C" fn glTexSubImage2D() {}
 
 #[no_mangle]
 pub extern "C" fn glTexSubImage3D() {}
-
-#[no_mangle]
-pub extern "C" fn glVertexPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glWindowPos2d() {}
