@@ -211,7 +211,7 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         if codes[0] & codes[1] & codes[2] != 0 || codes.contains(&u32::MAX) {
             return;
         }
-        if codes[0] | codes[1] | codes[2] == 0 && self.state.fill_only {
+        if codes[0] | codes[1] | codes[2] == 0 && self.state.fill_only && !self.state.offset.fill {
             self.filled_triangle(v, provoking);
             return;
         }
