@@ -1,0 +1,295 @@
+//! Rasterization and the per-fragment operations, f64 throughout.
+//!
+//! In: window-space triangles, lines and points with their attributes.
+//! Out: colour bytes and f64 depth values in the context's buffers.
+//!
+//! Coverage is a convention, not a value, so it copies llvmpipe's (measured
+//! in docs/MESA-RASTER.md §1): vertices snapped to 1/256 pixel by
+//! round-half-to-even of (x − 0.5)·256 in f32, exact integer edge functions at
+//! the pixel centres, left and bottom edges own their ties. Everything that
+//! *is* a value is computed exactly as the spec defines it, in f64: colours and
+//! the fog coordinate are interpolated perspective-correctly with barycentrics
+//! of the unsnapped window positions at the pixel centre; depth is linear in
+//! window space, compared and stored unquantised; the fog factor is computed
+//! per fragment; the colour is clamped and rounded to 8 bits (half to even)
+//! once, at the very end.
+//!
+//! Lines (width 1): a half-open DDA along the major axis — the first
+//! endpoint's pixel is drawn, the last one's not, one pixel per column (row),
+//! the row whose centre is nearest, ties to the lower one; attributes vary
+//! along the major axis. Points (size 1): the pixel (⌊x⌋, ⌊y⌋). Wide lines and
+//! large points are drawn as width/size 1. Line coverage is close to
+//! llvmpipe's, not identical.
+
+use crate::context::{clamp01, Context, Fog};
+use crate::gl;
+use crate::vertex::{ATTRS, FOG};
+
+/// A vertex in window coordinates.
+#[derive(Clone, Copy, Debug)]
+pub struct WinVertex {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub inv_w: f64,
+    pub attrs: [f64; ATTRS],
+}
+
+/// The buffers and the fragment state of one draw.
+pub struct Target {
+    width: usize,
+    height: usize,
+    color: Vec<[u8; 4]>,
+    depth: Vec<f64>,
+    depth_test: Option<u32>,
+    depth_mask: bool,
+    fog: Option<Fog>,
+}
+
+/// rint_half_even(255·clamp(c)): the only rounding of a colour.
+pub fn to_byte(c: f64) -> u8 {
+    (clamp01(c) * 255.0).round_ties_even() as u8
+}
+
+impl Target {
+    pub fn new(ctx: &mut Context) -> Target {
+        Target {
+            width: ctx.width,
+            height: ctx.height,
+            color: std::mem::take(&mut ctx.color),
+            depth: std::mem::take(&mut ctx.depth),
+            depth_test: if ctx.depth_test && ctx.has_depth { Some(ctx.depth_func) } else { None },
+            depth_mask: ctx.depth_mask,
+            fog: if ctx.fog_enabled { Some(ctx.fog) } else { None },
+        }
+    }
+
+    pub fn finish(self, ctx: &mut Context) {
+        ctx.color = self.color;
+        ctx.depth = self.depth;
+    }
+
+    /// One fragment at pixel (x, y): depth test, colour sum, fog, write.
+    /// `face` is the 8 interpolated colour values of the face drawn.
+    fn fragment(&mut self, x: i64, y: i64, z: f64, face: &[f64], fog_coord: f64) {
+        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height {
+            return;
+        }
+        let i = y as usize * self.width + x as usize;
+        if let Some(func) = self.depth_test {
+            let stored = self.depth[i];
+            let pass = match func {
+                0x0200 => false,           // NEVER
+                0x0201 => z < stored,      // LESS
+                0x0202 => z == stored,     // EQUAL
+                0x0203 => z <= stored,     // LEQUAL
+                0x0204 => z > stored,      // GREATER
+                0x0205 => z != stored,     // NOTEQUAL
+                0x0206 => z >= stored,     // GEQUAL
+                _ => true,                 // ALWAYS
+            };
+            if !pass {
+                return;
+            }
+            if self.depth_mask {
+                self.depth[i] = z;
+            }
+        }
+        // Colour sum (GL 2.1 §3.9): primary + secondary, clamped; alpha is
+        // the primary's.
+        let mut c = [0.0; 4];
+        for k in 0..3 {
+            c[k] = clamp01(face[k] + face[4 + k]);
+        }
+        c[3] = clamp01(face[3]);
+        if let Some(fog) = &self.fog {
+            let f = fog_factor(fog, fog_coord);
+            for k in 0..3 {
+                c[k] = f * c[k] + (1.0 - f) * fog.color[k];
+            }
+        }
+        self.color[i] = c.map(to_byte);
+    }
+}
+
+/// GL 2.1 §3.10, clamped to [0, 1]. LINEAR with start = end (a division by
+/// zero in the spec) is taken as no fog.
+pub fn fog_factor(fog: &Fog, c: f64) -> f64 {
+    let f = match fog.mode {
+        gl::LINEAR if fog.end != fog.start => (fog.end - c) / (fog.end - fog.start),
+        gl::LINEAR => 1.0,
+        gl::EXP => (-fog.density * c).exp(),
+        _ => (-(fog.density * c).powi(2)).exp(),
+    };
+    clamp01(f)
+}
+
+/// llvmpipe's snap to 1/256 pixel (docs/MESA-RASTER.md §1), in f32.
+fn snap(c: f64) -> Option<i64> {
+    let f = ((c as f32) - 0.5f32) * 256.0f32;
+    let r = f.round_ties_even();
+    if r.is_finite() && r.abs() < (1u64 << 40) as f32 {
+        Some(r as i64)
+    } else {
+        None
+    }
+}
+
+pub fn triangle(t: &mut Target, v: [&WinVertex; 3], back: bool) {
+    let (Some(x0), Some(y0), Some(x1), Some(y1), Some(x2), Some(y2)) =
+        (snap(v[0].x), snap(v[0].y), snap(v[1].x), snap(v[1].y), snap(v[2].x), snap(v[2].y))
+    else {
+        return;
+    };
+    let area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    if area == 0 {
+        return;
+    }
+    // Counter-clockwise order for the edge functions.
+    let (s, v) = if area > 0 {
+        ([(x0, y0), (x1, y1), (x2, y2)], v)
+    } else {
+        ([(x0, y0), (x2, y2), (x1, y1)], [v[0], v[2], v[1]])
+    };
+    let edges: [(i64, i64, i64, i64, bool); 3] = std::array::from_fn(|k| {
+        let (xa, ya) = s[k];
+        let (xb, yb) = s[(k + 1) % 3];
+        let (dx, dy) = (xb - xa, yb - ya);
+        (xa, ya, dx, dy, dy < 0 || (dy == 0 && dx > 0))
+    });
+    let min_x = s.iter().map(|p| p.0).min().unwrap_or(0);
+    let max_x = s.iter().map(|p| p.0).max().unwrap_or(0);
+    let min_y = s.iter().map(|p| p.1).min().unwrap_or(0);
+    let max_y = s.iter().map(|p| p.1).max().unwrap_or(0);
+    // Pixel i's centre is at 256·i in snapped units.
+    let ceil256 = |a: i64| -((-a).div_euclid(256));
+    let i0 = ceil256(min_x).max(0);
+    let i1 = max_x.div_euclid(256).min(t.width as i64 - 1);
+    let j0 = ceil256(min_y).max(0);
+    let j1 = max_y.div_euclid(256).min(t.height as i64 - 1);
+
+    // Barycentrics from the unsnapped positions.
+    let (ax, ay, bx, by, cx, cy) = (v[0].x, v[0].y, v[1].x, v[1].y, v[2].x, v[2].y);
+    let area_f = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
+    if area_f == 0.0 || !area_f.is_finite() {
+        return;
+    }
+    let base = if back { 8 } else { 0 };
+    let mut face = [0.0; 8];
+    for j in j0..=j1 {
+        let py = 256 * j;
+        for i in i0..=i1 {
+            let px = 256 * i;
+            let inside = edges.iter().all(|&(xa, ya, dx, dy, owns)| {
+                let e = dx * (py - ya) - dy * (px - xa);
+                e > 0 || (e == 0 && owns)
+            });
+            if !inside {
+                continue;
+            }
+            let (fx, fy) = (i as f64 + 0.5, j as f64 + 0.5);
+            let l0 = ((bx - fx) * (cy - fy) - (cx - fx) * (by - fy)) / area_f;
+            let l1 = ((cx - fx) * (ay - fy) - (ax - fx) * (cy - fy)) / area_f;
+            let l2 = ((ax - fx) * (by - fy) - (bx - fx) * (ay - fy)) / area_f;
+            // Written a0 + w1 (a1 − a0) + w2 (a2 − a0): exact where the
+            // three values are equal (a constant plane stays constant, so
+            // GL_EQUAL on coplanar geometry and flat colours are not
+            // disturbed by an ulp of the weights).
+            let z = v[0].z + l1 * (v[1].z - v[0].z) + l2 * (v[2].z - v[0].z);
+            let m = [l0 * v[0].inv_w, l1 * v[1].inv_w, l2 * v[2].inv_w];
+            let sum = m[0] + m[1] + m[2];
+            if !(sum != 0.0) || !sum.is_finite() {
+                continue;
+            }
+            let (m1, m2) = (m[1] / sum, m[2] / sum);
+            let lerp = |k: usize| {
+                let a0 = v[0].attrs[k];
+                a0 + m1 * (v[1].attrs[k] - a0) + m2 * (v[2].attrs[k] - a0)
+            };
+            for (k, f) in face.iter_mut().enumerate() {
+                *f = lerp(base + k);
+            }
+            t.fragment(i, j, z, &face, lerp(FOG));
+        }
+    }
+}
+
+pub fn line(t: &mut Target, a: &WinVertex, b: &WinVertex) {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    if !(dx.is_finite() && dy.is_finite()) || (dx == 0.0 && dy == 0.0) {
+        return;
+    }
+    let x_major = dx.abs() >= dy.abs();
+    // Along the major axis: start, direction length, minor start and slope.
+    let (s0, d, m0, dm) = if x_major { (a.x, dx, a.y, dy) } else { (a.y, dy, a.x, dx) };
+    let limit = if x_major { t.width } else { t.height } as f64;
+    // Pixels whose centre c lies in [s0, s0 + d) (or (s0 + d, s0] going back).
+    let (first, last) = if d > 0.0 {
+        ((s0 - 0.5).ceil(), (s0 + d - 0.5).ceil() - 1.0)
+    } else {
+        ((s0 + d - 0.5).floor() + 1.0, (s0 - 0.5).floor())
+    };
+    let (first, last) = (first.max(0.0), last.min(limit - 1.0));
+    if !(first <= last) {
+        return;
+    }
+    let mut face = [0.0; 8];
+    for p in first as i64..=last as i64 {
+        let c = p as f64 + 0.5;
+        let s = (c - s0) / d;
+        let minor = m0 + s * dm;
+        let q = minor.ceil() as i64 - 1;
+        let z = a.z + s * (b.z - a.z);
+        let (ma, mb) = ((1.0 - s) * a.inv_w, s * b.inv_w);
+        let sum = ma + mb;
+        if !(sum > 0.0) {
+            continue;
+        }
+        let mb = mb / sum;
+        let lerp = |k: usize| a.attrs[k] + mb * (b.attrs[k] - a.attrs[k]);
+        for (k, f) in face.iter_mut().enumerate() {
+            *f = lerp(k);
+        }
+        let (x, y) = if x_major { (p, q) } else { (q, p) };
+        t.fragment(x, y, z, &face, lerp(FOG));
+    }
+}
+
+pub fn point(t: &mut Target, v: &WinVertex) {
+    if !(v.x.is_finite() && v.y.is_finite()) {
+        return;
+    }
+    let face: [f64; 8] = std::array::from_fn(|k| v.attrs[k]);
+    t.fragment(v.x.floor() as i64, v.y.floor() as i64, v.z, &face, v.attrs[FOG]);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn colour_rounding_is_half_to_even_at_the_end() {
+        assert_eq!(to_byte(0.5 / 255.0), 0);
+        assert_eq!(to_byte(1.5 / 255.0), 2);
+        assert_eq!(to_byte(127.5 / 255.0), 128);
+        assert_eq!(to_byte(-1.0), 0);
+        assert_eq!(to_byte(f64::NAN), 0);
+        assert_eq!(to_byte(2.0), 255);
+    }
+
+    #[test]
+    fn snapping_matches_the_measured_ties() {
+        // x = 2.5 + 1/512 is an exact tie: rounds back onto the centre.
+        assert_eq!(snap(2.5 + 1.0 / 512.0), Some(512));
+        assert_eq!(snap(2.5 + 3.0 / 1024.0), Some(513));
+    }
+
+    #[test]
+    fn fog_factors() {
+        let fog = Fog { mode: gl::LINEAR, density: 1.0, start: 1.0, end: 3.0, color: [0.0; 4] };
+        assert_eq!(fog_factor(&fog, 2.0), 0.5);
+        assert_eq!(fog_factor(&fog, 5.0), 0.0);
+        let exp2 = Fog { mode: gl::EXP2, density: 0.5, ..fog };
+        assert!((fog_factor(&exp2, 2.0) - (-1.0f64).exp()).abs() < 1e-16);
+    }
+}
