@@ -63,6 +63,9 @@ pub struct Context {
     pub front_ccw: bool,
     /// User clip planes in eye coordinates.
     pub clip_planes: [Vec4; 6],
+    /// Enabled capabilities outside the subset (no effect on the picture,
+    /// but enabling or disabling them splits merged quads, as in Mesa).
+    pub other_caps: std::collections::BTreeSet<u32>,
 
     pub lights: [Light; 8],
     /// [front, back].
@@ -77,8 +80,41 @@ pub struct Context {
 
     pub open: Option<Open>,
     /// Vertices of consecutive glBegin(GL_QUADS) blocks: one draw (Mesa's vbo
-    /// merges them, and the whole draw decides how its quads are split).
+    /// merges them, and the whole draw decides how its quads are split), with
+    /// the state they are drawn under.
     pub pending_quads: Vec<Vertex>,
+    pub pending_params: Option<DrawParams>,
+    /// glMaterial was called inside the open glBegin/glEnd.
+    pub material_in_block: bool,
+}
+
+/// Everything a state change between two glBegin(GL_QUADS) blocks can alter
+/// and that Mesa flushes its merged vertices for. Blocks merge while this
+/// stays equal: so a setter that does not change the state (glEnable of an
+/// enabled capability) does not split the draw, as in Mesa.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DrawParams {
+    pub flat: bool,
+    pub two_side: bool,
+    pub cull: Option<u32>,
+    pub front_ccw: bool,
+    pub viewport: [i32; 4],
+    pub depth_range: (f64, f64),
+    pub clip_enabled: [bool; 6],
+    pub clip_planes: [Vec4; 6],
+    pub depth_test: Option<u32>,
+    pub depth_mask: bool,
+    pub fog: Option<(u32, f64, f64, f64, Vec4)>,
+    // State already applied to the vertices, compared only to split draws
+    // where Mesa would.
+    pub matrices: (Mat4, Mat4),
+    pub lighting: bool,
+    pub lights: Vec<(bool, [f64; 24])>,
+    pub material: [[f64; 17]; 2],
+    pub light_model: (Vec4, bool, bool, bool),
+    pub color_material: (bool, u32, u32),
+    pub normals: (bool, bool),
+    pub other_caps: std::collections::BTreeSet<u32>,
 }
 
 const MAX_MODELVIEW: usize = 32;
@@ -119,6 +155,7 @@ impl Context {
             cull_face: gl::BACK,
             front_ccw: true,
             clip_planes: [[0.0; 4]; 6],
+            other_caps: [0x0BD0].into_iter().collect(), // GL_DITHER is on initially
             lights: std::array::from_fn(Light::default_for),
             material: [Material::default(); 2],
             light_model: LightModel::default(),
@@ -129,6 +166,8 @@ impl Context {
             current_normal: [0.0, 0.0, 1.0],
             open: None,
             pending_quads: Vec::new(),
+            pending_params: None,
+            material_in_block: false,
         }
     }
 
@@ -161,13 +200,66 @@ impl Context {
     }
 
     /// Every command that is not a vertex attribute: illegal inside
-    /// glBegin/glEnd, and it ends a run of merged quads.
+    /// glBegin/glEnd. (Merged quads are split by comparing [`DrawParams`].)
     pub fn state_change(&mut self) -> GlResult {
         if self.open.is_some() {
             return Err(gl::INVALID_OPERATION);
         }
-        self.flush_quads();
         Ok(())
+    }
+
+    pub fn params(&self) -> DrawParams {
+        let light = |l: &Light| {
+            let mut v = [0.0; 24];
+            v[0..4].copy_from_slice(&l.ambient);
+            v[4..8].copy_from_slice(&l.diffuse);
+            v[8..12].copy_from_slice(&l.specular);
+            v[12..16].copy_from_slice(&l.position);
+            v[16..19].copy_from_slice(&l.spot_direction);
+            v[19] = l.spot_exponent;
+            v[20] = l.spot_cutoff;
+            v[21..24].copy_from_slice(&l.attenuation);
+            v
+        };
+        let material = |m: &Material| {
+            let mut v = [0.0; 17];
+            v[0..4].copy_from_slice(&m.ambient);
+            v[4..8].copy_from_slice(&m.diffuse);
+            v[8..12].copy_from_slice(&m.specular);
+            v[12..16].copy_from_slice(&m.emission);
+            v[16] = m.shininess;
+            v
+        };
+        DrawParams {
+            flat: self.flat,
+            two_side: self.lighting && self.light_model.two_side,
+            cull: if self.cull { Some(self.cull_face) } else { None },
+            front_ccw: self.front_ccw,
+            viewport: self.viewport,
+            depth_range: self.depth_range,
+            clip_enabled: self.clip_enabled,
+            clip_planes: self.clip_planes,
+            depth_test: if self.depth_test && self.has_depth { Some(self.depth_func) } else { None },
+            depth_mask: self.depth_mask,
+            fog: if self.fog_enabled {
+                Some((self.fog.mode, self.fog.density, self.fog.start, self.fog.end, self.fog.color))
+            } else {
+                None
+            },
+            matrices: (*self.modelview(), *self.projection()),
+            lighting: self.lighting,
+            lights: (0..8).map(|i| (self.light_enabled[i], light(&self.lights[i]))).collect(),
+            material: [material(&self.material[0]), material(&self.material[1])],
+            light_model: (
+                self.light_model.ambient,
+                self.light_model.local_viewer,
+                self.light_model.two_side,
+                self.light_model.separate_specular,
+            ),
+            color_material: (self.color_material, self.color_material_face, self.color_material_mode),
+            normals: (self.normalize, self.rescale_normal),
+            other_caps: self.other_caps.clone(),
+        }
     }
 
     fn stack(&mut self) -> (&mut Vec<Mat4>, usize) {
@@ -285,6 +377,7 @@ impl Context {
 
     pub fn clear(&mut self, mask: u32) -> GlResult {
         self.state_change()?;
+        self.flush_quads();
         if mask & !gl::CLEAR_BITS != 0 {
             return Err(gl::INVALID_VALUE);
         }
@@ -320,7 +413,13 @@ impl Context {
             }
             // Capabilities outside the reference's subset are accepted and
             // have no effect (the README lists the subset).
-            _ => {}
+            c => {
+                if on {
+                    self.other_caps.insert(c);
+                } else {
+                    self.other_caps.remove(&c);
+                }
+            }
         }
         Ok(())
     }
@@ -423,8 +522,8 @@ impl Context {
             gl::FRONT_AND_BACK => &[0, 1],
             _ => return Err(gl::INVALID_ENUM),
         };
-        if self.open.is_none() {
-            self.flush_quads();
+        if self.open.is_some() {
+            self.material_in_block = true;
         }
         let v4 = || [p[0], p[1], p[2], p[3]];
         for &f in faces {

@@ -13,12 +13,13 @@
 //! Clipping is Sutherland–Hodgman in homogeneous coordinates, f64, each
 //! intersection computed from the inside vertex towards the outside one.
 
-use crate::context::{Context, GlResult};
+use crate::context::{Context, DrawParams, GlResult};
 use crate::gl;
 use crate::raster::{self, Target, WinVertex};
-use crate::vertex::{Plane, Vertex};
+use crate::vertex::{clip_planes, Plane, Vertex};
 
 impl Context {
+    /// glBegin: does not draw waiting quads (a GL_QUADS block may join them).
     pub fn begin(&mut self, mode: u32) -> GlResult {
         if self.open.is_some() {
             return Err(gl::INVALID_OPERATION);
@@ -26,28 +27,35 @@ impl Context {
         if mode > gl::POLYGON {
             return Err(gl::INVALID_ENUM);
         }
-        if mode != gl::QUADS {
-            self.flush_quads();
-        }
+        self.material_in_block = false;
         self.open = Some(crate::context::Open { mode, vertices: Vec::new() });
         Ok(())
     }
 
+    /// glEnd: draws the block, or for GL_QUADS adds it to the waiting quads
+    /// when the state is the one they are drawn under.
     pub fn end(&mut self) -> GlResult {
         let Some(open) = self.open.take() else { return Err(gl::INVALID_OPERATION) };
-        if open.mode == gl::QUADS {
+        let params = self.params();
+        if self.pending_params.as_ref().is_some_and(|p| *p != params) || open.mode != gl::QUADS || self.material_in_block {
+            self.flush_quads();
+        }
+        if open.mode == gl::QUADS && !self.material_in_block {
             let whole = open.vertices.len() / 4 * 4;
             self.pending_quads.extend_from_slice(&open.vertices[..whole]);
+            self.pending_params = Some(params);
         } else {
-            self.draw(open.mode, &open.vertices);
+            self.draw(open.mode, &open.vertices, &params);
         }
+        self.material_in_block = false;
         Ok(())
     }
 
+    /// Draws the waiting quads under the state they were collected with.
     pub fn flush_quads(&mut self) {
-        if !self.pending_quads.is_empty() {
+        if let Some(params) = self.pending_params.take() {
             let quads = std::mem::take(&mut self.pending_quads);
-            self.draw(gl::QUADS, &quads);
+            self.draw(gl::QUADS, &quads, &params);
         }
     }
 
@@ -60,23 +68,23 @@ impl Context {
         self.end()
     }
 
-    fn draw(&mut self, mode: u32, vs: &[Vertex]) {
+    fn draw(&mut self, mode: u32, vs: &[Vertex], params: &DrawParams) {
         if vs.is_empty() || self.width == 0 {
             return;
         }
-        let planes = self.clip_planes();
+        let planes = clip_planes(params);
         let codes: Vec<u32> = vs.iter().map(|v| v.outcode(&planes)).collect();
         let v1v3 = codes.iter().any(|&c| c != 0);
         let state = DrawState {
             planes,
-            flat: self.flat,
-            two_side: self.lighting && self.light_model.two_side,
-            cull: if self.cull { Some(self.cull_face) } else { None },
-            front_ccw: self.front_ccw,
-            viewport: self.viewport.map(f64::from),
-            depth_range: self.depth_range,
+            flat: params.flat,
+            two_side: params.two_side,
+            cull: params.cull,
+            front_ccw: params.front_ccw,
+            viewport: params.viewport.map(f64::from),
+            depth_range: params.depth_range,
         };
-        let mut target = Target::new(self);
+        let mut target = Target::new(self, params);
         let n = vs.len();
         let tri = |t: &mut Target, a: usize, b: usize, c: usize, p: usize| {
             state.triangle(t, [&vs[a], &vs[b], &vs[c]], &vs[p], codes[a] | codes[b] | codes[c])

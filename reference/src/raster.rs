@@ -21,7 +21,7 @@
 //! large points are drawn as width/size 1. Line coverage is close to
 //! llvmpipe's, not identical.
 
-use crate::context::{clamp01, Context, Fog};
+use crate::context::{clamp01, Context, DrawParams, Fog};
 use crate::gl;
 use crate::vertex::{ATTRS, FOG};
 
@@ -52,15 +52,15 @@ pub fn to_byte(c: f64) -> u8 {
 }
 
 impl Target {
-    pub fn new(ctx: &mut Context) -> Target {
+    pub fn new(ctx: &mut Context, p: &DrawParams) -> Target {
         Target {
             width: ctx.width,
             height: ctx.height,
             color: std::mem::take(&mut ctx.color),
             depth: std::mem::take(&mut ctx.depth),
-            depth_test: if ctx.depth_test && ctx.has_depth { Some(ctx.depth_func) } else { None },
-            depth_mask: ctx.depth_mask,
-            fog: if ctx.fog_enabled { Some(ctx.fog) } else { None },
+            depth_test: p.depth_test,
+            depth_mask: p.depth_mask,
+            fog: p.fog.map(|(mode, density, start, end, color)| Fog { mode, density, start, end, color }),
         }
     }
 

@@ -6,7 +6,7 @@
 //! eye and clip coordinates, the front and back colours, and the fog
 //! coordinate |z_eye|.
 
-use crate::context::{clamp01, Context};
+use crate::context::{clamp01, Context, DrawParams};
 use crate::lighting::{self, FaceColor, Light};
 use crate::math::{dot4, normalize3, Vec4};
 
@@ -68,25 +68,25 @@ impl Plane {
     }
 }
 
-impl Context {
-    /// The view volume −w ≤ x, y, z ≤ w and the enabled user planes.
-    pub fn clip_planes(&self) -> Vec<Plane> {
-        let mut planes = vec![
-            Plane::Clip([1.0, 0.0, 0.0, 1.0]),
-            Plane::Clip([-1.0, 0.0, 0.0, 1.0]),
-            Plane::Clip([0.0, 1.0, 0.0, 1.0]),
-            Plane::Clip([0.0, -1.0, 0.0, 1.0]),
-            Plane::Clip([0.0, 0.0, 1.0, 1.0]),
-            Plane::Clip([0.0, 0.0, -1.0, 1.0]),
-        ];
-        for i in 0..6 {
-            if self.clip_enabled[i] {
-                planes.push(Plane::Eye(self.clip_planes[i]));
-            }
+/// The view volume −w ≤ x, y, z ≤ w and the enabled user planes.
+pub fn clip_planes(p: &DrawParams) -> Vec<Plane> {
+    let mut planes = vec![
+        Plane::Clip([1.0, 0.0, 0.0, 1.0]),
+        Plane::Clip([-1.0, 0.0, 0.0, 1.0]),
+        Plane::Clip([0.0, 1.0, 0.0, 1.0]),
+        Plane::Clip([0.0, -1.0, 0.0, 1.0]),
+        Plane::Clip([0.0, 0.0, 1.0, 1.0]),
+        Plane::Clip([0.0, 0.0, -1.0, 1.0]),
+    ];
+    for i in 0..6 {
+        if p.clip_enabled[i] {
+            planes.push(Plane::Eye(p.clip_planes[i]));
         }
-        planes
     }
+    planes
+}
 
+impl Context {
     /// glVertex: ignored outside glBegin/glEnd (the spec leaves it undefined).
     pub fn vertex(&mut self, obj: Vec4) {
         if self.open.is_none() {

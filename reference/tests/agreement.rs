@@ -93,7 +93,9 @@ fn unlit_scenes_agree_with_mesa() {
         tests.extend(names);
     }
     tests.push("depth/func".into());
-    assert!(tests.len() >= 14, "found only {tests:?}");
+    // Mesa's merging of consecutive GL_QUADS blocks (it decides the diagonal).
+    tests.push("primitives/quads_merged".into());
+    assert!(tests.len() >= 15, "found only {tests:?}");
     let mut failures = Vec::new();
     for t in &tests {
         let ours = render(&repo.join("c-tests").join(format!("{t}.c")));
