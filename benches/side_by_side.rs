@@ -9,7 +9,17 @@
 //! frame time of each, the ratio fixedgl / llvmpipe, vertices/s and pixels/s
 //! (from the `fixedgl-bench:` header of the scene), and the difference of the
 //! two images (max and RMS per channel, share of pixels off by more than 1/255).
-//! Results go to `target/bench/results.csv` and `target/bench/time_vs_error.png`.
+//!
+//! Each scene is also built against the exact reference renderer
+//! (`reference/`, crate fixedgl-reference: the spec's equations in f64, built
+//! here with `cargo build --release -p fixedgl-reference` into
+//! `target/bench/reference-target/`) and rendered once, one frame timed but
+//! not part of the comparison of speeds. Every renderer's picture is measured
+//! against the reference's: per channel max and RMS difference (in 1/255) and
+//! the share of pixels off by more than 1/255.
+//! Results go to `target/bench/results.csv` and `target/bench/time_vs_error.png`
+//! (frame time, log scale, against RMS error vs the reference; red fixedgl,
+//! blue llvmpipe, green llvmpipe on one thread, black the reference at 0).
 //!
 //! Environment: `BENCH_ROUNDS` (default 5), `BENCH_FRAMES` (default 10),
 //! `BENCH_FILTER` (substring of scene names).
@@ -28,6 +38,8 @@ enum Renderer {
     Fixedgl,
     Llvmpipe,
     LlvmpipeOneThread,
+    /// The exact reference: rendered once, not in the timing rotation.
+    Reference,
 }
 
 impl Renderer {
@@ -38,6 +50,7 @@ impl Renderer {
             Renderer::Fixedgl => "fixedgl",
             Renderer::Llvmpipe => "llvmpipe",
             Renderer::LlvmpipeOneThread => "llvmpipe-1t",
+            Renderer::Reference => "reference",
         }
     }
 }
@@ -90,6 +103,8 @@ struct Layout {
     deps: PathBuf,
     out: PathBuf,
     gl_dir: PathBuf,
+    /// Where libfixedgl_reference.so is.
+    reference_dir: PathBuf,
 }
 
 fn layout() -> Layout {
@@ -102,11 +117,33 @@ fn layout() -> Layout {
     let link = gl_dir.join("libGL.so.1");
     let _ = std::fs::remove_file(&link);
     std::os::unix::fs::symlink(deps.join("libfixedgl.so"), &link).unwrap();
-    Layout { repo, deps, out, gl_dir }
+    let reference_dir = build_reference(&repo, &out);
+    Layout { repo, deps, out, gl_dir, reference_dir }
 }
 
-fn build(l: &Layout, scene: &Scene, mesa: bool) -> PathBuf {
-    let exe = l.out.join(format!("{}-{}", scene.name, if mesa { "mesa" } else { "fixedgl" }));
+/// Builds the reference cdylib (release) in its own target folder, so that
+/// this nested cargo does not wait for the lock of the bench's own.
+fn build_reference(repo: &Path, out: &Path) -> PathBuf {
+    let target = out.join("reference-target");
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .args(["build", "--release", "-p", "fixedgl-reference", "--target-dir"])
+        .arg(&target)
+        .current_dir(repo)
+        .status()
+        .expect("cargo build -p fixedgl-reference");
+    assert!(status.success(), "building the reference renderer");
+    target.join("release")
+}
+
+fn build(l: &Layout, scene: &Scene, renderer: Renderer) -> PathBuf {
+    let mesa = matches!(renderer, Renderer::Llvmpipe | Renderer::LlvmpipeOneThread);
+    let tag = match renderer {
+        Renderer::Fixedgl => "fixedgl",
+        Renderer::Reference => "reference",
+        _ => "mesa",
+    };
+    let exe = l.out.join(format!("{}-{}", scene.name, tag));
     let mut cc = Command::new("cc");
     cc.args(["-std=gnu99", "-O2"])
         .arg(format!("-I{}", l.repo.join("c-tests").display()))
@@ -116,6 +153,12 @@ fn build(l: &Layout, scene: &Scene, mesa: bool) -> PathBuf {
         .arg(&exe);
     if mesa {
         cc.arg("-lOSMesa");
+    } else if renderer == Renderer::Reference {
+        cc.arg(format!("-I{}", l.repo.join("include").display()))
+            .arg(format!("-L{}", l.reference_dir.display()))
+            .arg("-lfixedgl_reference")
+            .arg("-Wl,--disable-new-dtags")
+            .arg(format!("-Wl,-rpath,{}", l.reference_dir.display()));
     } else {
         cc.arg(format!("-I{}", l.repo.join("include").display()))
             .arg(format!("-L{}", l.deps.display()))
@@ -170,6 +213,36 @@ fn image_error(a: &RgbaImage, b: &RgbaImage) -> (u8, f64, f64) {
     (max, (sum_sq / (4.0 * n)).sqrt(), off as f64 / n)
 }
 
+/// Error of `a` against the reference `r`: per channel max and RMS (in 1/255),
+/// RMS over all channels, and the share of pixels off by more than 1/255.
+struct RefError {
+    max: [u8; 4],
+    rms: [f64; 4],
+    rms_all: f64,
+    off: f64,
+}
+
+fn error_vs_reference(a: &RgbaImage, r: &RgbaImage) -> RefError {
+    let (mut max, mut sum_sq, mut off) = ([0u8; 4], [0f64; 4], 0usize);
+    for (pa, pr) in a.pixels().zip(r.pixels()) {
+        let mut pixel_max = 0u8;
+        for c in 0..4 {
+            let d = pa[c].abs_diff(pr[c]);
+            max[c] = max[c].max(d);
+            pixel_max = pixel_max.max(d);
+            sum_sq[c] += (d as f64).powi(2);
+        }
+        off += (pixel_max > 1) as usize;
+    }
+    let n = (a.width() * a.height()) as f64;
+    RefError {
+        max,
+        rms: sum_sq.map(|s| (s / n).sqrt()),
+        rms_all: (sum_sq.iter().sum::<f64>() / (4.0 * n)).sqrt(),
+        off: off as f64 / n,
+    }
+}
+
 /// A scatter plot of frame time (x, log) against RMS error (y) per scene and renderer.
 fn plot(rows: &[(String, Renderer, f64, f64)], path: &Path) {
     let (w, h) = (640u32, 400u32);
@@ -190,6 +263,7 @@ fn plot(rows: &[(String, Renderer, f64, f64)], path: &Path) {
             Renderer::Fixedgl => Rgba([200, 30, 30, 255]),
             Renderer::Llvmpipe => Rgba([30, 30, 200, 255]),
             Renderer::LlvmpipeOneThread => Rgba([30, 160, 30, 255]),
+            Renderer::Reference => Rgba([0, 0, 0, 255]),
         };
         for dy in -3..=3 {
             for dx in -3..=3 {
@@ -211,13 +285,17 @@ fn main() {
     let rounds: usize = std::env::var("BENCH_ROUNDS").ok().and_then(|v| v.parse().ok()).unwrap_or(5);
     let frames: usize = std::env::var("BENCH_FRAMES").ok().and_then(|v| v.parse().ok()).unwrap_or(10);
     let scenes = scenes(&l.repo);
-    let mut csv = String::from("scene,kind,renderer,median_ms,ratio_to_llvmpipe,vertices_per_s,pixels_per_s,max_diff_vs_mesa,rms_diff_vs_mesa,share_off_by_more_than_1\n");
+    let mut csv = String::from(
+        "scene,kind,renderer,median_ms,ratio_to_llvmpipe,vertices_per_s,pixels_per_s,max_diff_vs_mesa,rms_diff_vs_mesa,share_off_by_more_than_1,\
+         max_vs_ref_r,max_vs_ref_g,max_vs_ref_b,max_vs_ref_a,rms_vs_ref_r,rms_vs_ref_g,rms_vs_ref_b,rms_vs_ref_a,rms_vs_ref,share_off_vs_ref\n",
+    );
     let mut plot_rows = Vec::new();
     println!("{:<24} {:>10} {:>10} {:>12} {:>8} {:>10} {:>10} {:>18}", "scene", "fixedgl", "llvmpipe", "llvmpipe-1t", "ratio", "Mvert/s", "Mpix/s", "vs Mesa max/rms/off");
     for scene in &scenes {
         let exes: BTreeMap<Renderer, PathBuf> = Renderer::ALL
             .iter()
-            .map(|&r| (r, build(&l, scene, r != Renderer::Fixedgl)))
+            .chain([Renderer::Reference].iter())
+            .map(|&r| (r, build(&l, scene, r)))
             .collect();
         let mut times: BTreeMap<Renderer, Vec<f64>> = BTreeMap::new();
         let png = |r: Renderer| l.out.join(format!("{}-{}.png", scene.name, r.label()));
@@ -228,7 +306,17 @@ fn main() {
                 times.entry(r).or_default().extend(t);
             }
         }
-        let med: BTreeMap<Renderer, f64> = times.iter_mut().map(|(r, t)| (*r, median(t))).collect();
+        // The reference once: one frame (its time is reported, labelled, not
+        // compared), and its picture is the yardstick.
+        let reference_ms = median(&mut run(&exes[&Renderer::Reference], Renderer::Reference, &png(Renderer::Reference), 1));
+        let mut med: BTreeMap<Renderer, f64> = times.iter_mut().map(|(r, t)| (*r, median(t))).collect();
+        med.insert(Renderer::Reference, reference_ms);
+        let reference = image::open(png(Renderer::Reference)).unwrap().to_rgba8();
+        let vs_ref: BTreeMap<Renderer, RefError> = Renderer::ALL
+            .iter()
+            .chain([Renderer::Reference].iter())
+            .map(|&r| (r, error_vs_reference(&image::open(png(r)).unwrap().to_rgba8(), &reference)))
+            .collect();
         let ours = image::open(png(Renderer::Fixedgl)).unwrap().to_rgba8();
         let mesa = image::open(png(Renderer::Llvmpipe)).unwrap().to_rgba8();
         let (max, rms, off) = image_error(&ours, &mesa);
@@ -247,10 +335,28 @@ fn main() {
             rms,
             off * 100.0
         );
-        for r in Renderer::ALL {
+        for r in Renderer::ALL.iter().chain([Renderer::Reference].iter()) {
+            let e = &vs_ref[r];
+            println!(
+                "    vs reference {:<12} max r/g/b/a {:>3}/{:>3}/{:>3}/{:>3}  rms r/g/b/a {:.3}/{:.3}/{:.3}/{:.3}  off by >1: {:.3}%{}",
+                r.label(),
+                e.max[0],
+                e.max[1],
+                e.max[2],
+                e.max[3],
+                e.rms[0],
+                e.rms[1],
+                e.rms[2],
+                e.rms[3],
+                e.off * 100.0,
+                if *r == Renderer::Reference { format!("  (one frame {reference_ms:.1} ms, not timed against the others)") } else { String::new() }
+            );
+        }
+        for r in Renderer::ALL.into_iter().chain([Renderer::Reference]) {
             let ms = med[&r];
+            let e = &vs_ref[&r];
             csv += &format!(
-                "{},{},{},{:.4},{:.4},{:.0},{:.0},{},{:.4},{:.6}\n",
+                "{},{},{},{:.4},{:.4},{:.0},{:.0},{},{:.4},{:.6},{},{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.6}\n",
                 scene.name,
                 scene.kind,
                 r.label(),
@@ -260,9 +366,19 @@ fn main() {
                 scene.pixels / (ms / 1e3),
                 if r == Renderer::Fixedgl { max } else { 0 },
                 if r == Renderer::Fixedgl { rms } else { 0.0 },
-                if r == Renderer::Fixedgl { off } else { 0.0 }
+                if r == Renderer::Fixedgl { off } else { 0.0 },
+                e.max[0],
+                e.max[1],
+                e.max[2],
+                e.max[3],
+                e.rms[0],
+                e.rms[1],
+                e.rms[2],
+                e.rms[3],
+                e.rms_all,
+                e.off
             );
-            plot_rows.push((scene.name.clone(), r, ms, if r == Renderer::Fixedgl { rms } else { 0.0 }));
+            plot_rows.push((scene.name.clone(), r, ms, e.rms_all));
         }
     }
     std::fs::write(l.out.join("results.csv"), csv).unwrap();
