@@ -141,7 +141,8 @@ pub fn triangle(t: &mut Target, v: [&WinVertex; 3], back: bool) {
     else {
         return;
     };
-    let area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    // i128: snapped coordinates reach 2^40 (a far-off viewport), products 2^81.
+    let area = (x1 - x0) as i128 * (y2 - y0) as i128 - (x2 - x0) as i128 * (y1 - y0) as i128;
     if area == 0 {
         return;
     }
@@ -181,7 +182,7 @@ pub fn triangle(t: &mut Target, v: [&WinVertex; 3], back: bool) {
         for i in i0..=i1 {
             let px = 256 * i;
             let inside = edges.iter().all(|&(xa, ya, dx, dy, owns)| {
-                let e = dx * (py - ya) - dy * (px - xa);
+                let e = dx as i128 * (py - ya) as i128 - dy as i128 * (px - xa) as i128;
                 e > 0 || (e == 0 && owns)
             });
             if !inside {

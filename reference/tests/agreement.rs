@@ -61,6 +61,8 @@ fn render(source: &Path) -> RgbaImage {
     let run = Command::new(&exe).arg(&png).env_remove("LD_LIBRARY_PATH").output().expect("run");
     assert!(run.status.success(), "{} failed: {}", exe.display(), String::from_utf8_lossy(&run.stderr));
     assert!(String::from_utf8_lossy(&run.stdout).contains("fixedgl-reference"), "not linked to the reference");
+    // Entry points catch panics; one caught is still a bug.
+    assert!(!String::from_utf8_lossy(&run.stderr).contains("panicked"), "{}", String::from_utf8_lossy(&run.stderr));
     image::open(&png).unwrap().to_rgba8()
 }
 
@@ -346,4 +348,13 @@ fn smooth_lit_sphere_equals_interpolated_lighting() {
     }
     println!("sphere: {checked} interior pixels equal the interpolated lighting equation");
     assert!(checked > 150, "only {checked} pixels checked");
+}
+
+#[test]
+fn bad_input_sets_errors_and_draws_nothing_wrong() {
+    // The program CHECKs the errors itself; `render` fails if it crashes or a
+    // CHECK fails.
+    let img = render(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/abuse.c"));
+    // The clear colour survives in the corner: no garbage from NaN geometry.
+    assert_eq!(img.get_pixel(0, 0).0, [64, 128, 191, 255]);
 }
