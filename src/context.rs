@@ -11,6 +11,8 @@
 use std::cell::RefCell;
 use std::sync::{Arc, Mutex};
 
+use crate::arrays::{ClientArray, ClientArrays};
+use crate::attrib::AttribStacks;
 use crate::display_list::DisplayLists;
 use crate::enums::{Capability, CapabilitySet, HintMode, HintTarget, StringName};
 use crate::error::{GlError, GlResult};
@@ -36,6 +38,8 @@ pub struct Context {
     pub transform: TransformState,
     pub raster: RasterState,
     pub fragment: FragmentState,
+    pub fog: crate::fog::FogState,
+    /// glFogCoordPointer (for the vertex arrays).
     pub hints: Hints,
     pub lighting: crate::state::lighting::LightingState,
     pub pixel_store: PixelStore,
@@ -47,6 +51,10 @@ pub struct Context {
     /// Vertices of glBegin(GL_QUADS) blocks not drawn yet (see `draw`).
     pub deferred_quads: Vec<SubmittedVertex>,
     pub lists: DisplayLists,
+    /// Vertex-array state (client state, with the arrays' enables).
+    pub arrays: ClientArrays,
+    /// glPushAttrib / glPushClientAttrib stacks.
+    pub attrib: AttribStacks,
     /// The drawable; `None` until the context is first made current.
     pub framebuffer: Option<Framebuffer>,
     /// Whether the viewport and scissor were sized to a drawable yet.
@@ -65,6 +73,7 @@ impl Context {
             transform: TransformState::new(0, 0),
             raster: RasterState::default(),
             fragment: FragmentState::new(0, 0),
+            fog: crate::fog::FogState::default(),
             hints: Hints::default(),
             lighting: Default::default(),
             pixel_store: PixelStore::default(),
@@ -73,6 +82,8 @@ impl Context {
             vertex_pool: Vec::new(),
             deferred_quads: Vec::new(),
             lists: DisplayLists::default(),
+            arrays: ClientArrays::default(),
+            attrib: AttribStacks::default(),
             framebuffer: None,
             sized_to_drawable: false,
             osmesa_row_length: 0,
@@ -90,7 +101,10 @@ impl Context {
     /// glGetError: returns and clears the pending error (0 for none).
     pub fn take_error(&mut self) -> u32 {
         if self.inside_begin_end() {
-            return GlError::InvalidOperation.code();
+            // Not allowed between glBegin and glEnd: the call itself is the
+            // error, reported by the next glGetError (as Mesa does).
+            self.record(Err(GlError::InvalidOperation));
+            return 0;
         }
         self.error.take().map_or(0, GlError::code)
     }
@@ -147,6 +161,9 @@ impl Context {
     /// Like Mesa, a call that changes nothing does not end a merged draw.
     pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
         self.require_outside_begin_end()?;
+        if let Some(array) = ClientArray::from_capability(cap) {
+            return self.client_state(array, on);
+        }
         if self.enabled.contains(cap) == on {
             return Ok(());
         }
@@ -163,6 +180,9 @@ impl Context {
 
     /// glIsEnabled.
     pub fn is_enabled(&self, cap: Capability) -> bool {
+        if let Some(array) = ClientArray::from_capability(cap) {
+            return self.arrays.is_enabled(array);
+        }
         self.enabled.contains(cap)
     }
 

@@ -19,7 +19,7 @@ use glam::{Vec3, Vec4};
 use crate::context::Context;
 use crate::enums::{Capability, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::error::{GlError, GlResult};
-use crate::fragment::{DepthTest, FragmentOps};
+use crate::fragment::FragmentOps;
 use crate::primitive::{self, QuadDiagonal};
 use crate::raster::{RasterTarget, Varyings};
 use crate::setup::{Setup, SetupState};
@@ -133,8 +133,10 @@ impl Context {
         let varyings = self.varyings();
         let unfilled = setup_state.polygon_mode != (PolygonMode::Fill, PolygonMode::Fill);
         let stippled = self.enabled.contains(Capability::PolygonStipple);
+        let polygon_fill = crate::raster::triangle::PolygonFill::for_draw(self);
         let Some(fb) = self.framebuffer.as_mut() else { return };
         let mut target = RasterTarget::new(fb, ops, bounds, varyings);
+        target.polygon = polygon_fill;
         let mut setup = Setup::new(setup_state, &processed, &mut target);
         let clipped = setup.outcodes.iter().any(|&c| c != 0);
         let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
@@ -148,6 +150,7 @@ impl Context {
             smooth: self.raster.shade_model != ShadeModel::Flat,
             specular: self.color_sum() && !phong,
             phong,
+            fog: self.enabled.contains(Capability::Fog),
             ..Varyings::default()
         }
     }
@@ -155,12 +158,13 @@ impl Context {
     /// Transform and lighting of a batch.
     fn process_vertices(&self, vertices: &[SubmittedVertex]) -> Vec<ClipVertex> {
         let xf = VertexTransform::new(self);
+        let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
         let mut processed: Vec<ClipVertex> = vertices
             .iter()
             .map(|v| {
                 let eye = xf.eye(v.position);
                 let mut out = ClipVertex { clip: xf.clip(v.position), eye, attrs: [0.0; attr::COUNT], edge_flag: v.attribs.edge_flag };
-                out.attrs[attr::FOG] = eye.z.abs();
+                out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
                 let tex = if xf.texture_is_identity { v.attribs.tex_coord } else { xf.texture * v.attribs.tex_coord };
                 out.set_vec4(attr::TEX, tex);
                 out
@@ -172,10 +176,7 @@ impl Context {
 
     /// The per-fragment operations of the next draw.
     pub fn fragment_ops(&self) -> FragmentOps {
-        let has_depth = self.framebuffer.as_ref().is_some_and(|fb| fb.depth_bits > 0);
-        let depth = (has_depth && self.enabled.contains(Capability::DepthTest))
-            .then_some(DepthTest { func: self.fragment.depth_func, write: self.fragment.depth_mask });
-        FragmentOps { phong: self.phong_fragments(), color_sum: self.color_sum(), depth, color_mask: self.fragment.color_mask }
+        crate::fragment::FragmentOps::for_draw(self)
     }
 
     /// The rectangle fragments may be written in: the framebuffer, cut by the scissor box.

@@ -12,6 +12,8 @@
 //! Everything but `ffi` is safe Rust.
 #![deny(unsafe_code)]
 
+pub mod arrays;
+pub mod attrib;
 pub mod clip;
 pub mod consts;
 pub mod context;
@@ -19,6 +21,7 @@ pub mod display_list;
 pub mod draw;
 pub mod enums;
 pub mod error;
+pub mod fog;
 pub mod fragment;
 pub mod framebuffer;
 pub mod lighting;

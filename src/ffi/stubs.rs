@@ -11,33 +11,15 @@ pub extern "C" fn glAccum() {}
 pub extern "C" fn glActiveTexture() {}
 
 #[no_mangle]
-pub extern "C" fn glAlphaFunc() {}
-
-#[no_mangle]
 pub extern "C" fn glAreTexturesResident() -> u8 {
     0
 }
-
-#[no_mangle]
-pub extern "C" fn glArrayElement() {}
 
 #[no_mangle]
 pub extern "C" fn glBindTexture() {}
 
 #[no_mangle]
 pub extern "C" fn glBitmap() {}
-
-#[no_mangle]
-pub extern "C" fn glBlendColor() {}
-
-#[no_mangle]
-pub extern "C" fn glBlendEquation() {}
-
-#[no_mangle]
-pub extern "C" fn glBlendFunc() {}
-
-#[no_mangle]
-pub extern "C" fn glBlendFuncSeparate() {}
 
 #[no_mangle]
 pub extern "C" fn glClearAccum() {}
@@ -47,9 +29,6 @@ pub extern "C" fn glClearIndex() {}
 
 #[no_mangle]
 pub extern "C" fn glClientActiveTexture() {}
-
-#[no_mangle]
-pub extern "C" fn glColorPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glColorSubTable() {}
@@ -133,28 +112,10 @@ pub extern "C" fn glCopyTexSubImage3D() {}
 pub extern "C" fn glDeleteTextures() {}
 
 #[no_mangle]
-pub extern "C" fn glDisableClientState() {}
-
-#[no_mangle]
-pub extern "C" fn glDrawArrays() {}
-
-#[no_mangle]
 pub extern "C" fn glDrawBuffer() {}
 
 #[no_mangle]
-pub extern "C" fn glDrawElements() {}
-
-#[no_mangle]
 pub extern "C" fn glDrawPixels() {}
-
-#[no_mangle]
-pub extern "C" fn glDrawRangeElements() {}
-
-#[no_mangle]
-pub extern "C" fn glEdgeFlagPointer() {}
-
-#[no_mangle]
-pub extern "C" fn glEnableClientState() {}
 
 #[no_mangle]
 pub extern "C" fn glEvalCoord1d() {}
@@ -194,33 +155,6 @@ pub extern "C" fn glEvalPoint2() {}
 
 #[no_mangle]
 pub extern "C" fn glFeedbackBuffer() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordPointer() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordd() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoorddv() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordf() {}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordfv() {}
-
-#[no_mangle]
-pub extern "C" fn glFogf() {}
-
-#[no_mangle]
-pub extern "C" fn glFogfv() {}
-
-#[no_mangle]
-pub extern "C" fn glFogi() {}
-
-#[no_mangle]
-pub extern "C" fn glFogiv() {}
 
 #[no_mangle]
 pub extern "C" fn glGenTextures() {}
@@ -283,12 +217,6 @@ pub extern "C" fn glGetPixelMapuiv() {}
 pub extern "C" fn glGetPixelMapusv() {}
 
 #[no_mangle]
-pub extern "C" fn glGetPointerv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetPolygonStipple() {}
-
-#[no_mangle]
 pub extern "C" fn glGetSeparableFilter() {}
 
 #[no_mangle]
@@ -328,9 +256,6 @@ pub extern "C" fn glHistogram() {}
 pub extern "C" fn glIndexMask() {}
 
 #[no_mangle]
-pub extern "C" fn glIndexPointer() {}
-
-#[no_mangle]
 pub extern "C" fn glIndexd() {}
 
 #[no_mangle]
@@ -364,18 +289,12 @@ pub extern "C" fn glIndexubv() {}
 pub extern "C" fn glInitNames() {}
 
 #[no_mangle]
-pub extern "C" fn glInterleavedArrays() {}
-
-#[no_mangle]
 pub extern "C" fn glIsTexture() -> u8 {
     0
 }
 
 #[no_mangle]
 pub extern "C" fn glLoadName() {}
-
-#[no_mangle]
-pub extern "C" fn glLogicOp() {}
 
 #[no_mangle]
 pub extern "C" fn glMap1d() {}
@@ -403,12 +322,6 @@ pub extern "C" fn glMapGrid2f() {}
 
 #[no_mangle]
 pub extern "C" fn glMinmax() {}
-
-#[no_mangle]
-pub extern "C" fn glMultiDrawArrays() {}
-
-#[no_mangle]
-pub extern "C" fn glMultiDrawElements() {}
 
 #[no_mangle]
 pub extern "C" fn glMultiTexCoord1d() {}
@@ -507,9 +420,6 @@ pub extern "C" fn glMultiTexCoord4s() {}
 pub extern "C" fn glMultiTexCoord4sv() {}
 
 #[no_mangle]
-pub extern "C" fn glNormalPointer() {}
-
-#[no_mangle]
 pub extern "C" fn glPassThrough() {}
 
 #[no_mangle]
@@ -543,28 +453,10 @@ pub extern "C" fn glPointParameteri() {}
 pub extern "C" fn glPointParameteriv() {}
 
 #[no_mangle]
-pub extern "C" fn glPolygonOffset() {}
-
-#[no_mangle]
-pub extern "C" fn glPolygonStipple() {}
-
-#[no_mangle]
-pub extern "C" fn glPopAttrib() {}
-
-#[no_mangle]
-pub extern "C" fn glPopClientAttrib() {}
-
-#[no_mangle]
 pub extern "C" fn glPopName() {}
 
 #[no_mangle]
 pub extern "C" fn glPrioritizeTextures() {}
-
-#[no_mangle]
-pub extern "C" fn glPushAttrib() {}
-
-#[no_mangle]
-pub extern "C" fn glPushClientAttrib() {}
 
 #[no_mangle]
 pub extern "C" fn glPushName() {}
@@ -707,25 +599,10 @@ pub extern "C" fn glSecondaryColor3us() {}
 pub extern "C" fn glSecondaryColor3usv() {}
 
 #[no_mangle]
-pub extern "C" fn glSecondaryColorPointer() {}
-
-#[no_mangle]
 pub extern "C" fn glSelectBuffer() {}
 
 #[no_mangle]
 pub extern "C" fn glSeparableFilter2D() {}
-
-#[no_mangle]
-pub extern "C" fn glStencilFunc() {}
-
-#[no_mangle]
-pub extern "C" fn glStencilMask() {}
-
-#[no_mangle]
-pub extern "C" fn glStencilOp() {}
-
-#[no_mangle]
-pub extern "C" fn glTexCoordPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glTexEnvf() {}
@@ -786,9 +663,6 @@ pub extern "C" fn glTexSubImage2D() {}
 
 #[no_mangle]
 pub extern "C" fn glTexSubImage3D() {}
-
-#[no_mangle]
-pub extern "C" fn glVertexPointer() {}
 
 #[no_mangle]
 pub extern "C" fn glWindowPos2d() {}
