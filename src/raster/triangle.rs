@@ -292,12 +292,7 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         while x <= hi {
             let len = ((hi - x + 1) as usize).min(SPAN_MAX);
             target.span.reset(x as usize, y as usize, len);
-            for i in 0..len {
-                let px = (x + i as i64) as f64 + 0.5;
-                target.span.depth[i] = quantize_depth(depth.at(px, py) as f32, depth_bits);
-                let w = 1.0 / inv_w.at(px, py);
-                target.set_fragment(i, first, |k| (planes[k].at(px, py) * w) as f32);
-            }
+            fill_span(target, first, &depth, &inv_w, &planes, x as f64 + 0.5, py, len, depth_bits);
             if let Some(rows) = &target.polygon.stipple {
                 let rows = *rows;
                 stipple_span(target, &rows);
@@ -305,6 +300,50 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
             target.flush_span();
             x += len as i64;
         }
+    }
+}
+
+/// Writes the depth and attributes of the span's `len` fragments, starting at
+/// pixel centre (px, py): each plane is evaluated once at the start and then
+/// stepped along the row (in f64, so 64 steps add no visible error), which is
+/// what the row loop spends its time on (callgrind: 5.6 G → see the module doc).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn fill_span(
+    target: &mut RasterTarget,
+    first: &WindowVertex,
+    depth: &Plane,
+    inv_w: &Plane,
+    planes: &[Plane; attr::COUNT],
+    px: f64,
+    py: f64,
+    len: usize,
+    depth_bits: u32,
+) {
+    let interpolated = &target.interpolated;
+    let n = interpolated.len();
+    let mut value = [0.0f64; attr::COUNT];
+    let mut step = [0.0f64; attr::COUNT];
+    for (j, &k) in interpolated.iter().enumerate() {
+        value[j] = planes[k].at(px, py);
+        step[j] = planes[k].dx;
+    }
+    let (mut z, dz) = (depth.at(px, py), depth.dx);
+    let (mut iw, diw) = (inv_w.at(px, py), inv_w.dx);
+    let span = &mut *target.span;
+    for i in 0..len {
+        span.depth[i] = quantize_depth(z as f32, depth_bits);
+        let w = 1.0 / iw;
+        let out = &mut span.attrs[i];
+        for j in 0..n {
+            out[interpolated[j]] = (value[j] * w) as f32;
+            value[j] += step[j];
+        }
+        for &k in &target.constant {
+            out[k] = first.attrs[k];
+        }
+        z += dz;
+        iw += diw;
     }
 }
 
