@@ -133,11 +133,12 @@ impl Fog {
     #[inline(always)]
     fn apply_with(&self, span: &mut Span, factor: impl Fn(f32) -> f32) {
         let fog = self.color;
-        for a in span.attrs[..span.len].iter_mut() {
-            let f = factor(a[attr::FOG]);
+        for i in 0..span.len {
+            let f = factor(span.attrs[attr::FOG][i]);
             let g = 1.0 - f;
             for ch in 0..3 {
-                a[attr::COLOR + ch] = f * a[attr::COLOR + ch] + g * fog[ch];
+                let c = &mut span.attrs[attr::COLOR + ch][i];
+                *c = f * *c + g * fog[ch];
             }
         }
     }
@@ -223,9 +224,9 @@ mod tests {
         let mut span = Span::new();
         span.reset(0, 0, 2);
         span.set_color(0, [0.0, 1.0, 0.0, 0.5]);
-        span.attrs[0][attr::FOG] = 1.0; // f = 0.75
+        span.attrs[attr::FOG][0] = 1.0; // f = 0.75
         span.set_color(1, [0.0, 1.0, 0.0, 0.5]);
-        span.attrs[1][attr::FOG] = 8.0; // f = 0
+        span.attrs[attr::FOG][1] = 8.0; // f = 0
         fog.apply(&mut span);
         assert_eq!(span.color(0), [0.25, 0.75, 0.0, 0.5]);
         assert_eq!(span.color(1), [1.0, 0.0, 0.0, 0.5]);

@@ -50,8 +50,9 @@ pub struct Span {
     pub len: usize,
     /// Fragments still alive.
     pub alive: [bool; SPAN_MAX],
-    /// Interpolated attributes per fragment, laid out as `vertex::attr`.
-    pub attrs: [[f32; attr::COUNT]; SPAN_MAX],
+    /// Interpolated attributes: `attrs[k][i]` is attribute k (`vertex::attr`)
+    /// of fragment i. One array per attribute, so loops over a span vectorize.
+    pub attrs: [[f32; SPAN_MAX]; attr::COUNT],
     pub depth: [u32; SPAN_MAX],
     /// Coverage in [0, 1] per fragment, used when `has_coverage` (smooth
     /// polygons, lines, points): the fragment's alpha is multiplied by it.
@@ -68,7 +69,7 @@ impl Span {
             y: 0,
             len: 0,
             alive: [true; SPAN_MAX],
-            attrs: [[0.0; attr::COUNT]; SPAN_MAX],
+            attrs: [[0.0; SPAN_MAX]; attr::COUNT],
             depth: [0; SPAN_MAX],
             coverage: [1.0; SPAN_MAX],
             has_coverage: false,
@@ -79,13 +80,15 @@ impl Span {
     /// The primary colour of fragment `i`.
     #[inline]
     pub fn color(&self, i: usize) -> [f32; 4] {
-        let a = &self.attrs[i];
-        [a[attr::COLOR], a[attr::COLOR + 1], a[attr::COLOR + 2], a[attr::COLOR + 3]]
+        let a = &self.attrs;
+        [a[attr::COLOR][i], a[attr::COLOR + 1][i], a[attr::COLOR + 2][i], a[attr::COLOR + 3][i]]
     }
 
     #[inline]
     pub fn set_color(&mut self, i: usize, c: [f32; 4]) {
-        self.attrs[i][attr::COLOR..attr::COLOR + 4].copy_from_slice(&c);
+        for (ch, v) in c.into_iter().enumerate() {
+            self.attrs[attr::COLOR + ch][i] = v;
+        }
     }
 
     /// Starts a span of `len` fragments at (x, y), all alive, full coverage.
@@ -270,7 +273,7 @@ impl FragmentOps {
 
 fn apply_coverage(span: &mut Span) {
     for i in 0..span.len {
-        span.attrs[i][attr::COLOR + 3] *= span.coverage[i];
+        span.attrs[attr::COLOR + 3][i] *= span.coverage[i];
     }
 }
 
@@ -295,17 +298,18 @@ fn alpha_test(span: &mut Span, test: AlphaTest) {
     let reference = test.reference as u32;
     with_compare!(test.func, cmp => {
         for i in 0..span.len {
-            span.alive[i] &= cmp(quantize_channel(span.attrs[i][attr::COLOR + 3]) as u32, reference);
+            span.alive[i] &= cmp(quantize_channel(span.attrs[attr::COLOR + 3][i]) as u32, reference);
         }
     });
 }
 
 /// The colour sum: primary RGB += secondary RGB, clamped to [0, 1].
 fn color_sum(span: &mut Span) {
-    for i in 0..span.len {
-        let a = &mut span.attrs[i];
-        for ch in 0..3 {
-            a[attr::COLOR + ch] = (a[attr::COLOR + ch] + a[attr::SPECULAR + ch]).min(1.0);
+    for ch in 0..3 {
+        let secondary = span.attrs[attr::SPECULAR + ch];
+        let primary = &mut span.attrs[attr::COLOR + ch];
+        for i in 0..span.len {
+            primary[i] = (primary[i] + secondary[i]).min(1.0);
         }
     }
 }
@@ -313,12 +317,17 @@ fn color_sum(span: &mut Span) {
 fn depth_test(fb: &mut Framebuffer, span: &mut Span, test: DepthTest) {
     let row = span.y * fb.width + span.x;
     let stored = &mut fb.depth[row..row + span.len];
+    // Branch-free bodies (select, not jump), one loop per function and mask.
     with_compare!(test.func, cmp => {
-        for i in 0..span.len {
-            let pass = span.alive[i] && cmp(span.depth[i], stored[i]);
-            span.alive[i] = pass;
-            if pass && test.write {
-                stored[i] = span.depth[i];
+        if test.write {
+            for i in 0..span.len {
+                let pass = span.alive[i] & cmp(span.depth[i], stored[i]);
+                span.alive[i] = pass;
+                stored[i] = if pass { span.depth[i] } else { stored[i] };
+            }
+        } else {
+            for i in 0..span.len {
+                span.alive[i] &= cmp(span.depth[i], stored[i]);
             }
         }
     });
@@ -384,14 +393,11 @@ fn stencil_and_depth(fb: &mut Framebuffer, span: &mut Span, st: StencilTest, dep
 }
 
 fn to_bytes(span: &mut Span) {
-    for i in 0..span.len {
-        let a = &span.attrs[i];
-        span.rgba[i] = [
-            quantize_channel(a[attr::COLOR]),
-            quantize_channel(a[attr::COLOR + 1]),
-            quantize_channel(a[attr::COLOR + 2]),
-            quantize_channel(a[attr::COLOR + 3]),
-        ];
+    for ch in 0..4 {
+        let channel = &span.attrs[attr::COLOR + ch];
+        for i in 0..span.len {
+            span.rgba[i][ch] = quantize_channel(channel[i]);
+        }
     }
 }
 
@@ -524,6 +530,14 @@ fn write_color(fb: &mut Framebuffer, span: &Span, mask: [bool; 4]) {
     let bytes = fb.color_bytes_mut();
     let row = &mut bytes[start..start + span.len * bpp];
     let all = mask == [true; 4];
+    if all && layout.format == crate::framebuffer::ColorFormat::Rgba {
+        // The usual case: whole RGBA pixels, stored in the order they are kept.
+        for (i, px) in row.chunks_exact_mut(4).enumerate() {
+            let c = if span.alive[i] { span.rgba[i] } else { [px[0], px[1], px[2], px[3]] };
+            px.copy_from_slice(&c);
+        }
+        return;
+    }
     for (i, px) in row.chunks_exact_mut(bpp).enumerate() {
         if !span.alive[i] {
             continue;

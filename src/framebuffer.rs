@@ -252,24 +252,33 @@ pub fn round_half_even(v: f64) -> f64 {
     }
 }
 
+/// [`round_half_even`] for values known to be in [0, 2^51): no branch, so
+/// span loops over it vectorize.
+#[inline(always)]
+fn round_in_range(v: f64) -> f64 {
+    const MAGIC: f64 = 6755399441055744.0;
+    (v + MAGIC) - MAGIC
+}
+
 /// Depth in [0, 1] as a `bits`-bit unsigned normalized integer: the product
 /// in f32, rounded half to even, as llvmpipe (docs/MESA-RASTER.md §4).
 #[inline]
 pub fn quantize_depth(z: f32, bits: u32) -> u32 {
     let max = max_depth_value(bits);
-    let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
+    // max/min rather than clamp: NaN becomes 0, and the loop stays branch-free.
+    let z = z.max(0.0).min(1.0);
     if bits >= 32 {
-        return round_half_even(z as f64 * max as f64) as u32;
+        return round_in_range(z as f64 * max as f64) as u32;
     }
-    (round_half_even((z * max as f32) as f64) as u32).min(max)
+    (round_in_range((z * max as f32) as f64) as u32).min(max)
 }
 
 /// A colour channel in [0, 1] as an 8-bit value: the product in f32, rounded
 /// half to even, as llvmpipe (docs/MESA-RASTER.md §3).
 #[inline]
 pub fn quantize_channel(c: f32) -> u8 {
-    let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
-    round_half_even((c * 255.0) as f64) as u8
+    let c = c.max(0.0).min(1.0);
+    round_in_range((c * 255.0) as f64) as u8
 }
 
 #[cfg(test)]

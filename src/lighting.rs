@@ -393,10 +393,10 @@ impl PhongFragments {
             if !span.alive[i] {
                 continue;
             }
-            let a = &mut span.attrs[i];
-            let n = normalize_or_zero(Vec3::new(a[attr::NORMAL], a[attr::NORMAL + 1], a[attr::NORMAL + 2]));
-            let eye = Vec3::new(a[attr::EYE], a[attr::EYE + 1], a[attr::EYE + 2]);
-            let mut color = Vec4::new(a[attr::COLOR], a[attr::COLOR + 1], a[attr::COLOR + 2], a[attr::COLOR + 3]);
+            let a = &mut span.attrs;
+            let n = normalize_or_zero(Vec3::new(a[attr::NORMAL][i], a[attr::NORMAL + 1][i], a[attr::NORMAL + 2][i]));
+            let eye = Vec3::new(a[attr::EYE][i], a[attr::EYE + 1][i], a[attr::EYE + 2][i]);
+            let mut color = Vec4::new(a[attr::COLOR][i], a[attr::COLOR + 1][i], a[attr::COLOR + 2][i], a[attr::COLOR + 3][i]);
             let back = self.setup.two_side && color.w > 0.5 * BACK_FACE_ALPHA_OFFSET;
             if back {
                 color.w -= BACK_FACE_ALPHA_OFFSET;
@@ -409,8 +409,10 @@ impl PhongFragments {
                 let shaded = self.setup.eval::<LOCAL, SPEC, false>(&m, eye, n);
                 (shaded.front, shaded.front_specular)
             };
-            a[attr::COLOR..attr::COLOR + 4].copy_from_slice(&primary.to_array());
-            a[attr::SPECULAR..attr::SPECULAR + 4].copy_from_slice(&secondary.to_array());
+            for ch in 0..4 {
+                a[attr::COLOR + ch][i] = primary[ch];
+                a[attr::SPECULAR + ch][i] = secondary[ch];
+            }
         }
     }
 }

@@ -323,8 +323,9 @@ pub fn rasterize(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, 
             } else {
                 fragment(target, 0, j as f32);
                 for i in 1..len {
-                    let (head, tail) = target.span.attrs.split_at_mut(i);
-                    tail[0] = head[0];
+                    for attr in target.span.attrs.iter_mut() {
+                        attr[i] = attr[0];
+                    }
                     target.span.depth[i] = target.span.depth[0];
                 }
             }
@@ -480,7 +481,7 @@ fn smooth_triangle(
                 target.set_fragment(i, provoking, |k| (planes[k].at(fx, fy) * ww) as f32);
                 let (cs, ct) = ((cov_s.at(fx, fy) * ww) as f32, (cov_t.at(fx, fy) * ww) as f32);
                 let coverage = (hw - cs.abs()).clamp(0.0, 1.0) * (hl - ct.abs()).clamp(0.0, 1.0);
-                let alpha = &mut target.span.attrs[i][attr::COLOR + 3];
+                let alpha = &mut target.span.attrs[attr::COLOR + 3][i];
                 *alpha = if coverage.is_nan() { 0.0 } else { *alpha * coverage };
             }
             target.flush_span();

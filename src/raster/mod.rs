@@ -117,12 +117,12 @@ impl<'a> RasterTarget<'a> {
     /// interpolated ones from `value(index)`.
     #[inline(always)]
     pub fn set_fragment(&mut self, i: usize, v: &WindowVertex, value: impl Fn(usize) -> f32) {
-        let out = &mut self.span.attrs[i];
+        let out = &mut self.span.attrs;
         for &k in &self.constant {
-            out[k] = v.attrs[k];
+            out[k][i] = v.attrs[k];
         }
         for &k in &self.interpolated {
-            out[k] = value(k);
+            out[k][i] = value(k);
         }
     }
 

@@ -143,7 +143,7 @@ pub fn rasterize_smooth(target: &mut RasterTarget, v: &WindowVertex, size: f32) 
                 target.set_fragment(i, v, |k| v.attrs[k]);
                 let s = ((x + i as i64) as f32 + 0.5 - v.x) * inv_r;
                 let coverage = smooth_coverage(s * s + t * t, k).unwrap_or(0.0);
-                target.span.attrs[i][crate::vertex::attr::COLOR + 3] = alpha * coverage;
+                target.span.attrs[crate::vertex::attr::COLOR + 3][i] = alpha * coverage;
             }
             target.span.depth[..len].fill(z);
             target.flush_span();

@@ -303,6 +303,26 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     }
 }
 
+/// 0, 1, 2, ... : the fragment offsets within a span, as floats.
+const STEPS_F32: [f32; SPAN_MAX] = {
+    let mut steps = [0.0f32; SPAN_MAX];
+    let mut i = 0;
+    while i < SPAN_MAX {
+        steps[i] = i as f32;
+        i += 1;
+    }
+    steps
+};
+const STEPS_F64: [f64; SPAN_MAX] = {
+    let mut steps = [0.0f64; SPAN_MAX];
+    let mut i = 0;
+    while i < SPAN_MAX {
+        steps[i] = i as f64;
+        i += 1;
+    }
+    steps
+};
+
 /// Writes the depth and attributes of the span's `len` fragments, starting at
 /// pixel centre (px, py): each plane is evaluated once at the start and then
 /// stepped along the row (in f64, so 64 steps add no visible error), which is
@@ -320,30 +340,28 @@ fn fill_span(
     len: usize,
     depth_bits: u32,
 ) {
-    let interpolated = &target.interpolated;
-    let n = interpolated.len();
-    let mut value = [0.0f64; attr::COUNT];
-    let mut step = [0.0f64; attr::COUNT];
-    for (j, &k) in interpolated.iter().enumerate() {
-        value[j] = planes[k].at(px, py);
-        step[j] = planes[k].dx;
-    }
-    let (mut z, dz) = (depth.at(px, py), depth.dx);
-    let (mut iw, diw) = (inv_w.at(px, py), inv_w.dx);
     let span = &mut *target.span;
+    let (z0, dz) = (depth.at(px, py), depth.dx);
     for i in 0..len {
-        span.depth[i] = quantize_depth(z as f32, depth_bits);
-        let w = 1.0 / iw;
-        let out = &mut span.attrs[i];
-        for j in 0..n {
-            out[interpolated[j]] = (value[j] * w) as f32;
-            value[j] += step[j];
+        span.depth[i] = quantize_depth((z0 + STEPS_F64[i] * dz) as f32, depth_bits);
+    }
+    // 1/w at each fragment, then each attribute as (a/w)·w, one array at a
+    // time, in f32 (as llvmpipe) from the f64 value at the span's start, so
+    // the loops run four fragments an instruction.
+    let mut w = [0.0f32; SPAN_MAX];
+    let (iw0, diw) = (inv_w.at(px, py) as f32, inv_w.dx as f32);
+    for i in 0..len {
+        w[i] = 1.0 / (iw0 + STEPS_F32[i] * diw);
+    }
+    for &k in &target.interpolated {
+        let (a0, da) = (planes[k].at(px, py) as f32, planes[k].dx as f32);
+        let out = &mut span.attrs[k];
+        for i in 0..len {
+            out[i] = (a0 + STEPS_F32[i] * da) * w[i];
         }
-        for &k in &target.constant {
-            out[k] = first.attrs[k];
-        }
-        z += dz;
-        iw += diw;
+    }
+    for &k in &target.constant {
+        span.attrs[k][..len].fill(first.attrs[k]);
     }
 }
 
