@@ -38,6 +38,10 @@ pub struct Context {
     pub fragment: FragmentState,
     pub hints: Hints,
     pub pixel_store: PixelStore,
+    /// glPixelTransfer, glPixelMap and glPixelZoom state.
+    pub pixel_transfer: crate::pixels::transfer::PixelTransfer,
+    /// The current raster position (glRasterPos, glWindowPos, glBitmap).
+    pub raster_pos: crate::raster_pos::RasterPos,
     pub current: CurrentAttribs,
     /// The primitive between glBegin and glEnd, if any.
     pub open_primitive: Option<OpenPrimitive>,
@@ -66,6 +70,8 @@ impl Context {
             fragment: FragmentState::new(0, 0),
             hints: Hints::default(),
             pixel_store: PixelStore::default(),
+            pixel_transfer: Default::default(),
+            raster_pos: Default::default(),
             current: CurrentAttribs::default(),
             open_primitive: None,
             vertex_pool: Vec::new(),

@@ -26,6 +26,7 @@ pub mod pixels;
 pub mod primitive;
 pub mod query;
 pub mod raster;
+pub mod raster_pos;
 pub mod setup;
 pub mod state;
 pub mod transform;

@@ -98,7 +98,7 @@ impl Context {
         if let Ok(cap) = Capability::try_from(pname) {
             return Ok(Value::bool(self.is_enabled(cap)));
         }
-        self.query_core(pname).ok_or(GlError::InvalidEnum)
+        self.query_core(pname).or_else(|| self.query_pixels(pname)).ok_or(GlError::InvalidEnum)
     }
 
     fn query_core(&self, pname: u32) -> Option<Value> {

@@ -1,5 +1,5 @@
 //! GL 1.x entry points of the foundation: immediate mode, matrices, state,
-//! queries, display lists, glReadPixels.
+//! queries, display lists.
 
 use std::ffi::c_void;
 
@@ -10,7 +10,6 @@ use crate::consts::*;
 use crate::display_list::ListMode;
 use crate::enums::*;
 use crate::error::GlError;
-use crate::pixels::ReadFormat;
 use crate::query::Value;
 
 type GLenum = u32;
@@ -25,7 +24,7 @@ type GLclampf = f32;
 type GLclampd = f64;
 
 /// Conversions of integer colour and normal components to floats (GL 2.1 table 2.9).
-trait Component: Copy {
+pub(super) trait Component: Copy {
     /// As a colour component: unsigned types map [0, max] to [0, 1],
     /// signed ones (2c + 1) / (2^b − 1) onto [−1, 1].
     fn normalized(self) -> f32;
@@ -578,46 +577,6 @@ pub extern "C" fn glClearStencil(s: GLint) {
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
     state_command(move |c| c.clear(mask))
-}
-
-// Pixels.
-
-#[no_mangle]
-pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
-    immediate(|c| c.pixel_store(pname, param as f64))
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
-    immediate(|c| c.pixel_store(pname, param as f64))
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn glReadPixels(
-    x: GLint,
-    y: GLint,
-    width: GLsizei,
-    height: GLsizei,
-    format: GLenum,
-    ty: GLenum,
-    pixels: *mut c_void,
-) {
-    immediate(|c| {
-        c.require_outside_begin_end()?;
-        let format = ReadFormat::decode(format, ty)?;
-        if width < 0 || height < 0 {
-            return Err(GlError::InvalidValue);
-        }
-        let len = c.read_pixels_len(width, height, format);
-        if len == 0 {
-            return Ok(());
-        }
-        // SAFETY: GL's contract: `pixels` holds the packed image of this size.
-        let Some(out) = (unsafe { out_slice(pixels as *mut u8, len) }) else {
-            return Err(GlError::InvalidValue);
-        };
-        c.read_pixels(x, y, width, height, format, out)
-    })
 }
 
 // Display lists.

@@ -13,6 +13,7 @@
 
 mod gl;
 mod osmesa;
+mod pixels;
 mod stubs;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};

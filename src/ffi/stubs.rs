@@ -25,9 +25,6 @@ pub extern "C" fn glArrayElement() {}
 pub extern "C" fn glBindTexture() {}
 
 #[no_mangle]
-pub extern "C" fn glBitmap() {}
-
-#[no_mangle]
 pub extern "C" fn glBlendColor() {}
 
 #[no_mangle]
@@ -115,9 +112,6 @@ pub extern "C" fn glCopyConvolutionFilter1D() {}
 pub extern "C" fn glCopyConvolutionFilter2D() {}
 
 #[no_mangle]
-pub extern "C" fn glCopyPixels() {}
-
-#[no_mangle]
 pub extern "C" fn glCopyTexImage1D() {}
 
 #[no_mangle]
@@ -146,9 +140,6 @@ pub extern "C" fn glDrawBuffer() {}
 
 #[no_mangle]
 pub extern "C" fn glDrawElements() {}
-
-#[no_mangle]
-pub extern "C" fn glDrawPixels() {}
 
 #[no_mangle]
 pub extern "C" fn glDrawRangeElements() {}
@@ -287,15 +278,6 @@ pub extern "C" fn glGetMinmaxParameterfv() {}
 
 #[no_mangle]
 pub extern "C" fn glGetMinmaxParameteriv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetPixelMapfv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetPixelMapuiv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetPixelMapusv() {}
 
 #[no_mangle]
 pub extern "C" fn glGetPointerv() {}
@@ -567,24 +549,6 @@ pub extern "C" fn glNormalPointer() {}
 pub extern "C" fn glPassThrough() {}
 
 #[no_mangle]
-pub extern "C" fn glPixelMapfv() {}
-
-#[no_mangle]
-pub extern "C" fn glPixelMapuiv() {}
-
-#[no_mangle]
-pub extern "C" fn glPixelMapusv() {}
-
-#[no_mangle]
-pub extern "C" fn glPixelTransferf() {}
-
-#[no_mangle]
-pub extern "C" fn glPixelTransferi() {}
-
-#[no_mangle]
-pub extern "C" fn glPixelZoom() {}
-
-#[no_mangle]
 pub extern "C" fn glPointParameterf() {}
 
 #[no_mangle]
@@ -622,78 +586,6 @@ pub extern "C" fn glPushClientAttrib() {}
 
 #[no_mangle]
 pub extern "C" fn glPushName() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2d() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2dv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2f() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2fv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2i() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2iv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2s() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2sv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3d() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3dv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3f() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3fv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3i() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3iv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3s() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3sv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4d() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4dv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4f() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4fv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4i() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4iv() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4s() {}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4sv() {}
 
 #[no_mangle]
 pub extern "C" fn glReadBuffer() {}
@@ -843,51 +735,3 @@ pub extern "C" fn glTexSubImage3D() {}
 
 #[no_mangle]
 pub extern "C" fn glVertexPointer() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2d() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2dv() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2f() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2fv() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2i() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2iv() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2s() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2sv() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3d() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3dv() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3f() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3fv() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3i() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3iv() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3s() {}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3sv() {}
