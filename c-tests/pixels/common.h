@@ -7,6 +7,9 @@
 #include <GL/glext.h>
 #include <math.h>
 #include <string.h>
+#ifdef PRINT_WORDS
+#include <stdio.h>
+#endif
 
 /* The reference colour of image pixel (x, y), channel c, in [0, 1]. */
 static double pattern(int x, int y, int c)
@@ -143,6 +146,9 @@ static unsigned __attribute__((unused)) fnv(const void *data, int n)
 /* Shows a 32-bit value as one pixel's RGBA bytes at window (x, y). */
 static void __attribute__((unused)) show_word(int x, int y, unsigned v)
 {
+#ifdef PRINT_WORDS
+    fprintf(stderr, "word %d,%d %08x\n", x, y, v);
+#endif
     GLubyte px[4] = {(GLubyte)v, (GLubyte)(v >> 8), (GLubyte)(v >> 16), (GLubyte)(v >> 24)};
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glWindowPos2i(x, y);

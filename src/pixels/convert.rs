@@ -167,7 +167,10 @@ fn to_unsigned(c: f64, bits: u32) -> u32 {
 fn to_signed(c: f64, bits: u32) -> u32 {
     let max = ((1u64 << bits) - 1) as f64;
     let half = (1i64 << (bits - 1)) as f64;
-    let v = ((max * c - 1.0) / 2.0 + 0.5).floor().clamp(-half, half - 1.0);
+    // Exact ties ((2^b − 1) c odd) round up; a relative nudge keeps the float
+    // noise of sums like L = R + G + B from turning them down.
+    let v = (max * c - 1.0) / 2.0;
+    let v = (v + 0.5 + v.abs() * 1e-12 + 1e-9).floor().clamp(-half, half - 1.0);
     v as i64 as u32
 }
 
