@@ -407,3 +407,51 @@ fn bad_input_gives_the_spec_error_and_writes_nothing() {
     assert_eq!(no_stencil.draw_pixels(2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &bytes, &tight()), Err(GlError::InvalidOperation));
     assert_eq!(no_stencil.copy_pixels(0, 0, 2, 2, GL_STENCIL), Err(GlError::InvalidOperation));
 }
+
+/// Where Mesa 22.3 departs from the spec (see c-tests/pixels/transfer.c),
+/// fixedgl follows the spec: index shift / offset and MAP_STENCIL apply to
+/// drawn indices, DEPTH_SCALE / DEPTH_BIAS to drawn depth, UNPACK_LSB_FIRST
+/// to GL_BITMAP colour indices.
+#[test]
+fn transfer_applies_to_drawn_indices_and_depth() {
+    let mut c = context(8);
+    let ramp: Vec<f32> = (0..16).map(|i| i as f32 / 15.0).collect();
+    for map in [GL_PIXEL_MAP_I_TO_R, GL_PIXEL_MAP_I_TO_G, GL_PIXEL_MAP_I_TO_B, GL_PIXEL_MAP_I_TO_A] {
+        c.pixel_map(map, ramp.clone()).unwrap();
+    }
+    c.pixel_transfer(GL_INDEX_SHIFT, 1.0).unwrap();
+    c.pixel_transfer(GL_INDEX_OFFSET, 3.0).unwrap();
+    let idx: Vec<u8> = (0..(W * H) as u8).collect();
+    clear(&mut c);
+    c.draw_pixels(W as i32, H as i32, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, &idx, &tight()).unwrap();
+    // Index 5 → (5 << 1) + 3 = 13.
+    assert_eq!(framebuffer_pixels(&c)[5], [stored(13.0 / 15.0); 4]);
+    // Stencil: shift and offset, then S_TO_S.
+    c.pixel_map(GL_PIXEL_MAP_S_TO_S, (0..256).map(|i| ((i * 37) & 255) as f32).collect()).unwrap();
+    c.pixel_transfer(GL_MAP_STENCIL, 1.0).unwrap();
+    clear(&mut c);
+    c.draw_pixels(W as i32, H as i32, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &idx, &tight()).unwrap();
+    c.pixel_transfer(GL_MAP_STENCIL, 0.0).unwrap();
+    c.pixel_transfer(GL_INDEX_SHIFT, 0.0).unwrap();
+    c.pixel_transfer(GL_INDEX_OFFSET, 0.0).unwrap();
+    let mut out = vec![0u8; W * H];
+    c.read_pixels(0, 0, W as i32, H as i32, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &mut out).unwrap();
+    assert_eq!(out[5], ((13 * 37) & 255) as u8);
+    // Depth scale and bias on draw.
+    c.set_capability(Capability::DepthTest, true).unwrap();
+    c.depth_func(CompareFunc::Always).unwrap();
+    c.pixel_transfer(GL_DEPTH_SCALE, 0.5).unwrap();
+    c.pixel_transfer(GL_DEPTH_BIAS, 0.25).unwrap();
+    let depth: Vec<u8> = (0..W * H).flat_map(|_| 0.5f32.to_ne_bytes()).collect();
+    c.draw_pixels(W as i32, H as i32, GL_DEPTH_COMPONENT, GL_FLOAT, &depth, &tight()).unwrap();
+    assert_eq!(c.framebuffer.as_ref().unwrap().depth[0], (0.5f32 * 16777215.0).round_ties_even() as u32);
+    c.pixel_transfer(GL_DEPTH_SCALE, 1.0).unwrap();
+    c.pixel_transfer(GL_DEPTH_BIAS, 0.0).unwrap();
+    // LSB_FIRST bitmaps of colour indices: bit 0 of each byte is the first pixel.
+    let lsb = PixelStoreModes { alignment: 1, lsb_first: true, ..PixelStoreModes::default() };
+    clear(&mut c);
+    c.draw_pixels(W as i32, 1, GL_COLOR_INDEX, GL_BITMAP, &[0b0000_0101], &lsb).unwrap();
+    let row: Vec<u8> = framebuffer_pixels(&c)[..W].iter().map(|p| p[0]).collect();
+    let one = stored(1.0 / 15.0);
+    assert_eq!(row, vec![one, 0, one, 0, 0]);
+}
