@@ -442,9 +442,9 @@ fn transfer_applies_to_drawn_indices_and_depth() {
     c.depth_func(CompareFunc::Always).unwrap();
     c.pixel_transfer(GL_DEPTH_SCALE, 0.5).unwrap();
     c.pixel_transfer(GL_DEPTH_BIAS, 0.25).unwrap();
-    let depth: Vec<u8> = (0..W * H).flat_map(|_| 0.5f32.to_ne_bytes()).collect();
+    let depth: Vec<u8> = (0..W * H).flat_map(|_| 0.75f32.to_ne_bytes()).collect();
     c.draw_pixels(W as i32, H as i32, GL_DEPTH_COMPONENT, GL_FLOAT, &depth, &tight()).unwrap();
-    assert_eq!(c.framebuffer.as_ref().unwrap().depth[0], (0.5f32 * 16777215.0).round_ties_even() as u32);
+    assert_eq!(c.framebuffer.as_ref().unwrap().depth[0], (0.625f32 * 16777215.0).round_ties_even() as u32);
     c.pixel_transfer(GL_DEPTH_SCALE, 1.0).unwrap();
     c.pixel_transfer(GL_DEPTH_BIAS, 0.0).unwrap();
     // LSB_FIRST bitmaps of colour indices: bit 0 of each byte is the first pixel.
