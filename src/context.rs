@@ -37,6 +37,7 @@ pub struct Context {
     pub raster: RasterState,
     pub fragment: FragmentState,
     pub hints: Hints,
+    pub lighting: crate::state::lighting::LightingState,
     pub pixel_store: PixelStore,
     /// glPixelTransfer, glPixelMap and glPixelZoom state.
     pub pixel_transfer: crate::pixels::transfer::PixelTransfer,
@@ -69,6 +70,7 @@ impl Context {
             raster: RasterState::default(),
             fragment: FragmentState::new(0, 0),
             hints: Hints::default(),
+            lighting: Default::default(),
             pixel_store: PixelStore::default(),
             pixel_transfer: Default::default(),
             raster_pos: Default::default(),
@@ -148,9 +150,20 @@ impl Context {
     }
 
     /// glEnable / glDisable.
+    /// Like Mesa, a call that changes nothing does not end a merged draw.
     pub fn set_capability(&mut self, cap: Capability, on: bool) -> GlResult {
-        self.state_change()?;
+        self.require_outside_begin_end()?;
+        if self.enabled.contains(cap) == on {
+            return Ok(());
+        }
+        self.flush_vertices();
+        if cap == Capability::ColorMaterial {
+            self.sync_color_material();
+        }
         self.enabled.set(cap, on);
+        if cap == Capability::ColorMaterial {
+            self.sync_color_material();
+        }
         Ok(())
     }
 

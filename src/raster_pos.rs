@@ -18,7 +18,6 @@ use glam::{Vec3, Vec4};
 use crate::clip::ClipPlanes;
 use crate::context::Context;
 use crate::error::GlResult;
-use crate::lighting;
 use crate::transform::{to_window, VertexTransform};
 use crate::vertex::{attr, ClipVertex, SubmittedVertex};
 
@@ -63,9 +62,8 @@ impl Context {
             self.raster_pos.valid = false;
             return Ok(());
         }
-        // The raster position's colour, computed like a vertex's. The one call
-        // site to switch to the lighting stage's per-vertex function when it lands.
-        lighting::shade_unlit(&input, &mut v);
+        // The raster position's colour: lit (or not) exactly like a vertex.
+        self.shade_vertices(&xf, std::slice::from_ref(&input), std::slice::from_mut(&mut v));
         let (x, y, z, _) = to_window(clip, &self.transform.viewport, self.transform.depth_range);
         let tex = if xf.texture_is_identity { self.current.tex_coord } else { xf.texture * self.current.tex_coord };
         self.raster_pos = RasterPos {

@@ -3,7 +3,8 @@
  * view volume (x, y, near, far) and user clip planes, the raster colour and
  * texture coordinates latched at glRasterPos, glWindowPos with the depth
  * range, and in display lists. Each case draws a small bitmap (a filled
- * 6x6 square) so the picture shows where the position went; the state
+ * 6x6 square) so the picture shows where the position went; with
+ * lighting on, the raster colour is lit like a vertex. The state
  * queries are checked numerically against the values Mesa reports.
  * fixedgl-test: tolerance=1 */
 #include "common.h"
@@ -118,6 +119,30 @@ void scene(void)
     mark();
     GLdouble wd[2] = {100.0, 120.0};
     glWindowPos2dv(wd);
+    mark();
+
+    /* Lit raster positions: the colour is the lighting of the raster
+     * position's vertex (normal, material, light), then latched. */
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    GLfloat light_pos[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+    GLfloat diffuse[4] = {0.9f, 0.6f, 0.2f, 1.0f};
+    glLightfv(GL_LIGHT0, GL_POSITION, light_pos);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHTING);
+    for (int i = 0; i < 6; i++) {
+        float a = i * 0.5f;
+        glNormal3f(sinf(a), 0.0f, cosf(a));
+        glRasterPos2f(-0.9f + i * 0.12f, 0.2f);
+        mark();
+    }
+    glGetFloatv(GL_CURRENT_RASTER_COLOR, v);
+    glDisable(GL_LIGHTING);
+    glColor3f(0, 0, 1); /* unlit again */
+    glRasterPos2f(-0.9f, 0.05f);
     mark();
 
     /* In a display list. */

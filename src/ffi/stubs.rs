@@ -46,9 +46,6 @@ pub extern "C" fn glClearIndex() {}
 pub extern "C" fn glClientActiveTexture() {}
 
 #[no_mangle]
-pub extern "C" fn glColorMaterial() {}
-
-#[no_mangle]
 pub extern "C" fn glColorPointer() {}
 
 #[no_mangle]
@@ -250,12 +247,6 @@ pub extern "C" fn glGetHistogramParameterfv() {}
 pub extern "C" fn glGetHistogramParameteriv() {}
 
 #[no_mangle]
-pub extern "C" fn glGetLightfv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetLightiv() {}
-
-#[no_mangle]
 pub extern "C" fn glGetMapdv() {}
 
 #[no_mangle]
@@ -263,12 +254,6 @@ pub extern "C" fn glGetMapfv() {}
 
 #[no_mangle]
 pub extern "C" fn glGetMapiv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetMaterialfv() {}
-
-#[no_mangle]
-pub extern "C" fn glGetMaterialiv() {}
 
 #[no_mangle]
 pub extern "C" fn glGetMinmax() {}
@@ -369,33 +354,6 @@ pub extern "C" fn glIsTexture() -> u8 {
 }
 
 #[no_mangle]
-pub extern "C" fn glLightModelf() {}
-
-#[no_mangle]
-pub extern "C" fn glLightModelfv() {}
-
-#[no_mangle]
-pub extern "C" fn glLightModeli() {}
-
-#[no_mangle]
-pub extern "C" fn glLightModeliv() {}
-
-#[no_mangle]
-pub extern "C" fn glLightf() {}
-
-#[no_mangle]
-pub extern "C" fn glLightfv() {}
-
-#[no_mangle]
-pub extern "C" fn glLighti() {}
-
-#[no_mangle]
-pub extern "C" fn glLightiv() {}
-
-#[no_mangle]
-pub extern "C" fn glLineStipple() {}
-
-#[no_mangle]
 pub extern "C" fn glLoadName() {}
 
 #[no_mangle]
@@ -424,18 +382,6 @@ pub extern "C" fn glMapGrid2d() {}
 
 #[no_mangle]
 pub extern "C" fn glMapGrid2f() {}
-
-#[no_mangle]
-pub extern "C" fn glMaterialf() {}
-
-#[no_mangle]
-pub extern "C" fn glMaterialfv() {}
-
-#[no_mangle]
-pub extern "C" fn glMateriali() {}
-
-#[no_mangle]
-pub extern "C" fn glMaterialiv() {}
 
 #[no_mangle]
 pub extern "C" fn glMinmax() {}
