@@ -455,3 +455,20 @@ fn transfer_applies_to_drawn_indices_and_depth() {
     let one = stored(1.0 / 15.0);
     assert_eq!(row, vec![one, 0, one, 0, 0]);
 }
+
+#[test]
+fn absurd_sizes_are_refused_without_panicking() {
+    let mut c = context(8);
+    let modes = PixelStoreModes { row_length: i32::MAX, skip_rows: i32::MAX, skip_pixels: i32::MAX, ..tight() };
+    let f = fixedgl::pixels::PixelFormat::decode(GL_RGBA, GL_FLOAT).unwrap();
+    let len = Context::image_len(&modes, f, i32::MAX, i32::MAX);
+    assert!(len > 1 << 40);
+    assert_eq!(c.draw_pixels(i32::MAX, i32::MAX, GL_RGBA, GL_FLOAT, &[0u8; 64], &modes), Err(GlError::InvalidOperation));
+    assert_eq!(c.copy_pixels(0, 0, i32::MAX, i32::MAX, GL_COLOR), Err(GlError::OutOfMemory));
+    assert!(Context::bitmap_len(&modes, i32::MAX, i32::MAX) > 1 << 40);
+    c.window_pos(Vec3::new(f32::MAX, -f32::MAX, 0.0)).unwrap();
+    c.bitmap(8, 1, (f32::MIN, 0.0), (f32::MAX, f32::MAX), Some(&[0xff]), &tight()).unwrap();
+    c.pixel_zoom(1e30, -1e30).unwrap();
+    c.window_pos(Vec3::new(2.0, 2.0, 0.0)).unwrap();
+    c.draw_pixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &[255; 4], &tight()).unwrap();
+}

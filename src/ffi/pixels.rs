@@ -25,12 +25,13 @@ type GLuint = u32;
 type GLushort = u16;
 type GLfloat = f32;
 
-/// Copies `len` bytes from a caller's pointer; `None` for null.
+/// Copies `len` bytes from a caller's pointer; `None` for null or for an
+/// image too large to copy (the core then reports the error).
 ///
 /// # Safety
 /// `p` must be null or point to `len` readable bytes.
 unsafe fn copy_bytes(p: *const c_void, len: usize) -> Option<Vec<u8>> {
-    if p.is_null() {
+    if p.is_null() || len > crate::pixels::format::MAX_IMAGE_BYTES {
         return None;
     }
     // SAFETY: the caller promises `len` readable bytes.
@@ -248,6 +249,9 @@ pub unsafe extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: G
     // SAFETY: GL's contract: `pixels` holds the unpacked image of this size.
     let bytes = if len > 0 { unsafe { copy_bytes(pixels, len) } } else { Some(Vec::new()) };
     state_command(move |c| {
+        if len > crate::pixels::format::MAX_IMAGE_BYTES {
+            return Err(GlError::OutOfMemory);
+        }
         let bytes = bytes.as_deref().ok_or(GlError::InvalidValue)?;
         c.draw_pixels(width, height, format, ty, bytes, &modes)
     })
@@ -259,6 +263,9 @@ pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, width: GLsizei, height
         c.require_outside_begin_end()?;
         let f = PixelFormat::decode(format, ty);
         let len = f.map_or(0, |f| c.read_pixels_len(width, height, f));
+        if len > crate::pixels::format::MAX_IMAGE_BYTES {
+            return Err(GlError::OutOfMemory);
+        }
         if len == 0 || width < 0 || height < 0 {
             // Nothing to write: the core still reports any error.
             return c.read_pixels(x, y, width, height, format, ty, &mut []);
@@ -290,5 +297,10 @@ pub unsafe extern "C" fn glBitmap(
     let len = Context::bitmap_len(&modes, width, height);
     // SAFETY: GL's contract: `bitmap` holds the unpacked bitmap of this size.
     let bytes = if len > 0 { unsafe { copy_bytes(bitmap as *const c_void, len) } } else { None };
-    state_command(move |c| c.bitmap(width, height, (xorig, yorig), (xmove, ymove), bytes.as_deref(), &modes))
+    state_command(move |c| {
+        if len > crate::pixels::format::MAX_IMAGE_BYTES {
+            return Err(GlError::OutOfMemory);
+        }
+        c.bitmap(width, height, (xorig, yorig), (xmove, ymove), bytes.as_deref(), &modes)
+    })
 }

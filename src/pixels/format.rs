@@ -215,6 +215,13 @@ impl PixelFormat {
     }
 }
 
+/// Largest image, in pixels, the core converts (a bigger one is
+/// GL_OUT_OF_MEMORY): it is converted whole before drawing.
+pub const MAX_IMAGE_PIXELS: usize = 1 << 26;
+
+/// Largest client image, in bytes, the C layer copies.
+pub const MAX_IMAGE_BYTES: usize = 1 << 31;
+
 /// Where a client image's rows lie in memory, in bytes (bits for bitmaps).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct ImageLayout {
@@ -235,15 +242,19 @@ impl ImageLayout {
         let align = modes.alignment.max(1) as usize;
         let skip_pixels = modes.skip_pixels.max(0) as usize;
         let skip_rows = modes.skip_rows.max(0) as usize;
+        // Saturating arithmetic: absurd sizes give an absurd length (which the
+        // callers refuse), never an overflow.
         if format.ty == Type::Bitmap {
-            let row_stride = row_pixels.div_ceil(8 * align) * align;
-            return Self { first: skip_rows * row_stride * 8 + skip_pixels, row_stride, pixel_bytes: 0, width, height, bitmap: true };
+            let row_stride = row_pixels.div_ceil(8 * align).saturating_mul(align);
+            let first = skip_rows.saturating_mul(row_stride).saturating_mul(8).saturating_add(skip_pixels);
+            return Self { first, row_stride, pixel_bytes: 0, width, height, bitmap: true };
         }
         let size = format.ty.element_bytes();
         let n = format.elements();
-        let raw = row_pixels * n * size;
-        let row_stride = if size >= align { raw } else { raw.div_ceil(align) * align };
-        Self { first: skip_rows * row_stride + skip_pixels * n * size, row_stride, pixel_bytes: n * size, width, height, bitmap: false }
+        let raw = row_pixels.saturating_mul(n * size);
+        let row_stride = if size >= align { raw } else { raw.div_ceil(align).saturating_mul(align) };
+        let first = skip_rows.saturating_mul(row_stride).saturating_add(skip_pixels.saturating_mul(n * size));
+        Self { first, row_stride, pixel_bytes: n * size, width, height, bitmap: false }
     }
 
     /// A bitmap layout for glBitmap (one bit per pixel, unpack modes).
@@ -258,10 +269,15 @@ impl ImageLayout {
             return 0;
         }
         if self.bitmap {
-            let last_bit = self.first + (self.height - 1) * self.row_stride * 8 + self.width - 1;
-            return last_bit / 8 + 1;
+            let last_bit = self
+                .first
+                .saturating_add((self.height - 1).saturating_mul(self.row_stride).saturating_mul(8))
+                .saturating_add(self.width - 1);
+            return (last_bit / 8).saturating_add(1);
         }
-        self.first + (self.height - 1) * self.row_stride + self.width * self.pixel_bytes
+        self.first
+            .saturating_add((self.height - 1).saturating_mul(self.row_stride))
+            .saturating_add(self.width.saturating_mul(self.pixel_bytes))
     }
 
     pub fn is_empty(&self) -> bool {

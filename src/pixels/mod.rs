@@ -52,6 +52,14 @@ fn sizes(width: i32, height: i32) -> GlResult<(usize, usize)> {
     Ok((width as usize, height as usize))
 }
 
+/// OUT_OF_MEMORY for images too large to convert whole.
+fn check_image_size(w: usize, h: usize) -> GlResult {
+    if w.saturating_mul(h) > format::MAX_IMAGE_PIXELS {
+        return Err(GlError::OutOfMemory);
+    }
+    Ok(())
+}
+
 /// The framebuffer's colour at (x, y) as floats.
 fn read_color(fb: &Framebuffer, x: usize, y: usize) -> [f64; 4] {
     fb.read_rgba(x, y).map(|c| c as f64 / 255.0)
@@ -165,6 +173,7 @@ impl Context {
         if bytes.len() < layout.len() {
             return Err(GlError::InvalidOperation);
         }
+        check_image_size(w, h)?;
         let t = &self.pixel_transfer;
         let pixels = match f.format {
             Format::DepthComponent => {
@@ -324,6 +333,7 @@ impl Context {
         if w == 0 || h == 0 || !self.raster_pos.valid {
             return Ok(());
         }
+        check_image_size(w, h)?;
         let Some(fb) = self.framebuffer.as_ref() else { return Ok(()) };
         let t = &self.pixel_transfer;
         let mut present = Vec::with_capacity(w * h);
@@ -386,6 +396,7 @@ impl Context {
             if bytes.len() < layout.len() {
                 return Err(GlError::InvalidOperation);
             }
+            check_image_size(w, h)?;
             let mut bits = Vec::with_capacity(w * h);
             for row in 0..h {
                 for col in 0..w {
@@ -395,15 +406,17 @@ impl Context {
             }
             const EPSILON: f32 = 1e-4;
             let rp = self.raster_pos;
-            let origin = ((rp.window.x - orig.0 + EPSILON).floor() as i64, (rp.window.y - orig.1 + EPSILON).floor() as i64);
+            let corner = |p: f32, o: f32| ((p - o + EPSILON).floor() as i64).clamp(-(1 << 40), 1 << 40);
+            let origin = (corner(rp.window.x, orig.0), corner(rp.window.y, orig.1));
             let ops = self.pixel_fragment_ops();
             let bounds = self.fragment_bounds();
             if let Some(fb) = self.framebuffer.as_mut() {
                 rect::draw_bitmap(fb, ops, bounds, &rp, origin, w, h, &bits);
             }
         }
-        self.raster_pos.window.x += moves.0;
-        self.raster_pos.window.y += moves.1;
+        let finite = |v: f32| if v.is_finite() { v } else { 0.0 };
+        self.raster_pos.window.x = finite(self.raster_pos.window.x + moves.0);
+        self.raster_pos.window.y = finite(self.raster_pos.window.y + moves.1);
         Ok(())
     }
 }

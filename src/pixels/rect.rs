@@ -57,7 +57,7 @@ fn source_index(p: i64, origin: i64, zoom: f32, size: usize) -> usize {
 
 /// The integer start of a pixel rectangle at raster coordinate `v`.
 pub fn rect_origin(v: f32) -> i64 {
-    v.round() as i64
+    (v.round() as i64).clamp(-(1 << 40), 1 << 40)
 }
 
 /// Fills the constant attributes every pixel-rectangle fragment shares.
@@ -100,11 +100,12 @@ pub fn draw_image(fb: &mut Framebuffer, ops: FragmentOps, bounds: Rect, rp: &Ras
             target.span.reset(x as usize, y as usize, len);
             let first = (x - cx0) as usize;
             let span = &mut *target.span;
-            for i in 0..len {
-                let src = row + columns[first + i];
-                span.attrs[i] = template;
-                if let Some(present) = &image.present {
-                    span.alive[i] = present[src];
+            for a in &mut span.attrs[..len] {
+                *a = template;
+            }
+            if let Some(present) = &image.present {
+                for i in 0..len {
+                    span.alive[i] = present[row + columns[first + i]];
                 }
             }
             match &image.pixels {
