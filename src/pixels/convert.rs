@@ -252,6 +252,7 @@ pub fn pack_depth_row(bytes: &mut [u8], layout: &ImageLayout, ty: Type, swap: bo
 
 /// Packs indices: integer types keep the bits that fit (signed ones their
 /// non-negative range), floats the value, bitmaps bit 0.
+#[expect(clippy::too_many_arguments, reason = "GL's own parameter list plus the image it works on")]
 pub fn pack_index_row(bytes: &mut [u8], layout: &ImageLayout, ty: Type, swap: bool, lsb_first: bool, row: usize, values: &[i64], inside: &[bool]) {
     if ty == Type::Bitmap {
         for (col, &v) in values.iter().enumerate() {

@@ -255,6 +255,7 @@ impl Context {
 
     /// glReadPixels into `out` (at least `read_pixels_len` bytes). Pixels
     /// outside the framebuffer leave their bytes untouched.
+    #[expect(clippy::too_many_arguments, reason = "GL's own parameter list plus the image it works on")]
     pub fn read_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, format: u32, ty: u32, out: &mut [u8]) -> GlResult {
         self.state_change()?;
         let (w, h) = sizes(width, height)?;
@@ -384,7 +385,6 @@ impl Context {
     /// `rect`), then the raster position moves by (xmove, ymove). `bytes`
     /// `None` (a null pointer) only moves. An invalid raster position draws
     /// and moves nothing.
-    #[allow(clippy::too_many_arguments)]
     pub fn bitmap(&mut self, width: i32, height: i32, orig: (f32, f32), moves: (f32, f32), bytes: Option<&[u8]>, modes: &PixelStoreModes) -> GlResult {
         self.state_change()?;
         let (w, h) = sizes(width, height)?;

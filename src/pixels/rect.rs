@@ -130,6 +130,7 @@ pub fn draw_image(fb: &mut Framebuffer, ops: FragmentOps, bounds: Rect, rp: &Ras
 
 /// Writes stencil values (already shifted, offset and mapped) with zoom,
 /// through the scissor box and the stencil write mask only (GL 2.1 §3.6.4).
+#[expect(clippy::too_many_arguments, reason = "GL's own parameter list plus the image it works on")]
 pub fn draw_stencil(fb: &mut Framebuffer, bounds: Rect, rp: &RasterPos, zoom: (f32, f32), width: usize, height: usize, values: &[i64], present: Option<&[bool]>, write_mask: u8) {
     if width == 0 || height == 0 || fb.stencil.is_empty() {
         return;
@@ -160,6 +161,7 @@ pub fn draw_stencil(fb: &mut Framebuffer, bounds: Rect, rp: &RasterPos, zoom: (f
 
 /// glBitmap's fragments: the set bits of `bits` (row-major, row 0 at the
 /// bottom) with the raster colour, lower-left pixel at `origin`.
+#[expect(clippy::too_many_arguments, reason = "GL's own parameter list plus the image it works on")]
 pub fn draw_bitmap(fb: &mut Framebuffer, ops: FragmentOps, bounds: Rect, rp: &RasterPos, origin: (i64, i64), width: usize, height: usize, bits: &[bool]) {
     let x0 = origin.0.max(bounds.x as i64);
     let x1 = (origin.0 + width as i64).min(bounds.x as i64 + bounds.width as i64);

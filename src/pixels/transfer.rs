@@ -94,8 +94,8 @@ impl PixelTransfer {
     pub fn rgba(&self, pixels: &mut [[f64; 4]]) {
         if self.color_scale_bias() {
             for p in pixels.iter_mut() {
-                for c in 0..4 {
-                    p[c] = p[c] * self.scale[c] as f64 + self.bias[c] as f64;
+                for ((v, &s), &b) in p.iter_mut().zip(&self.scale[..4]).zip(&self.bias[..4]) {
+                    *v = *v * s as f64 + b as f64;
                 }
             }
         }
@@ -177,7 +177,7 @@ impl PixelTransfer {
     /// maps indexed by an index, not a power of two.
     pub fn set_map(&mut self, id: MapId, values: Vec<f32>) -> GlResult {
         let n = values.len();
-        if n < 1 || n > MAX_PIXEL_MAP || (id.indexed_by_index() && !n.is_power_of_two()) {
+        if !(1..=MAX_PIXEL_MAP).contains(&n) || (id.indexed_by_index() && !n.is_power_of_two()) {
             return Err(GlError::InvalidValue);
         }
         let values = if id.holds_indices() { values } else { values.into_iter().map(clamp01).collect() };
