@@ -24,6 +24,21 @@ const VIEW_PLANES: [Vec4; 6] = [
     Vec4::new(0.0, 0.0, -1.0, 1.0),
 ];
 
+/// Outcode bits of the view volume's planes.
+const VIEW_PLANE_BITS: u32 = 0x3f;
+
+/// Moves a clipped vertex onto the view volume where rounding left it
+/// outside. Every vertex the clipper returns is inside in exact arithmetic,
+/// but an f32 intersection carries an error relative to the *input's*
+/// magnitude: cutting an edge from 1e30 to the origin can leave a vertex with
+/// w ≈ 1e-30 and x ≈ 1e23, which the perspective divide would send 1e53
+/// pixels away (found by tests/stress.rs, "huge-coordinates": an i64 overflow
+/// in the rasterizer's edge functions). Clamping only removes rounding error.
+fn into_view_volume(v: &mut ClipVertex) {
+    let w = v.clip.w.max(0.0);
+    v.clip = Vec4::new(v.clip.x.max(-w).min(w), v.clip.y.max(-w).min(w), v.clip.z.max(-w).min(w), w);
+}
+
 /// Most vertices a clipped triangle can have: 3 + one per plane.
 pub const MAX_CLIPPED_VERTICES: usize = 3 + 12;
 
@@ -49,13 +64,16 @@ impl ClipPlanes {
         }
     }
 
-    /// Bit k set when `v` is outside plane k.
+    /// Bit k set when `v` is outside plane k (NaN counts as outside).
     pub fn outcode(&self, v: &ClipVertex) -> u32 {
+        let c = v.clip;
+        let view = [c.x + c.w, c.w - c.x, c.y + c.w, c.w - c.y, c.z + c.w, c.w - c.z];
         let mut code = 0;
-        for k in 0..self.count() {
-            if !(self.distance(k, v) >= 0.0) {
-                code |= 1 << k;
-            }
+        for (k, d) in view.iter().enumerate() {
+            code |= ((!(*d >= 0.0)) as u32) << k;
+        }
+        for (k, plane) in self.user.iter().enumerate() {
+            code |= ((!(plane.dot(v.eye) >= 0.0)) as u32) << (6 + k);
         }
         code
     }
@@ -99,6 +117,9 @@ impl ClipPlanes {
                 return;
             }
         }
+        if outcodes & VIEW_PLANE_BITS != 0 {
+            poly.iter_mut().for_each(into_view_volume);
+        }
     }
 
     /// Clips the segment a–b; `None` when nothing is left.
@@ -122,8 +143,12 @@ impl ClipPlanes {
         if !(t0 <= t1) {
             return None;
         }
-        let start = if t0 > 0.0 { ClipVertex::lerp(a, b, t0) } else { *a };
-        let end = if t1 < 1.0 { ClipVertex::lerp(a, b, t1) } else { *b };
+        let mut start = if t0 > 0.0 { ClipVertex::lerp(a, b, t0) } else { *a };
+        let mut end = if t1 < 1.0 { ClipVertex::lerp(a, b, t1) } else { *b };
+        if outcodes & VIEW_PLANE_BITS != 0 {
+            into_view_volume(&mut start);
+            into_view_volume(&mut end);
+        }
         Some((start, end))
     }
 }

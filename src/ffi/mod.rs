@@ -11,6 +11,9 @@
 #![allow(unsafe_code)]
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
+mod arrays;
+mod attrib;
+mod fragment;
 mod gl;
 mod lighting;
 mod raster;

@@ -241,8 +241,7 @@ impl Context {
         let bounds = self.fragment_bounds();
         let rp = self.raster_pos;
         let zoom = self.pixel_transfer.zoom;
-        // The stencil write mask arrives with the stencil test; until then all bits.
-        let write_mask = 0xff;
+        let write_mask = self.fragment.stencil.write_mask as u8;
         if let Some(fb) = self.framebuffer.as_mut() {
             rect::draw_stencil(fb, bounds, &rp, zoom, w, h, values, present, write_mask);
         }

@@ -89,13 +89,28 @@ pub struct RasterTarget<'a> {
     pub interpolated: Vec<usize>,
     pub constant: Vec<usize>,
     pub span: Box<Span>,
+    /// Polygon stipple and smoothing of filled polygons (`triangle.rs`).
+    pub polygon: triangle::PolygonFill,
+    /// Rows a triangle scan has visited in this target: a measure of work for
+    /// tests (tests/stress.rs bounds it by the visible rows).
+    pub rows_visited: u64,
 }
 
 impl<'a> RasterTarget<'a> {
     pub fn new(fb: &'a mut Framebuffer, ops: FragmentOps, bounds: Rect, varyings: Varyings) -> Self {
         let (mut interpolated, mut constant) = (Vec::new(), Vec::new());
         varyings.indices(&mut interpolated, &mut constant);
-        Self { fb, ops, bounds, varyings, interpolated, constant, span: Box::new(Span::new()) }
+        Self {
+            fb,
+            ops,
+            bounds,
+            varyings,
+            interpolated,
+            constant,
+            span: Box::new(Span::new()),
+            polygon: triangle::PolygonFill::default(),
+            rows_visited: 0,
+        }
     }
 
     /// Writes fragment `i` of the span: the constant attributes from `v`, the
@@ -125,5 +140,5 @@ impl<'a> RasterTarget<'a> {
 /// rounded half to even, as llvmpipe does (docs/MESA-RASTER.md §1).
 #[inline]
 pub fn snap(v: f32) -> i64 {
-    ((v - 0.5) * (1u32 << crate::state::SUBPIXEL_BITS) as f32).round_ties_even() as i64
+    crate::framebuffer::round_half_even(((v - 0.5) * (1u32 << crate::state::SUBPIXEL_BITS) as f32) as f64) as i64
 }
