@@ -14,7 +14,7 @@ use fixedgl::display_list::ListMode;
 use fixedgl::enums::{Capability, CompareFunc, PrimitiveMode, ShadeModel};
 use fixedgl::error::GlError;
 use fixedgl::framebuffer::{ColorFormat, ColorLayout};
-use fixedgl::pixels::ReadFormat;
+use fixedgl::pixels::PixelFormat;
 use glam::{DVec3, Vec3, Vec4};
 
 const W: usize = 96;
@@ -110,9 +110,9 @@ fn context() -> Context {
 
 fn pixels(c: &mut Context) -> Vec<u8> {
     c.flush_vertices();
-    let format = ReadFormat::decode(GL_RGBA, GL_UNSIGNED_BYTE).unwrap();
+    let format = PixelFormat::decode(GL_RGBA, GL_UNSIGNED_BYTE).unwrap();
     let mut out = vec![0u8; c.read_pixels_len(W as i32, H as i32, format)];
-    c.read_pixels(0, 0, W as i32, H as i32, format, &mut out).unwrap();
+    c.read_pixels(0, 0, W as i32, H as i32, GL_RGBA, GL_UNSIGNED_BYTE, &mut out).unwrap();
     assert_eq!(c.error, None, "a GL error is pending");
     out
 }

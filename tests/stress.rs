@@ -488,7 +488,7 @@ fn huge_triangle_work() -> Case {
     let mut problems = String::new();
     for (k, size) in [1e5f32, 1e6, 5e6].into_iter().enumerate() {
         let mut fb = Framebuffer::owned(ColorFormat::Rgba, w, h, 24, 0);
-        let ops = FragmentOps { phong: None, color_sum: false, depth: None, color_mask: [true; 4] };
+        let ops = FragmentOps::REPLACE;
         let bounds = fb.bounds();
         let mut t = RasterTarget::new(&mut fb, ops, bounds, Varyings::default());
         let mut attrs = [0.0; attr::COUNT];

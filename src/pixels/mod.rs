@@ -232,9 +232,10 @@ impl Context {
     }
 
     /// The per-fragment operations of pixel rectangles and bitmaps: those of
-    /// any draw (texturing is off for them).
+    /// any draw, without the stages that need a primitive's interpolated
+    /// attributes (per-fragment lighting; texturing is off for them).
     fn pixel_fragment_ops(&self) -> crate::fragment::FragmentOps {
-        self.fragment_ops()
+        crate::fragment::FragmentOps { phong: None, ..self.fragment_ops() }
     }
 
     fn write_stencil_image(&mut self, w: usize, h: usize, values: &[i64], present: Option<&[bool]>) {
