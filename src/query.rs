@@ -102,6 +102,7 @@ impl Context {
             .or_else(|| self.query_lighting(pname))
             .or_else(|| self.query_fragment(pname))
             .or_else(|| self.query_arrays(pname))
+            .or_else(|| self.query_pixels(pname))
             .ok_or(GlError::InvalidEnum)
     }
 

@@ -18,6 +18,7 @@ mod gl;
 mod lighting;
 mod raster;
 mod osmesa;
+mod pixels;
 mod stubs;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
