@@ -100,8 +100,8 @@ pub fn draw_image(fb: &mut Framebuffer, ops: FragmentOps, bounds: Rect, rp: &Ras
             target.span.reset(x as usize, y as usize, len);
             let first = (x - cx0) as usize;
             let span = &mut *target.span;
-            for a in &mut span.attrs[..len] {
-                *a = template;
+            for (k, a) in span.attrs.iter_mut().enumerate() {
+                a[..len].fill(template[k]);
             }
             if let Some(present) = &image.present {
                 for i in 0..len {
@@ -112,7 +112,7 @@ pub fn draw_image(fb: &mut Framebuffer, ops: FragmentOps, bounds: Rect, rp: &Ras
                 Pixels::Color(px) => {
                     for i in 0..len {
                         let c = px[row + columns[first + i]].map(|v| v as f32);
-                        span.attrs[i][attr::COLOR..attr::COLOR + 4].copy_from_slice(&c);
+                        span.set_color(i, c);
                     }
                     span.depth[..len].fill(z);
                 }
@@ -184,8 +184,8 @@ pub fn draw_bitmap(fb: &mut Framebuffer, ops: FragmentOps, bounds: Rect, rp: &Ra
                 target.span.reset(x as usize, y as usize, len);
                 let span = &mut *target.span;
                 span.alive[..len].copy_from_slice(lit);
-                for a in &mut span.attrs[..len] {
-                    *a = template;
+                for (k, a) in span.attrs.iter_mut().enumerate() {
+                    a[..len].fill(template[k]);
                 }
                 span.depth[..len].fill(z);
                 target.flush_span();
