@@ -12,18 +12,6 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 static PANICS: AtomicUsize = AtomicUsize::new(0);
 
-/// The stable driver's input for a seed (fuzz/src/bin/drive.rs).
-fn input(seed: u64) -> Vec<u8> {
-    let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-    let mut next = || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        x
-    };
-    let len = 16 + (next() % 4080) as usize;
-    (0..len).map(|_| next() as u8).collect()
-}
 
 #[test]
 fn fuzz_regressions_and_seeds() {
@@ -42,7 +30,7 @@ fn fuzz_regressions_and_seeds() {
         }
     }
     for seed in 1..=300 {
-        decode::run(&input(seed));
+        decode::run(&decode::seeded_input(seed));
     }
     assert!(kept > 0, "no inputs in fuzz/regressions/");
     assert_eq!(PANICS.load(Ordering::SeqCst), 0, "panics while replaying fuzz inputs");

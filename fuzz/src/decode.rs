@@ -249,6 +249,7 @@ impl<'a> Reader<'a> {
 }
 
 /// Makes any panic, including one the library's C boundary would catch, abort.
+#[allow(dead_code)]
 pub fn install_panic_abort() {
     let default = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
@@ -349,6 +350,21 @@ impl Fuzz {
 }
 
 /// Runs one input. Panics if an invariant breaks.
+/// The stable driver's input for `seed`: 16 to 4095 xorshift bytes (shared by
+/// fuzz/src/bin/drive.rs and tests/fuzz_regressions.rs).
+#[allow(dead_code)]
+pub fn seeded_input(seed: u64) -> Vec<u8> {
+    let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+    let mut next = || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x
+    };
+    let len = 16 + (next() % 4080) as usize;
+    (0..len).map(|_| next() as u8).collect()
+}
+
 pub fn run(data: &[u8]) {
     unsafe { run_unsafe(data) }
 }

@@ -10,17 +10,6 @@ mod decode;
 
 use std::time::{Duration, Instant};
 
-fn input(seed: u64) -> Vec<u8> {
-    let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-    let mut next = || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        x
-    };
-    let len = 16 + (next() % 4080) as usize;
-    (0..len).map(|_| next() as u8).collect()
-}
 
 fn main() {
     // Any panic, in the decoder's checks or caught at the library's C boundary, aborts;
@@ -32,7 +21,7 @@ fn main() {
     let deadline = Instant::now() + Duration::from_secs(seconds);
     let mut seed = first;
     while Instant::now() < deadline {
-        let data = input(seed);
+        let data = decode::seeded_input(seed);
         let _ = std::fs::create_dir_all("fuzz/artifacts");
         let path = format!("fuzz/artifacts/drive-{seed}.bin");
         std::fs::write(&path, &data).expect("write the current input");
