@@ -146,8 +146,13 @@ fn prebuilt_freeglut_program_runs_from_the_dropin_folder() {
     let exe = build_program("teapot_lit", true);
     let needed = String::from_utf8(Command::new("readelf").arg("-d").arg(&exe).output().unwrap().stdout).unwrap();
     assert!(needed.contains("[libglut.so.3"), "{needed}");
-    let png = render(&exe, "teapot_lit", "target/dropin-mesa", "prebuilt").unwrap();
-    report(vec![check("teapot_lit", &png, &reference("teapot_lit"), "prebuilt vs reference")]);
+    let on_mesa = render(&exe, "teapot_lit", "target/dropin-mesa", "prebuilt").unwrap();
+    // The same binary, built against the system's freeglut and libGL, on fixedgl.
+    let on_fixedgl = render(&exe, "teapot_lit", "target/dropin", "prebuilt-fixedgl").unwrap();
+    report(vec![
+        check("teapot_lit", &on_mesa, &reference("teapot_lit"), "prebuilt on Mesa vs reference"),
+        check("teapot_lit", &on_fixedgl, &reference("teapot_lit"), "prebuilt on fixedgl vs reference"),
+    ]);
 }
 
 /// The same programs under the system freeglut on Xvfb (llvmpipe through
