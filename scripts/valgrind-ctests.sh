@@ -13,7 +13,9 @@ command -v valgrind >/dev/null || { echo "valgrind is not installed (apt-get ins
 cargo build -q -p fixedgl
 lib=target/debug
 out=target/valgrind
-mkdir -p "$out"
+mkdir -p "$out/lib"
+# The cdylib's soname is libGL.so.1: programs find fixedgl under that name.
+ln -sfn "$PWD/$lib/libfixedgl.so" "$out/lib/libGL.so.1"
 cc=${CC:-cc}
 flags="-std=gnu99 -O1 -g -Wall -Iinclude -Ic-tests"
 $cc $flags -c c-tests/harness.c -o "$out/harness.o"
@@ -23,7 +25,7 @@ for src in $(find c-tests -mindepth 2 -name '*.c' | sort); do
     name=$(echo "${src#c-tests/}" | sed 's/\.c$//; s#/#__#g')
     case "$name" in *"$filter"*) ;; *) continue ;; esac
     prog="$out/$name"
-    $cc $flags "$src" "$out/harness.o" -o "$prog" -L$lib -lfixedgl -Wl,-rpath,"$PWD/$lib" -lm
+    $cc $flags "$src" "$out/harness.o" -o "$prog" -L$lib -lfixedgl -Wl,--disable-new-dtags -Wl,-rpath,"$PWD/$out/lib" -lm
     log="$out/$name.log"
     if valgrind --error-exitcode=1 --leak-check=full --show-leak-kinds=definite,indirect,possible \
         --errors-for-leak-kinds=definite,indirect,possible --log-file="$log" "$prog" "$out/$name.png" >/dev/null 2>&1 \
