@@ -510,19 +510,20 @@ unsafe fn call(fz: &mut Fuzz, r: &mut Reader) {
                 let (x, y, w, h) = (r.i(), r.i(), r.n(24), r.n(24));
                 let (f, t) = (r.e(READ_FORMATS), r.e(READ_TYPES));
                 let len = pixel_bytes(f, t).and_then(|bpp| image_len(w, h, bpp, true));
-                // A caller must provide the memory GL writes; with a bad format
-                // or type GL writes nothing, so the scratch buffer is enough.
-                if len.is_some() || pixel_bytes(f, t).is_none() || w < 0 || h < 0 {
-                    glReadPixels(x, y, w, h, f, t, fz.scratch.as_mut_ptr().cast());
-                }
+                // A caller must provide the memory GL touches. Where this
+                // decoder cannot size the image (a pair it does not know, which
+                // may still be valid, e.g. a packed type), it passes no memory.
+                let fits = len.is_some_and(|n| n <= fz.scratch.len());
+                let p = if fits { fz.scratch.as_mut_ptr().cast() } else { std::ptr::null_mut() };
+                glReadPixels(x, y, w, h, f, t, p);
             }
             80 => {
                 let (w, h) = (r.n(24), r.n(24));
                 let (f, t) = (r.e(READ_FORMATS), r.e(READ_TYPES));
                 let len = pixel_bytes(f, t).and_then(|bpp| image_len(w, h, bpp, false));
-                if len.is_some() || pixel_bytes(f, t).is_none() || w < 0 || h < 0 {
-                    glDrawPixels(w, h, f, t, fz.scratch.as_ptr().cast());
-                }
+                let fits = len.is_some_and(|n| n <= fz.scratch.len());
+                let p = if fits { fz.scratch.as_ptr().cast() } else { std::ptr::null() };
+                glDrawPixels(w, h, f, t, p);
             }
             81 => glRasterPos3f(r.f(), r.f(), r.f()),
             82 => {

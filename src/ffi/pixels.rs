@@ -48,8 +48,16 @@ unsafe fn copy_values<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
     Some(unsafe { std::slice::from_raw_parts(p, n) }.to_vec())
 }
 
-fn unpack_modes() -> crate::state::PixelStoreModes {
-    query(|c: &mut Context| Ok(c.pixel_store.unpack))
+/// The unpack modes, or `None` between glBegin and glEnd, where an image
+/// command is an error and must not read the application's memory at all
+/// (the application cannot even query the modes it would size it by).
+fn unpack_modes() -> Option<crate::state::PixelStoreModes> {
+    query(|c: &mut Context| Ok((!c.inside_begin_end()).then_some(c.pixel_store.unpack)))
+}
+
+/// Records the INVALID_OPERATION of an image command between glBegin and glEnd.
+fn inside_begin_end_error() {
+    state_command(|_| Ok(()))
 }
 
 fn raster_pos(v: Vec4) {
@@ -244,7 +252,7 @@ pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, ty: GLenum, pixels: *const c_void) {
-    let modes = unpack_modes();
+    let Some(modes) = unpack_modes() else { return inside_begin_end_error() };
     let len = PixelFormat::decode(format, ty).map_or(0, |f| Context::image_len(&modes, f, width, height));
     // SAFETY: GL's contract: `pixels` holds the unpacked image of this size.
     let bytes = if len > 0 { unsafe { copy_bytes(pixels, len) } } else { Some(Vec::new()) };
@@ -293,7 +301,7 @@ pub unsafe extern "C" fn glBitmap(
     ymove: GLfloat,
     bitmap: *const u8,
 ) {
-    let modes = unpack_modes();
+    let Some(modes) = unpack_modes() else { return inside_begin_end_error() };
     let len = Context::bitmap_len(&modes, width, height);
     // SAFETY: GL's contract: `bitmap` holds the unpacked bitmap of this size.
     let bytes = if len > 0 { unsafe { copy_bytes(bitmap as *const c_void, len) } } else { None };
