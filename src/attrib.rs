@@ -65,15 +65,17 @@ attrib_groups! {
     GL_POLYGON_STIPPLE_BIT => [] { raster.polygon_stipple };
     GL_LIGHTING_BIT => [Lighting, ColorMaterial, Light0, Light1, Light2, Light3, Light4, Light5, Light6, Light7]
         { lighting, raster.shade_model };
-    GL_FOG_BIT => [Fog] {};
+    GL_FOG_BIT => [Fog] { fog };
     GL_DEPTH_BUFFER_BIT => [DepthTest] { fragment.depth_func, fragment.depth_mask, fragment.clear_depth };
     GL_ACCUM_BUFFER_BIT => [] {};
-    GL_STENCIL_BUFFER_BIT => [StencilTest] { fragment.clear_stencil };
+    GL_STENCIL_BUFFER_BIT => [StencilTest] { fragment.clear_stencil, fragment.stencil };
     GL_VIEWPORT_BIT => [] { transform.viewport, transform.depth_range };
     GL_TRANSFORM_BIT => [ClipPlane0, ClipPlane1, ClipPlane2, ClipPlane3, ClipPlane4, ClipPlane5, Normalize, RescaleNormal]
         { transform.matrix_mode, transform.clip_planes };
     GL_ENABLE_BIT => [] { enabled };
-    GL_COLOR_BUFFER_BIT => [AlphaTest, Blend, Dither, ColorLogicOp, IndexLogicOp] { fragment.clear_color, fragment.color_mask };
+    GL_COLOR_BUFFER_BIT => [AlphaTest, Blend, Dither, ColorLogicOp, IndexLogicOp] {
+        fragment.clear_color, fragment.color_mask, fragment.alpha_func, fragment.alpha_ref, fragment.blend, fragment.logic_op
+    };
     GL_HINT_BIT => [] { hints };
     GL_EVAL_BIT => [AutoNormal, Map1Color4, Map1Index, Map1Normal, Map1TextureCoord1, Map1TextureCoord2, Map1TextureCoord3,
         Map1TextureCoord4, Map1Vertex3, Map1Vertex4, Map2Color4, Map2Index, Map2Normal, Map2TextureCoord1, Map2TextureCoord2,
@@ -83,7 +85,10 @@ attrib_groups! {
     GL_SCISSOR_BIT => [ScissorTest] { fragment.scissor };
     GL_MULTISAMPLE_BIT => [Multisample, SampleAlphaToCoverage, SampleAlphaToOne, SampleCoverage] {};
     // Pixel transfer, pixel maps, zoom and the read buffer do not exist yet.
-    GL_PIXEL_MODE_BIT => [] {};
+    GL_PIXEL_MODE_BIT => [] {
+        pixel_transfer.map_color, pixel_transfer.map_stencil, pixel_transfer.index_shift,
+        pixel_transfer.index_offset, pixel_transfer.scale, pixel_transfer.bias, pixel_transfer.zoom
+    };
 }
 
 struct Frame {
