@@ -49,10 +49,11 @@ pub struct SetupState {
     /// GL_POINT_SMOOTH and GL_LINE_SMOOTH: which rasterizer variant the draw uses.
     pub point_smooth: bool,
     pub line_smooth: bool,
-    /// Both faces are filled (no polygon-mode lines or points in the draw).
-    pub fill_only: bool,
     /// Some face is drawn as points.
     pub point_mode: bool,
+    /// Unclipped triangles may take the copy-free path (both faces filled,
+    /// no fill offset): decided here, once per draw.
+    pub copy_free_fill: bool,
 }
 
 impl SetupState {
@@ -66,7 +67,8 @@ impl SetupState {
             (true, Face::Back) => (false, true),
             (true, Face::FrontAndBack) => (true, true),
         };
-        Self {
+        let fill_only = (r.polygon_mode_front, r.polygon_mode_back) == (PolygonMode::Fill, PolygonMode::Fill);
+        let mut state = Self {
             viewport: ctx.transform.viewport,
             depth_range: ctx.transform.depth_range,
             planes: ClipPlanes { user: ctx.enabled_clip_planes() },
@@ -82,9 +84,11 @@ impl SetupState {
             stipple_restarts_per_line: true,
             point_smooth: ctx.enabled.contains(Capability::PointSmooth),
             line_smooth: ctx.enabled.contains(Capability::LineSmooth),
-            fill_only: (r.polygon_mode_front, r.polygon_mode_back) == (PolygonMode::Fill, PolygonMode::Fill),
             point_mode: r.polygon_mode_front == PolygonMode::Point || r.polygon_mode_back == PolygonMode::Point,
-        }
+            copy_free_fill: false,
+        };
+        state.copy_free_fill = fill_only && !state.offset.fill;
+        state
     }
 }
 
@@ -160,16 +164,15 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     }
 
     fn is_front(&self, window: &[WindowVertex]) -> bool {
-        let refs: Vec<&WindowVertex> = window.iter().collect();
-        self.is_front_of(&refs)
+        self.is_front_of(window.len(), |i| &window[i])
     }
 
-    fn is_front_of(&self, window: &[&WindowVertex]) -> bool {
+    /// Facing of the polygon whose i-th of `n` vertices is `vertex(i)`.
+    fn is_front_of<'w>(&self, n: usize, vertex: impl Fn(usize) -> &'w WindowVertex) -> bool {
         // Twice the signed area (y up): positive for counter-clockwise.
-        let n = window.len();
         let mut area = 0.0f64;
         for i in 0..n {
-            let (a, b) = (window[i], window[(i + 1) % n]);
+            let (a, b) = (vertex(i), vertex((i + 1) % n));
             area += a.x as f64 * b.y as f64 - b.x as f64 * a.y as f64;
         }
         (area > 0.0) == (self.state.front_face == FrontFace::Ccw)
@@ -211,7 +214,7 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         if codes[0] & codes[1] & codes[2] != 0 || codes.contains(&u32::MAX) {
             return;
         }
-        if codes[0] | codes[1] | codes[2] == 0 && self.state.fill_only && !self.state.offset.fill {
+        if codes[0] | codes[1] | codes[2] == 0 && self.state.copy_free_fill {
             self.filled_triangle(v, provoking);
             return;
         }
@@ -246,7 +249,8 @@ impl Setup<'_, '_, '_> {
         let (Some(a), Some(b), Some(c)) = (&self.projected[v[0]], &self.projected[v[1]], &self.projected[v[2]]) else {
             return;
         };
-        let front = self.is_front_of(&[a, b, c]);
+        let abc = [a, b, c];
+        let front = self.is_front_of(3, |i| abc[i]);
         let culled = if front { self.state.cull.0 } else { self.state.cull.1 };
         if culled {
             return;

@@ -326,7 +326,7 @@ const STEPS_F64: [f64; SPAN_MAX] = {
 /// Writes the depth and attributes of the span's `len` fragments, starting at
 /// pixel centre (px, py): each plane is evaluated once at the start and then
 /// stepped along the row (in f64, so 64 steps add no visible error), which is
-/// what the row loop spends its time on (callgrind: 5.6 G → see the module doc).
+/// what the row loop spends its time on.
 #[allow(clippy::too_many_arguments)]
 #[inline]
 fn fill_span(
