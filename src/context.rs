@@ -58,6 +58,8 @@ pub struct Context {
     pub vertex_pool: Vec<SubmittedVertex>,
     /// Vertices of glBegin(GL_QUADS) blocks not drawn yet (see `draw`).
     pub deferred_quads: Vec<SubmittedVertex>,
+    /// The transformed vertices of the last run drawn, kept for their memory.
+    pub clip_pool: Vec<crate::vertex::ClipVertex>,
     /// Set-up triangles of recent draws waiting to be rasterized on all cores
     /// (`raster::bands::PendingTriangles`).
     pub pending_raster: Option<crate::raster::bands::PendingTriangles>,
@@ -100,6 +102,7 @@ impl Context {
             open_primitive: None,
             vertex_pool: Vec::new(),
             deferred_quads: Vec::new(),
+            clip_pool: Vec::new(),
             pending_raster: None,
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),

@@ -151,9 +151,33 @@ impl Context {
         if vertices.is_empty() || self.framebuffer.is_none() {
             return;
         }
-        let processed = self.process_vertices(vertices);
+        match run_split(mode).filter(|_| !mesh_row && vertices.len() > RUN_VERTICES) {
+            None => self.draw_run(mode, vertices, mesh_row),
+            Some(overlap) => {
+                let mut start = 0;
+                loop {
+                    let end = (start + RUN_VERTICES).min(vertices.len());
+                    self.draw_run(mode, &vertices[start..end], false);
+                    if end == vertices.len() {
+                        break;
+                    }
+                    start = end - overlap;
+                }
+            }
+        }
+    }
+
+    /// Transforms, lights, sets up and rasterizes (or records) one run of a draw.
+    fn draw_run(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], mesh_row: bool) {
+        let mut processed = std::mem::take(&mut self.clip_pool);
+        self.process_vertices(vertices, &mut processed);
+        self.draw_processed(mode, &processed, mesh_row);
+        self.clip_pool = processed;
+    }
+
+    fn draw_processed(&mut self, mode: PrimitiveMode, processed: &[ClipVertex], mesh_row: bool) {
         if !self.render_mode_draws() {
-            self.record_primitives(mode, &processed);
+            self.record_primitives(mode, processed);
             return;
         }
         let mut setup_state = SetupState::new(self);
@@ -163,7 +187,7 @@ impl Context {
         let mut varyings = self.varyings();
         // Textured draws are drawn at once (their samplers borrow the texture
         // objects, which a pending batch would outlive).
-        let tex_varyings = crate::texture::Texturing::for_draw(&self.texture, &processed).map(|t| t.varyings());
+        let tex_varyings = crate::texture::Texturing::for_draw(&self.texture, processed).map(|t| t.varyings());
         if let Some(v) = tex_varyings {
             (varyings.tex, varyings.tex_lod) = v;
         }
@@ -171,10 +195,9 @@ impl Context {
         let stippled = self.enabled.contains(Capability::PolygonStipple);
         let polygon_fill = crate::raster::triangle::PolygonFill::for_draw(self);
         let makes_only_triangles = !unfilled && !matches!(mode, PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop);
-        let area = bands::estimated_area(&processed, &setup_state.viewport, bounds);
+        let area = bands::estimated_area(processed, &setup_state.viewport, bounds);
         let batched = makes_only_triangles && tex_varyings.is_none() && bands::worth_batching(self.pending_raster.as_ref(), area, processed.len());
         let key = bands::BatchKey { ops, bounds, varyings, polygon: polygon_fill };
-        let processed = &processed[..];
         let assemble = |setup: &mut Setup| {
             let clipped = setup.outcodes.iter().any(|&c| c != 0);
             let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
@@ -232,25 +255,22 @@ impl Context {
         }
     }
 
-    /// Transform and lighting of a batch.
-    fn process_vertices(&self, vertices: &[SubmittedVertex]) -> Vec<ClipVertex> {
+    /// Transform and lighting of a batch, into `processed` (cleared first).
+    fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>) {
         let xf = VertexTransform::new(self);
         let coords = crate::texture::texturing::CoordSetup::for_draw(self, &xf);
         let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
-        let mut processed: Vec<ClipVertex> = vertices
-            .iter()
-            .map(|v| {
-                let eye = xf.eye(v.position);
-                let mut out = ClipVertex { clip: xf.clip(v.position), eye, attrs: [0.0; attr::COUNT], edge_flag: v.attribs.edge_flag };
-                out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
-                if let Some(coords) = &coords {
-                    coords.apply(&xf, v, eye, &mut out);
-                }
-                out
-            })
-            .collect();
-        self.shade_vertices(&xf, vertices, &mut processed);
-        processed
+        processed.clear();
+        processed.extend(vertices.iter().map(|v| {
+            let eye = xf.eye(v.position);
+            let mut out = ClipVertex { clip: xf.clip(v.position), eye, attrs: [0.0; attr::COUNT], edge_flag: v.attribs.edge_flag };
+            out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
+            if let Some(coords) = &coords {
+                coords.apply(&xf, v, eye, &mut out);
+            }
+            out
+        }));
+        self.shade_vertices(&xf, vertices, processed);
     }
 
     /// The per-fragment operations of the next draw.
@@ -268,6 +288,28 @@ impl Context {
             return full;
         }
         intersect(full, self.fragment.scissor)
+    }
+}
+
+/// Most vertices one pass through the pipeline takes: longer draws (a long
+/// glBegin/glEnd, display list or array draw) go through in runs of this
+/// many, so a run's transformed and projected vertices stay in the cache
+/// (the 393 216-vertex tiny-triangles frame spent a third of its time in page
+/// faults and copies of whole-draw buffers). A multiple of 2, 3 and 4.
+/// Mesa splits long draws too (its vertex buffer wraps); like it, the quad
+/// diagonal (`primitive::QuadDiagonal`) is then chosen per run.
+const RUN_VERTICES: usize = 1020;
+
+/// How many vertices consecutive runs of a draw of `mode` share, or `None`
+/// when the mode is drawn whole (fans, polygons and line strips and loops,
+/// whose primitives or stipple counter depend on vertices far back).
+/// Strips share their last two vertices and every run starts at an even
+/// vertex, so each triangle keeps its winding.
+fn run_split(mode: PrimitiveMode) -> Option<usize> {
+    match mode {
+        PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::Triangles | PrimitiveMode::Quads => Some(0),
+        PrimitiveMode::TriangleStrip | PrimitiveMode::QuadStrip => Some(2),
+        PrimitiveMode::LineStrip | PrimitiveMode::LineLoop | PrimitiveMode::TriangleFan | PrimitiveMode::Polygon => None,
     }
 }
 
