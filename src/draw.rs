@@ -42,17 +42,40 @@ impl Context {
     /// glEnd: draws the primitive (independent quads wait for the next flush).
     pub fn end(&mut self) -> GlResult {
         let open = self.open_primitive.take().ok_or(GlError::InvalidOperation)?;
-        // Quads that changed the material mid-primitive are drawn at once:
-        // their vertices refer to this primitive's material snapshots.
-        if open.mode == PrimitiveMode::Quads && self.lighting.material_log.is_empty() {
-            let whole = open.vertices.len() / 4 * 4;
-            self.deferred_quads.extend_from_slice(&open.vertices[..whole]);
-        } else {
-            self.flush_deferred_quads();
-            self.draw(open.mode, &open.vertices);
-        }
+        self.draw_open(open.mode, &open.vertices);
         self.vertex_pool = open.vertices;
         Ok(())
+    }
+
+    /// Draws vertices of the open primitive: at glEnd, or a run of them
+    /// while a long primitive is still being specified.
+    fn draw_open(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex]) {
+        // Quads that changed the material mid-primitive are drawn at once:
+        // their vertices refer to this primitive's material snapshots.
+        if mode == PrimitiveMode::Quads && self.lighting.material_log.is_empty() {
+            let whole = vertices.len() / 4 * 4;
+            self.deferred_quads.extend_from_slice(&vertices[..whole]);
+            if self.deferred_quads.len() >= RUN_VERTICES {
+                self.flush_deferred_quads();
+            }
+        } else {
+            self.flush_deferred_quads();
+            self.draw(mode, vertices);
+        }
+    }
+
+    /// A long primitive between glBegin and glEnd is drawn a run at a time
+    /// as its vertices arrive, so they are still in the cache when drawn;
+    /// the vertices the next run shares stay.
+    #[cold]
+    fn draw_open_run(&mut self) {
+        let Some(mut open) = self.open_primitive.take() else { return };
+        if let Some(overlap) = run_split(open.mode) {
+            self.draw_open(open.mode, &open.vertices);
+            let keep = open.vertices.len() - overlap;
+            open.vertices.drain(..keep);
+        }
+        self.open_primitive = Some(open);
     }
 
     /// Finishes all deferred drawing: the deferred quads, then the
@@ -87,6 +110,9 @@ impl Context {
     pub fn push_vertex(&mut self, vertex: SubmittedVertex) {
         if let Some(open) = self.open_primitive.as_mut() {
             open.vertices.push(vertex);
+            if open.vertices.len() >= RUN_VERTICES && run_split(open.mode).is_some() {
+                self.draw_open_run();
+            }
         }
     }
 
