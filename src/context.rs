@@ -60,6 +60,7 @@ pub struct Context {
     pub deferred_quads: Vec<SubmittedVertex>,
     /// The transformed vertices of the last run drawn, kept for their memory.
     pub clip_pool: Vec<crate::vertex::ClipVertex>,
+    pub setup_buffers: crate::setup::SetupBuffers,
     /// Set-up triangles of recent draws waiting to be rasterized on all cores
     /// (`raster::bands::PendingTriangles`).
     pub pending_raster: Option<crate::raster::bands::PendingTriangles>,
@@ -103,6 +104,7 @@ impl Context {
             vertex_pool: Vec::new(),
             deferred_quads: Vec::new(),
             clip_pool: Vec::new(),
+            setup_buffers: Default::default(),
             pending_raster: None,
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),

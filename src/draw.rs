@@ -241,16 +241,19 @@ impl Context {
             let mut target = RasterTarget::new(fb.view(), ops, bounds, varyings);
             target.polygon = polygon_fill;
             target.texturing = texturing;
-            let mut setup = Setup::new(setup_state, processed, SetupOutput::Raster(&mut target));
+            let buffers = std::mem::take(&mut self.setup_buffers);
+            let mut setup = Setup::new(setup_state, processed, SetupOutput::Raster(&mut target), buffers);
             assemble(&mut setup);
+            self.setup_buffers = setup.finish();
             return;
         }
         // Setup now, on this thread; the triangles join the pending batch,
         // rasterized by every thread into its bands at the next flush.
         let mut list = TriangleList::default();
-        let mut setup = Setup::new(setup_state, processed, SetupOutput::Record(&mut list));
+        let buffers = std::mem::take(&mut self.setup_buffers);
+        let mut setup = Setup::new(setup_state, processed, SetupOutput::Record(&mut list), buffers);
         assemble(&mut setup);
-        setup.finish();
+        self.setup_buffers = setup.finish();
         if self.pending_raster.as_ref().is_some_and(|p| p.key != key) {
             self.rasterize_pending();
         }

@@ -209,12 +209,19 @@ pub struct Setup<'v, 't, 'fb> {
     draw_segment: line::LineFn,
 }
 
+/// The per-vertex arrays of a setup, kept between draws for their memory
+/// (`Setup::new` takes them, `Setup::finish` gives them back).
+#[derive(Default)]
+pub struct SetupBuffers {
+    outcodes: Vec<u32>,
+    projected: Vec<Option<WindowVertex>>,
+}
+
 impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
-    pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>) -> Self {
-        let outcodes = vertices
-            .iter()
-            .map(|v| if v.clip.is_finite() && v.eye.is_finite() { state.planes.outcode(v) } else { u32::MAX })
-            .collect();
+    pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
+        let SetupBuffers { mut outcodes, mut projected } = buffers;
+        outcodes.clear();
+        projected.clear();
         let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple {
             euclidean: state.line_smooth,
             ..line::Stipple::new(factor, pattern)
@@ -224,7 +231,7 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         let mut setup = Self {
             state,
             vertices,
-            outcodes,
+            outcodes: Vec::new(),
             output,
             projected: Vec::new(),
             polygon: Vec::new(),
@@ -233,19 +240,28 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             draw_point,
             draw_segment,
         };
-        setup.projected = (0..vertices.len())
-            .map(|i| if setup.outcodes[i] == 0 { setup.window_vertex(&vertices[i]) } else { None })
-            .collect();
+        // One pass: each vertex's outcode and, inside the volume, its window form.
+        for v in vertices {
+            let code = if v.clip.is_finite() && v.eye.is_finite() { setup.state.planes.outcode(v) } else { u32::MAX };
+            outcodes.push(code);
+            projected.push(if code == 0 { setup.window_vertex(v) } else { None });
+        }
+        setup.outcodes = outcodes;
+        setup.projected = projected;
         setup
     }
 
-    /// Ends a recording setup: the projected vertices go to the list.
-    pub fn finish(self) {
+    /// Ends the setup: a recording setup's projected vertices go to the list
+    /// (a new array takes their place in the buffers returned).
+    pub fn finish(self) -> SetupBuffers {
+        let mut projected = self.projected;
         if let SetupOutput::Record(list) = self.output {
-            list.projected = self.projected;
+            list.projected = std::mem::take(&mut projected);
         }
+        SetupBuffers { outcodes: self.outcodes, projected }
     }
 
+    #[inline(always)]
     fn window_vertex(&self, v: &ClipVertex) -> Option<WindowVertex> {
         if !(v.clip.w > 0.0) {
             return None;
