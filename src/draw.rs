@@ -289,16 +289,25 @@ impl Context {
         let xf = VertexTransform::new(self);
         let coords = crate::texture::texturing::CoordSetup::for_draw(self, &xf);
         let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
-        processed.clear();
-        processed.extend(vertices.iter().map(|v| {
+        // Every field is overwritten in place: a ClipVertex built on the
+        // stack and moved in (or a zero one cloned in) costs a 192-byte
+        // memcpy call a vertex, a third of the time of a draw whose vertices
+        // are all clipped away. The array only grows here.
+        if processed.len() < vertices.len() {
+            processed.resize(vertices.len(), ClipVertex::ZERO);
+        }
+        processed.truncate(vertices.len());
+        for (v, out) in vertices.iter().zip(processed.iter_mut()) {
             let eye = xf.eye(v.position);
-            let mut out = ClipVertex { clip: xf.clip(v.position), eye, attrs: [0.0; attr::COUNT], edge_flag: v.attribs.edge_flag };
+            out.attrs = [0.0; attr::COUNT];
+            out.clip = xf.clip(v.position);
+            out.eye = eye;
+            out.edge_flag = v.attribs.edge_flag;
             out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
             if let Some(coords) = &coords {
-                coords.apply(&xf, v, eye, &mut out);
+                coords.apply(&xf, v, eye, out);
             }
-            out
-        }));
+        }
         self.shade_vertices(&xf, vertices, processed);
     }
 

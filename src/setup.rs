@@ -221,7 +221,11 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
         let SetupBuffers { mut outcodes, mut projected } = buffers;
         outcodes.clear();
-        projected.clear();
+        // Overwritten in place below (the array only grows): see `window_vertex_into`.
+        if projected.len() < vertices.len() {
+            projected.resize(vertices.len(), None);
+        }
+        projected.truncate(vertices.len());
         let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple {
             euclidean: state.line_smooth,
             ..line::Stipple::new(factor, pattern)
@@ -241,10 +245,14 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             draw_segment,
         };
         // One pass: each vertex's outcode and, inside the volume, its window form.
-        for v in vertices {
+        for (v, slot) in vertices.iter().zip(projected.iter_mut()) {
             let code = if v.clip.is_finite() && v.eye.is_finite() { setup.state.planes.outcode(v) } else { u32::MAX };
             outcodes.push(code);
-            projected.push(if code == 0 { setup.window_vertex(v) } else { None });
+            if code == 0 {
+                setup.window_vertex_into(v, slot);
+            } else {
+                *slot = None;
+            }
         }
         setup.outcodes = outcodes;
         setup.projected = projected;
@@ -261,16 +269,34 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         SetupBuffers { outcodes: self.outcodes, projected }
     }
 
+    /// Window x, y, z and 1/w of `v`, if it has them (w > 0, finite results).
     #[inline(always)]
-    fn window_vertex(&self, v: &ClipVertex) -> Option<WindowVertex> {
+    fn window_position(&self, v: &ClipVertex) -> Option<(f32, f32, f32, f32)> {
         if !(v.clip.w > 0.0) {
             return None;
         }
         let (x, y, z, inv_w) = to_window(v.clip, &self.state.viewport, self.state.depth_range);
-        if !(x.is_finite() && y.is_finite() && inv_w.is_finite()) {
-            return None;
-        }
+        (x.is_finite() && y.is_finite() && inv_w.is_finite()).then_some((x, y, z, inv_w))
+    }
+
+    fn window_vertex(&self, v: &ClipVertex) -> Option<WindowVertex> {
+        let (x, y, z, inv_w) = self.window_position(v)?;
         Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag })
+    }
+
+    /// `window_vertex` written straight into `slot`: returning the 176-byte
+    /// vertex and moving it in costs a memcpy call per vertex.
+    #[inline(always)]
+    fn window_vertex_into(&self, v: &ClipVertex, slot: &mut Option<WindowVertex>) {
+        match (self.window_position(v), slot.as_mut()) {
+            (None, _) => *slot = None,
+            (Some((x, y, z, inv_w)), Some(w)) => {
+                (w.x, w.y, w.z, w.inv_w) = (x, y, z, inv_w);
+                w.attrs = v.attrs;
+                w.edge_flag = v.edge_flag;
+            }
+            (Some((x, y, z, inv_w)), None) => *slot = Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag }),
+        }
     }
 
     /// Copies the provoking vertex's colours when shading is flat.
