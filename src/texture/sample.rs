@@ -663,6 +663,30 @@ impl<'a> Sampler<'a> {
         }
     }
 
+    /// Whether [`Sampler::bilinear_fixed_2d_levels`] may sample this
+    /// texture: a 2D texture filtered LINEAR both ways (mipmapped or not) in
+    /// 8-bit fixed point, whose levels from the base to q all exist with
+    /// power-of-two sizes.
+    pub fn bilinear_levels_apply(&self) -> bool {
+        let p = &self.params;
+        let pot = |n: i32| n & (n - 1) == 0;
+        self.target == TextureTarget::Tex2D
+            && self.fixed_point
+            && p.mag == Filter::Linear
+            && p.min == Filter::Linear
+            && (p.base_level..=p.max_level).all(|l| self.level(0, l).is_some_and(|l| pot(l.size[0]) && pot(l.size[1])))
+    }
+
+    /// LINEAR within a level and, between two levels, llvmpipe's 8-bit lerp
+    /// with the weight `picks[i].weight` (0 for one level): the arithmetic of
+    /// [`Sampler::sample`] for the choices `picks` stands for, over a run of
+    /// fragments, in passes over the run as [`Sampler::bilinear_fixed_2d`]
+    /// (each fragment may use other levels than its neighbours). Only when
+    /// [`Sampler::bilinear_levels_apply`].
+    pub fn bilinear_fixed_2d_levels(&self, s: &[f32], t: &[f32], picks: &[LevelPick], out: &mut [[f32; 4]]) {
+        bilinear_levels(self, s, t, picks, out)
+    }
+
     /// The filtered colour at `coord` (s, t, r after any division by q, or
     /// for cube maps the face coordinates) on `face`, for the level choice.
     #[inline]
@@ -761,6 +785,49 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_span_path_over_levels_equals_the_per_fragment_one() {
+        // A 16 × 8 texture with all its levels (16×8 … 1×1), texels from a hash.
+        let texel = |i: usize, l: usize| {
+            let h = (i as u32 + 1).wrapping_mul(2_654_435_761).wrapping_add(l as u32 * 97);
+            [(h >> 24) as u8, (h >> 16) as u8, (h >> 8) as u8, h as u8]
+        };
+        let mut levels = vec![];
+        let (mut w, mut h) = (16, 8);
+        for l in 0.. {
+            levels.push(Some(image(w, h, (0..w * h).map(|i| texel(i, l)).collect())));
+            if w == 1 && h == 1 {
+                break;
+            }
+            (w, h) = ((w / 2).max(1), (h / 2).max(1));
+        }
+        let faces = vec![levels];
+        for wrap in [Wrap::Repeat, Wrap::ClampToEdge] {
+            for mip in [MipFilter::None, MipFilter::Nearest, MipFilter::Linear] {
+                let params = SamplerParams { min: Filter::Linear, mag: Filter::Linear, mip, wrap: [wrap; 3], ..SamplerParams::default() };
+                let sampler = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
+                assert!(sampler.bilinear_levels_apply());
+                let n = 64;
+                let s: Vec<f32> = (0..n).map(|i| -1.3 + i as f32 * 0.0571).collect();
+                let t: Vec<f32> = (0..n).map(|i| 2.1 - i as f32 * 0.043).collect();
+                // λ from below the switch to beyond the last level, fractions included.
+                let choices: Vec<LevelChoice> = (0..n).map(|i| choose_levels(&sampler.params, -0.7 + i as f32 * 0.093)).collect();
+                let picks: Vec<LevelPick> = choices.iter().map(|&c| LevelPick::new(&sampler.params, c)).collect();
+                let mut out = vec![[0.0f32; 4]; n];
+                sampler.bilinear_fixed_2d_levels(&s, &t, &picks, &mut out);
+                for i in 0..n {
+                    assert_eq!(out[i], sampler.sample(0, [s[i], t[i], 0.0], choices[i]), "{wrap:?} {mip:?} {:?} s={} t={}", choices[i], s[i], t[i]);
+                }
+                if mip == MipFilter::Linear {
+                    assert!(choices.iter().any(|c| matches!(c, LevelChoice::Two(_, _, w) if *w > 0.1)));
+                }
+            }
+        }
+        // A nearest magnification filter is not this path's.
+        let params = SamplerParams { min: Filter::Linear, mag: Filter::Nearest, ..SamplerParams::default() };
+        assert!(!Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap().bilinear_levels_apply());
     }
 
     fn image(w: usize, h: usize, texels: Vec<[u8; 4]>) -> TexImage {
@@ -927,4 +994,83 @@ mod tests {
         assert_eq!(s.sample(0, [-0.2, 0.5, 0.0], LevelChoice::Magnify), [1.0; 4]);
         assert_eq!(s.sample(0, [f32::NAN, f32::INFINITY, 0.0], LevelChoice::Magnify).len(), 4);
     }
+}
+
+/// The levels one fragment samples and the 8-bit weight of the second
+/// (a [`LevelChoice`] resolved for [`Sampler::bilinear_fixed_2d_levels`]).
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct LevelPick {
+    pub first: usize,
+    pub second: usize,
+    pub weight: i32,
+}
+
+impl LevelPick {
+    /// The levels `choice` names (the base level for magnification), with
+    /// the weight quantized as [`Sampler::sample`] quantizes it.
+    #[inline]
+    pub fn new(p: &SamplerParams, choice: LevelChoice) -> LevelPick {
+        match choice {
+            LevelChoice::Magnify => LevelPick { first: p.base_level, second: p.base_level, weight: 0 },
+            LevelChoice::One(l) => LevelPick { first: l, second: l, weight: 0 },
+            LevelChoice::Two(a, b, w) => LevelPick { first: a, second: b, weight: clamp(w * 256.0, 0.0, 255.0) as i32 },
+        }
+    }
+}
+
+/// [`Sampler::bilinear_fixed_2d_levels`]; compiled for AVX2 as well, where the
+/// per-channel lerps run eight fragments an instruction.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn bilinear_levels(sampler: &Sampler, s: &[f32], t: &[f32], picks: &[LevelPick], out: &mut [[f32; 4]]) {
+    const N: usize = crate::fragment::SPAN_MAX;
+    let len = s.len().min(t.len()).min(picks.len()).min(out.len()).min(N);
+    let (ws, wt) = (sampler.params.wrap[0], sampler.params.wrap[1]);
+    // Both levels' bilinear results, packed RGBA8, then the lerp between them.
+    let mut packed = [[0u32; N]; 2];
+    for (which, result) in packed.iter_mut().enumerate() {
+        let mut x = [[0i32; N]; 2];
+        let mut y = [[0i32; N]; 2];
+        let mut fx = [0i32; N];
+        let mut fy = [0i32; N];
+        let mut quad = [[0u32; N]; 4];
+        for i in 0..len {
+            let l = if which == 0 { picks[i].first } else { picks[i].second };
+            let Some(level) = sampler.level(0, l) else { continue };
+            let [w, h, _] = level.size;
+            (x[0][i], x[1][i], fx[i]) = axis_fixed_one(ws, s[i], w);
+            (y[0][i], y[1][i], fy[i]) = axis_fixed_one(wt, t[i], h);
+            let (texels, row, b) = level.raw();
+            for (k, q) in quad.iter_mut().enumerate() {
+                let idx = (y[k >> 1][i] + b) as usize * row + (x[k & 1][i] + b) as usize;
+                q[i] = u32::from_le_bytes(texels.get(idx).copied().unwrap_or([0; 4]));
+            }
+        }
+        for ch in 0..4 {
+            let shift = 8 * ch as u32;
+            for i in 0..len {
+                let c = |k: usize| ((quad[k][i] >> shift) & 0xff) as i32;
+                let top = c(0) + ((fx[i] * (c(1) - c(0)) + 128) >> 8);
+                let bottom = c(2) + ((fx[i] * (c(3) - c(2)) + 128) >> 8);
+                let v = top + ((fy[i] * (bottom - top) + 128) >> 8);
+                result[i] |= (v as u32 & 0xff) << shift;
+            }
+        }
+    }
+    for ch in 0..4 {
+        let shift = 8 * ch as u32;
+        for i in 0..len {
+            let a = ((packed[0][i] >> shift) & 0xff) as i32;
+            let b = ((packed[1][i] >> shift) & 0xff) as i32;
+            out[i][ch] = (a + ((picks[i].weight * (b - a) + 128) >> 8)) as f32 * (1.0 / 255.0);
+        }
+    }
+}
+
+/// [`axis_fixed`] for one coordinate.
+#[inline(always)]
+fn axis_fixed_one(wrap: Wrap, s: f32, n: i32) -> (i32, i32, i32) {
+    let mut idx = [[0i32; crate::fragment::SPAN_MAX]; 2];
+    let mut weight = [0i32; 1];
+    axis_fixed(wrap, &[s], n, &mut idx, &mut weight);
+    (idx[0][0], idx[1][0], weight[0])
 }

@@ -164,6 +164,8 @@ struct UnitStage<'a> {
     /// Some vertex has q ≠ 1: coordinates are divided by q per fragment.
     projective: bool,
     lod: LodMode,
+    /// The sampler takes the span path of `Sampler::bilinear_fixed_2d_levels`.
+    bilinear_levels: bool,
 }
 
 /// The texturing of one draw.
@@ -194,7 +196,8 @@ impl<'a> Texturing<'a> {
                 let exact = p.mip != MipFilter::Linear && p.lod_bias == 0.0 && p.min_lod <= 0.0 && p.max_lod >= levels;
                 LodMode::PerQuad { exact }
             };
-            units.push(UnitStage { unit: u, sampler, env, projective, lod });
+            let bilinear_levels = sampler.bilinear_levels_apply();
+            units.push(UnitStage { unit: u, sampler, env, projective, lod, bilinear_levels });
         }
         if units.is_empty() {
             return None;
@@ -413,6 +416,25 @@ impl UnitStage<'_> {
             let len = span.len;
             return self.sampler.bilinear_fixed_2d(&span.attrs[base][..len], &span.attrs[base + 1][..len], &mut out[..len]);
         }
+        if let (LodMode::PerQuad { exact }, false, true) = (self.lod, self.projective, self.bilinear_levels) {
+            // λ once per 2×2 quad, then every fragment's levels in passes.
+            let base = attr::TEX + 4 * self.unit;
+            let len = span.len;
+            let mut picks = [sample::LevelPick::default(); SPAN_MAX];
+            let mut quad = usize::MAX;
+            let mut pick = sample::LevelPick::default();
+            for (i, slot) in picks.iter_mut().enumerate().take(len) {
+                let x = span.x + i;
+                if x >> 1 != quad {
+                    quad = x >> 1;
+                    let lambda = self.quad_lod(&span.tex_planes, x, span.y, exact);
+                    pick = sample::LevelPick::new(p, sample::choose_levels(p, lambda));
+                }
+                *slot = pick;
+            }
+            let (s, t) = (&span.attrs[base][..len], &span.attrs[base + 1][..len]);
+            return self.sampler.bilinear_fixed_2d_levels(s, t, &picks[..len], &mut out[..len]);
+        }
         let mut choice = LevelChoice::Magnify;
         let mut quad = usize::MAX;
         for (i, texel) in out.iter_mut().enumerate().take(span.len) {
@@ -453,7 +475,7 @@ mod tests {
         let faces = vec![vec![Some(img)]];
         let params = SamplerParams { min: Filter::Nearest, mip: MipFilter::Nearest, mag: Filter::Nearest, max_level: 0, ..SamplerParams::default() };
         let sampler = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
-        let stage = UnitStage { unit: 1, sampler, env: EnvOp::Combine(Default::default()), projective: false, lod: LodMode::PerQuad { exact: true } };
+        let stage = UnitStage { unit: 1, sampler, env: EnvOp::Combine(Default::default()), projective: false, lod: LodMode::PerQuad { exact: true }, bilinear_levels: false };
         let mut planes = TexPlanes::default();
         planes.valid = true;
         planes.inv_w = Plane { c: 1.0, dx: 0.0, dy: 0.0 };
