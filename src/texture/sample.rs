@@ -633,32 +633,12 @@ impl<'a> Sampler<'a> {
             }
             return;
         }
-        let (texels, row, b) = level.raw();
-        let (ws, wt) = (self.params.wrap[0], self.params.wrap[1]);
-        let mut x = [[0i32; N]; 2];
-        let mut y = [[0i32; N]; 2];
-        let mut fx = [0i32; N];
-        let mut fy = [0i32; N];
-        axis_fixed(ws, &s[..len], w, &mut x, &mut fx);
-        axis_fixed(wt, &t[..len], h, &mut y, &mut fy);
-        let mut quad = [[0u32; N]; 4];
-        for i in 0..len {
-            for (k, q) in quad.iter_mut().enumerate() {
-                let idx = (y[k >> 1][i] + b) as usize * row + (x[k & 1][i] + b) as usize;
-                q[i] = u32::from_le_bytes(texels.get(idx).copied().unwrap_or([0; 4]));
-            }
-        }
+        let mut packed = [0u32; N];
+        bilinear_packed(level, self.params.wrap, &s[..len], &t[..len], &mut packed[..len]);
         for ch in 0..4 {
             let shift = 8 * ch as u32;
-            let mut v = [0f32; N];
             for i in 0..len {
-                let c = |k: usize| ((quad[k][i] >> shift) & 0xff) as i32;
-                let top = c(0) + ((fx[i] * (c(1) - c(0)) + 128) >> 8);
-                let bottom = c(2) + ((fx[i] * (c(3) - c(2)) + 128) >> 8);
-                v[i] = (top + ((fy[i] * (bottom - top) + 128) >> 8)) as f32 * (1.0 / 255.0);
-            }
-            for i in 0..len {
-                out[i][ch] = v[i];
+                out[i][ch] = ((packed[i] >> shift) & 0xff) as f32 * (1.0 / 255.0);
             }
         }
     }
@@ -1019,42 +999,34 @@ impl LevelPick {
 }
 
 /// [`Sampler::bilinear_fixed_2d_levels`]; compiled for AVX2 as well, where the
-/// per-channel lerps run eight fragments an instruction.
+/// per-channel lerps run eight fragments an instruction. Fragments are taken
+/// in runs that sample the same levels (λ changes slowly along a row).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 fn bilinear_levels(sampler: &Sampler, s: &[f32], t: &[f32], picks: &[LevelPick], out: &mut [[f32; 4]]) {
     const N: usize = crate::fragment::SPAN_MAX;
     let len = s.len().min(t.len()).min(picks.len()).min(out.len()).min(N);
-    let (ws, wt) = (sampler.params.wrap[0], sampler.params.wrap[1]);
+    let levels = &sampler.levels[0];
+    let wrap = sampler.params.wrap;
     // Both levels' bilinear results, packed RGBA8, then the lerp between them.
     let mut packed = [[0u32; N]; 2];
-    for (which, result) in packed.iter_mut().enumerate() {
-        let mut x = [[0i32; N]; 2];
-        let mut y = [[0i32; N]; 2];
-        let mut fx = [0i32; N];
-        let mut fy = [0i32; N];
-        let mut quad = [[0u32; N]; 4];
-        for i in 0..len {
-            let l = if which == 0 { picks[i].first } else { picks[i].second };
-            let Some(level) = sampler.level(0, l) else { continue };
-            let [w, h, _] = level.size;
-            (x[0][i], x[1][i], fx[i]) = axis_fixed_one(ws, s[i], w);
-            (y[0][i], y[1][i], fy[i]) = axis_fixed_one(wt, t[i], h);
-            let (texels, row, b) = level.raw();
-            for (k, q) in quad.iter_mut().enumerate() {
-                let idx = (y[k >> 1][i] + b) as usize * row + (x[k & 1][i] + b) as usize;
-                q[i] = u32::from_le_bytes(texels.get(idx).copied().unwrap_or([0; 4]));
-            }
+    let mut start = 0;
+    while start < len {
+        let (first, second) = (picks[start].first, picks[start].second);
+        let mut end = start + 1;
+        while end < len && (picks[end].first, picks[end].second) == (first, second) {
+            end += 1;
         }
-        for ch in 0..4 {
-            let shift = 8 * ch as u32;
-            for i in 0..len {
-                let c = |k: usize| ((quad[k][i] >> shift) & 0xff) as i32;
-                let top = c(0) + ((fx[i] * (c(1) - c(0)) + 128) >> 8);
-                let bottom = c(2) + ((fx[i] * (c(3) - c(2)) + 128) >> 8);
-                let v = top + ((fy[i] * (bottom - top) + 128) >> 8);
-                result[i] |= (v as u32 & 0xff) << shift;
-            }
+        let run = start..end;
+        if let Some(Some(level)) = levels.get(first) {
+            bilinear_packed(level, wrap, &s[run.clone()], &t[run.clone()], &mut packed[0][run.clone()]);
         }
+        if second == first {
+            let (a, b) = packed.split_at_mut(1);
+            b[0][run.clone()].copy_from_slice(&a[0][run]);
+        } else if let Some(Some(level)) = levels.get(second) {
+            bilinear_packed(level, wrap, &s[run.clone()], &t[run.clone()], &mut packed[1][run]);
+        }
+        start = end;
     }
     for ch in 0..4 {
         let shift = 8 * ch as u32;
@@ -1066,11 +1038,39 @@ fn bilinear_levels(sampler: &Sampler, s: &[f32], t: &[f32], picks: &[LevelPick],
     }
 }
 
-/// [`axis_fixed`] for one coordinate.
+/// LINEAR on one power-of-two 2D level in 8-bit fixed point (REPEAT or
+/// CLAMP_TO_EDGE) for at most `SPAN_MAX` fragments, as packed RGBA8: the
+/// arithmetic of [`Sampler::sample`] in three passes (fixed-point
+/// coordinates, the gather of four packed texels, the lerps per channel) so
+/// the first and the last vectorize.
 #[inline(always)]
-fn axis_fixed_one(wrap: Wrap, s: f32, n: i32) -> (i32, i32, i32) {
-    let mut idx = [[0i32; crate::fragment::SPAN_MAX]; 2];
-    let mut weight = [0i32; 1];
-    axis_fixed(wrap, &[s], n, &mut idx, &mut weight);
-    (idx[0][0], idx[1][0], weight[0])
+fn bilinear_packed(level: &Level, wrap: [Wrap; 3], s: &[f32], t: &[f32], out: &mut [u32]) {
+    const N: usize = crate::fragment::SPAN_MAX;
+    let len = s.len().min(t.len()).min(out.len()).min(N);
+    let [w, h, _] = level.size;
+    let (texels, row, b) = level.raw();
+    let mut x = [[0i32; N]; 2];
+    let mut y = [[0i32; N]; 2];
+    let mut fx = [0i32; N];
+    let mut fy = [0i32; N];
+    axis_fixed(wrap[0], &s[..len], w, &mut x, &mut fx);
+    axis_fixed(wrap[1], &t[..len], h, &mut y, &mut fy);
+    let mut quad = [[0u32; N]; 4];
+    for i in 0..len {
+        for (k, q) in quad.iter_mut().enumerate() {
+            let idx = (y[k >> 1][i] + b) as usize * row + (x[k & 1][i] + b) as usize;
+            q[i] = u32::from_le_bytes(texels.get(idx).copied().unwrap_or([0; 4]));
+        }
+    }
+    out[..len].fill(0);
+    for ch in 0..4 {
+        let shift = 8 * ch as u32;
+        for i in 0..len {
+            let c = |k: usize| ((quad[k][i] >> shift) & 0xff) as i32;
+            let top = c(0) + ((fx[i] * (c(1) - c(0)) + 128) >> 8);
+            let bottom = c(2) + ((fx[i] * (c(3) - c(2)) + 128) >> 8);
+            let v = top + ((fy[i] * (bottom - top) + 128) >> 8);
+            out[i] |= (v as u32 & 0xff) << shift;
+        }
+    }
 }

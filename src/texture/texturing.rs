@@ -381,6 +381,29 @@ impl UnitStage<'_> {
         }
     }
 
+    /// [`UnitStage::quad_lod`] of a 2D texture with q = 1: only s and t are
+    /// evaluated at the three corners (r and q do not enter ρ), so the
+    /// result is the same.
+    fn quad_lod_2d(&self, planes: &TexPlanes, x: usize, y: usize, exact: bool) -> f32 {
+        if !planes.valid {
+            return f32::NEG_INFINITY;
+        }
+        let p = &planes.coords[4 * self.unit..4 * self.unit + 2];
+        let at = |x: f64, y: f64| {
+            let (px, py) = (x + 0.5, y + 0.5);
+            let w = 1.0 / planes.inv_w.at(px, py);
+            [(p[0].at(px, py) * w) as f32, (p[1].at(px, py) * w) as f32]
+        };
+        let qx = (x & !1) as f64;
+        let qy = (y & !1) as f64;
+        let (tl, tr, bl) = (at(qx, qy + 1.0), at(qx + 1.0, qy + 1.0), at(qx, qy));
+        let s = &self.sampler;
+        let dx = [tr[0] - tl[0], tr[1] - tl[1], 0.0];
+        let dy = [bl[0] - tl[0], bl[1] - tl[1], 0.0];
+        let rho2 = sample::rho2(dx, dy, s.base_size, 2);
+        sample::adjust_lod(&s.params, sample::lod_from_rho2(rho2, exact))
+    }
+
     /// λ (after bias and clamps) of the 2×2 quad that holds pixel (x, y).
     /// The quad's upper row (y odd in GL's y-up window) is llvmpipe's first
     /// row: differences are right − left there and lower − upper on the left.
@@ -427,7 +450,7 @@ impl UnitStage<'_> {
                 let x = span.x + i;
                 if x >> 1 != quad {
                     quad = x >> 1;
-                    let lambda = self.quad_lod(&span.tex_planes, x, span.y, exact);
+                    let lambda = self.quad_lod_2d(&span.tex_planes, x, span.y, exact);
                     pick = sample::LevelPick::new(p, sample::choose_levels(p, lambda));
                 }
                 *slot = pick;
@@ -484,7 +507,20 @@ mod tests {
         planes.coords[7] = Plane { c: 1.0, dx: 0.0, dy: 0.0 };
         let lambda = stage.quad_lod(&planes, 5, 7, true);
         assert!((lambda - 1.0).abs() < 1e-6, "{lambda}");
+        // The s, t-only λ of 2D textures is the same number, perspective included.
+        for k in 0..200 {
+            let f = |i: u32| ((k * 7919 + i * 104_729) % 1000) as f64 / 1000.0 - 0.5;
+            planes.inv_w = Plane { c: 1.0 + f(1), dx: f(2) * 0.01, dy: f(3) * 0.01 };
+            planes.coords[4] = Plane { c: f(4) * 9.0, dx: f(5), dy: f(6) * 0.3 };
+            planes.coords[5] = Plane { c: f(7), dx: f(8) * 0.2, dy: f(9) * 2.0 };
+            planes.coords[6] = Plane { c: f(10), dx: f(11), dy: f(12) };
+            let (x, y) = (k as usize % 37, k as usize % 23);
+            for exact in [true, false] {
+                assert_eq!(stage.quad_lod_2d(&planes, x, y, exact).to_bits(), stage.quad_lod(&planes, x, y, exact).to_bits());
+            }
+        }
         planes.valid = false;
         assert_eq!(stage.quad_lod(&planes, 5, 7, true), f32::NEG_INFINITY);
+        assert_eq!(stage.quad_lod_2d(&planes, 5, 7, true), f32::NEG_INFINITY);
     }
 }
