@@ -211,8 +211,8 @@ impl Context {
         let ops = self.fragment_ops();
         let bounds = self.fragment_bounds();
         let mut varyings = self.varyings();
-        // Textured draws are drawn at once (their samplers borrow the texture
-        // objects, which a pending batch would outlive).
+        // Textured draws are drawn at once, never batched (their samplers
+        // borrow the texture objects, which a pending batch would outlive).
         let tex_varyings = crate::texture::Texturing::for_draw(&self.texture, processed).map(|t| t.varyings());
         if let Some(v) = tex_varyings {
             (varyings.tex, varyings.tex_lod) = v;
@@ -233,6 +233,26 @@ impl Context {
                 primitive::assemble(mode, processed.len(), diagonal, |i| processed[i].edge_flag, setup);
             }
         };
+        let textured_threads = if makes_only_triangles && tex_varyings.is_some() { bands::threads_for(area, processed.len()) } else { 1 };
+        if textured_threads > 1 {
+            // A large textured draw: set up here, rasterized now on every
+            // thread, each with its own copy of the draw's texturing stage.
+            self.rasterize_pending();
+            let mut list = TriangleList::default();
+            let buffers = std::mem::take(&mut self.setup_buffers);
+            let mut setup = Setup::new(setup_state, processed, SetupOutput::Record(&mut list), buffers);
+            assemble(&mut setup);
+            self.setup_buffers = setup.finish();
+            let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
+            let Some(fb) = self.framebuffer.as_mut() else { return };
+            bands::rasterize_in_bands(fb, textured_threads, |view| {
+                let mut target = RasterTarget::new(view, ops, bounds, varyings);
+                target.polygon = polygon_fill;
+                target.texturing = texturing.clone();
+                list.rasterize(&mut target);
+            });
+            return;
+        }
         if !batched {
             // Drawn now, in order after whatever waits.
             self.rasterize_pending();

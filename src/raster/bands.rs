@@ -86,9 +86,9 @@ pub fn estimated_area(vertices: &[ClipVertex], viewport: &Viewport, bounds: Rect
     width.max(0.0) * height.max(0.0)
 }
 
-/// How many threads a batch is worth: its estimated covered area against its
-/// vertex count.
-fn threads_for(area: f64, vertices: usize) -> usize {
+/// How many threads a batch (or a textured draw) is worth: its estimated
+/// covered area against its vertex count.
+pub fn threads_for(area: f64, vertices: usize) -> usize {
     let threads = max_threads();
     if threads == 1 || vertices == 0 {
         return 1;

@@ -157,6 +157,7 @@ enum LodMode {
 }
 
 /// One enabled unit of a draw.
+#[derive(Clone)]
 struct UnitStage<'a> {
     unit: usize,
     sampler: Sampler<'a>,
@@ -169,6 +170,7 @@ struct UnitStage<'a> {
 }
 
 /// The texturing of one draw.
+#[derive(Clone)]
 pub struct Texturing<'a> {
     units: Vec<UnitStage<'a>>,
     /// Some combiner reads GL_PRIMARY_COLOR.
