@@ -61,6 +61,13 @@ pub struct Context {
     /// The transformed vertices of the last run drawn, kept for their memory.
     pub clip_pool: Vec<crate::vertex::ClipVertex>,
     pub setup_buffers: crate::setup::SetupBuffers,
+    /// Drawn triangle lists kept for their memory (`Context::recycle_lists`).
+    pub spare_lists: Vec<crate::setup::TriangleList>,
+    /// The fragment state of a batch that grew big enough to tell and was
+    /// not worth threads: draws with it are drawn at once until the next
+    /// framebuffer access (no use recording them only to draw them on one
+    /// thread later, out of the cache).
+    pub unbatched_key: Option<crate::raster::bands::BatchKey>,
     /// Set-up triangles of recent draws waiting to be rasterized on all cores
     /// (`raster::bands::PendingTriangles`).
     pub pending_raster: Option<crate::raster::bands::PendingTriangles>,
@@ -105,6 +112,8 @@ impl Context {
             deferred_quads: Vec::new(),
             clip_pool: Vec::new(),
             setup_buffers: Default::default(),
+            spare_lists: Vec::new(),
+            unbatched_key: None,
             pending_raster: None,
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),
@@ -167,6 +176,8 @@ impl Context {
     pub fn framebuffer_access(&mut self) -> GlResult {
         self.state_change()?;
         self.rasterize_pending();
+        // A new frame, most often: batches get another chance.
+        self.unbatched_key = None;
         Ok(())
     }
 

@@ -222,8 +222,19 @@ impl Context {
         let polygon_fill = crate::raster::triangle::PolygonFill::for_draw(self);
         let makes_only_triangles = !unfilled && !matches!(mode, PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop);
         let area = bands::estimated_area(processed, &setup_state.viewport, bounds);
-        let batched = makes_only_triangles && tex_varyings.is_none() && bands::worth_batching(self.pending_raster.as_ref(), area, processed.len());
         let key = bands::BatchKey { ops, bounds, varyings, polygon: polygon_fill };
+        let batched = makes_only_triangles
+            && tex_varyings.is_none()
+            && if self.unbatched_key == Some(key) {
+                // Unless this draw alone is worth threads.
+                bands::threads_for(area, processed.len()) > 1
+            } else {
+                let worth = bands::worth_batching(self.pending_raster.as_ref(), area, processed.len());
+                if !worth && self.pending_raster.as_ref().is_some_and(|p| p.key == key) {
+                    self.unbatched_key = Some(key);
+                }
+                worth
+            };
         let assemble = |setup: &mut Setup| {
             let clipped = setup.outcodes.iter().any(|&c| c != 0);
             let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
@@ -233,24 +244,26 @@ impl Context {
                 primitive::assemble(mode, processed.len(), diagonal, |i| processed[i].edge_flag, setup);
             }
         };
-        let textured_threads = if makes_only_triangles && tex_varyings.is_some() { bands::threads_for(area, processed.len()) } else { 1 };
-        if textured_threads > 1 {
+        if makes_only_triangles && tex_varyings.is_some() && bands::threads_for(area, processed.len()) > 1 {
             // A large textured draw: set up here, rasterized now on every
-            // thread, each with its own copy of the draw's texturing stage.
+            // thread its triangles are worth, each thread with its own copy
+            // of the draw's texturing stage.
             self.rasterize_pending();
-            let mut list = TriangleList::default();
+            let mut list = self.spare_lists.pop().unwrap_or_default();
             let buffers = std::mem::take(&mut self.setup_buffers);
             let mut setup = Setup::new(setup_state, processed, SetupOutput::Record(&mut list), buffers);
             assemble(&mut setup);
             self.setup_buffers = setup.finish();
+            let threads = bands::threads_for_triangles(list.area, list.tris.len());
             let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
             let Some(fb) = self.framebuffer.as_mut() else { return };
-            bands::rasterize_in_bands(fb, textured_threads, |view| {
+            bands::rasterize_in_bands(fb, threads, |view| {
                 let mut target = RasterTarget::new(view, ops, bounds, varyings);
                 target.polygon = polygon_fill;
                 target.texturing = texturing.clone();
                 list.rasterize(&mut target);
             });
+            self.recycle_lists(std::iter::once(list));
             return;
         }
         if !batched {
@@ -269,7 +282,7 @@ impl Context {
         }
         // Setup now, on this thread; the triangles join the pending batch,
         // rasterized by every thread into its bands at the next flush.
-        let mut list = TriangleList::default();
+        let mut list = self.spare_lists.pop().unwrap_or_default();
         let buffers = std::mem::take(&mut self.setup_buffers);
         let mut setup = Setup::new(setup_state, processed, SetupOutput::Record(&mut list), buffers);
         assemble(&mut setup);
@@ -278,7 +291,7 @@ impl Context {
             self.rasterize_pending();
         }
         let pending = self.pending_raster.get_or_insert_with(|| bands::PendingTriangles::new(key));
-        pending.add(list, area, processed.len());
+        pending.add(list, processed.len());
         if pending.is_full() {
             self.rasterize_pending();
         }
@@ -288,7 +301,21 @@ impl Context {
     pub fn rasterize_pending(&mut self) {
         let Some(pending) = self.pending_raster.take() else { return };
         if let Some(fb) = self.framebuffer.as_mut() {
-            pending.rasterize(fb);
+            let lists = pending.rasterize(fb);
+            self.recycle_lists(lists);
+        }
+    }
+
+    /// Keeps drawn triangle lists for their memory: a run's list holds a few
+    /// hundred kilobytes, and allocating them anew cost a page fault per
+    /// 4 KB touched (170 000 a tiny-triangles frame).
+    fn recycle_lists(&mut self, lists: impl IntoIterator<Item = TriangleList>) {
+        for mut list in lists {
+            if self.spare_lists.len() >= MAX_SPARE_LISTS {
+                break;
+            }
+            list.clear();
+            self.spare_lists.push(list);
         }
     }
 
@@ -357,6 +384,10 @@ impl Context {
 /// Mesa splits long draws too (its vertex buffer wraps); like it, the quad
 /// diagonal (`primitive::QuadDiagonal`) is then chosen per run.
 const RUN_VERTICES: usize = 1020;
+
+/// Triangle lists kept for reuse: enough for the largest pending batch
+/// (`bands::MAX_PENDING_VERTICES` / `RUN_VERTICES` = 128 runs).
+const MAX_SPARE_LISTS: usize = 128;
 
 /// How many vertices consecutive runs of a draw of `mode` share, or `None`
 /// when the mode is drawn whole (fans, polygons and line strips and loops,

@@ -153,9 +153,17 @@ impl SetupOutput<'_, '_> {
                 let base = (list.made.len() as u32) | TriangleList::MADE;
                 list.made.extend(v.map(|w| *w));
                 list.tris.push([base, base + 1, base + 2]);
+                list.area += 0.5 * signed_area2(v[0], v[1], v[2]).abs();
             }
         }
     }
+}
+
+/// Twice the signed area of a window-space triangle (y up: positive when
+/// counter-clockwise).
+#[inline]
+fn signed_area2(a: &WindowVertex, b: &WindowVertex, c: &WindowVertex) -> f64 {
+    [(a, b), (b, c), (c, a)].iter().map(|(p, q)| p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64).sum()
 }
 
 /// The filled triangles of one draw, in order, as setup made them: the draw's
@@ -168,11 +176,22 @@ pub struct TriangleList {
     pub made: Vec<WindowVertex>,
     /// `Setup`'s projected vertices, taken when setup ends.
     pub projected: Vec<Option<WindowVertex>>,
+    /// The triangles' summed area in pixels (before scissor and depth test):
+    /// what rasterizing them on several threads has to pay for.
+    pub area: f64,
 }
 
 impl TriangleList {
     /// Marks an index into `made` (draws have fewer than 2^31 vertices).
     pub const MADE: u32 = 1 << 31;
+
+    /// Empties the list for reuse, keeping its memory (`projected` keeps its
+    /// stale entries: `Setup::new` overwrites every one it hands out).
+    pub fn clear(&mut self) {
+        self.tris.clear();
+        self.made.clear();
+        self.area = 0.0;
+    }
 
     fn vertex(&self, index: u32) -> Option<&WindowVertex> {
         if index & Self::MADE != 0 {
@@ -260,11 +279,12 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     }
 
     /// Ends the setup: a recording setup's projected vertices go to the list
-    /// (a new array takes their place in the buffers returned).
+    /// (the list's old array, if it had one, takes their place in the
+    /// buffers returned).
     pub fn finish(self) -> SetupBuffers {
         let mut projected = self.projected;
         if let SetupOutput::Record(list) = self.output {
-            list.projected = std::mem::take(&mut projected);
+            std::mem::swap(&mut list.projected, &mut projected);
         }
         SetupBuffers { outcodes: self.outcodes, projected }
     }
@@ -405,8 +425,8 @@ impl Setup<'_, '_, '_> {
         let (Some(a), Some(b), Some(c)) = (&self.projected[v[0]], &self.projected[v[1]], &self.projected[v[2]]) else {
             return;
         };
-        let abc = [a, b, c];
-        let front = self.is_front_of(3, |i| abc[i]);
+        let area2 = signed_area2(a, b, c);
+        let front = (area2 > 0.0) == (self.state.front_face == FrontFace::Ccw);
         let culled = if front { self.state.cull.0 } else { self.state.cull.1 };
         if culled {
             return;
@@ -415,7 +435,10 @@ impl Setup<'_, '_, '_> {
         if !self.state.flat && !back_colours {
             match &mut self.output {
                 SetupOutput::Raster(target) => triangle::rasterize(target, [a, b, c]),
-                SetupOutput::Record(list) => list.tris.push(v.map(|i| i as u32)),
+                SetupOutput::Record(list) => {
+                    list.tris.push(v.map(|i| i as u32));
+                    list.area += 0.5 * area2.abs();
+                }
             }
             return;
         }

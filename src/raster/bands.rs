@@ -41,6 +41,13 @@ const MIN_PARALLEL_PIXELS: f64 = 65536.0;
 /// triangles that reach into its bands.
 const MIN_PIXELS_PER_VERTEX: f64 = 2.0;
 
+/// Set-up batches whose triangles cover fewer pixels on average than this
+/// stay on one thread, for the same reason. Measured (CPU time of all
+/// threads, 2 threads against 1): +57 % for the 8-light tori (about 4 pixels
+/// a triangle), +70 % for the tiny triangles (1), +22 % for the 64 × 64
+/// sphere (35, which still gains in wall time), +1 % for full-screen quads.
+const MIN_PIXELS_PER_TRIANGLE: f64 = 16.0;
+
 /// Threads fixedgl may rasterize on: `FIXEDGL_THREADS` if set (≥ 1),
 /// otherwise the machine's available parallelism, at most 8.
 pub fn max_threads() -> usize {
@@ -103,6 +110,23 @@ pub fn threads_for(area: f64, vertices: usize) -> usize {
     }
 }
 
+/// How many threads set-up triangles are worth: `area`, their summed area
+/// in pixels (`TriangleList::area`), against their number.
+pub fn threads_for_triangles(area: f64, triangles: usize) -> usize {
+    let threads = max_threads();
+    if threads == 1 || triangles == 0 {
+        return 1;
+    }
+    if band_every_draw() {
+        return threads;
+    }
+    if area >= MIN_PARALLEL_PIXELS && area >= triangles as f64 * MIN_PIXELS_PER_TRIANGLE {
+        threads
+    } else {
+        1
+    }
+}
+
 /// What must be equal for consecutive draws to share a batch: the state
 /// their fragments are rasterized and processed with.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -121,23 +145,26 @@ pub struct BatchKey {
 pub struct PendingTriangles {
     pub key: BatchKey,
     lists: Vec<TriangleList>,
+    /// The lists' summed triangle area and triangle count.
     area: f64,
+    triangles: usize,
     vertices: usize,
 }
 
 /// A batch is rasterized once it holds this many set-up vertices (about
 /// 17 MB), so deferred memory stays bounded.
-const MAX_PENDING_VERTICES: usize = 1 << 17;
+pub const MAX_PENDING_VERTICES: usize = 1 << 17;
 
 impl PendingTriangles {
     pub fn new(key: BatchKey) -> Self {
-        Self { key, lists: Vec::new(), area: 0.0, vertices: 0 }
+        Self { key, lists: Vec::new(), area: 0.0, triangles: 0, vertices: 0 }
     }
 
-    pub fn add(&mut self, list: TriangleList, area: f64, vertices: usize) {
-        self.lists.push(list);
-        self.area += area;
+    pub fn add(&mut self, list: TriangleList, vertices: usize) {
+        self.area += list.area;
+        self.triangles += list.tris.len();
         self.vertices += vertices;
+        self.lists.push(list);
     }
 
     pub fn is_full(&self) -> bool {
@@ -159,15 +186,20 @@ pub fn worth_batching(pending: Option<&PendingTriangles>, area: f64, vertices: u
     if max_threads() == 1 {
         return false;
     }
-    let (area, vertices) = pending.map_or((area, vertices), |p| (p.area + area, p.vertices + vertices));
-    vertices < MAX_PENDING_VERTICES / 8 || threads_for(area, vertices) > 1
+    match pending {
+        // A batch big enough to tell: its own triangles decide.
+        Some(p) if p.vertices >= MAX_PENDING_VERTICES / 8 => threads_for_triangles(p.area, p.triangles) > 1,
+        Some(p) => p.vertices + vertices < MAX_PENDING_VERTICES / 8 || threads_for(p.area + area, p.vertices + vertices) > 1,
+        None => vertices < MAX_PENDING_VERTICES / 8 || threads_for(area, vertices) > 1,
+    }
 }
 
 impl PendingTriangles {
 
-    /// Rasterizes every list in order, on as many threads as the batch is worth.
-    pub fn rasterize(self, fb: &mut Framebuffer) {
-        let threads = threads_for(self.area, self.vertices);
+    /// Rasterizes every list in order, on as many threads as the batch is
+    /// worth; gives the lists back for reuse.
+    pub fn rasterize(self, fb: &mut Framebuffer) -> Vec<TriangleList> {
+        let threads = threads_for_triangles(self.area, self.triangles);
         let key = self.key;
         rasterize_in_bands(fb, threads, |view| {
             let mut target = RasterTarget::new(view, key.ops, key.bounds, key.varyings);
@@ -176,6 +208,7 @@ impl PendingTriangles {
                 list.rasterize(&mut target);
             }
         });
+        self.lists
     }
 }
 
