@@ -7,6 +7,9 @@
 //! must equal the immediate-mode one byte for byte. Also the error codes of
 //! the array entry points.
 
+#[path = "support/pixels.rs"]
+mod pixels;
+
 use fixedgl::arrays::{ArrayBatch, ClientArray, ClientMemory, ClientPointer};
 use fixedgl::consts::*;
 use fixedgl::context::{Context, Visual};
@@ -14,7 +17,6 @@ use fixedgl::display_list::ListMode;
 use fixedgl::enums::{Capability, CompareFunc, PrimitiveMode, ShadeModel};
 use fixedgl::error::GlError;
 use fixedgl::framebuffer::{ColorFormat, ColorLayout};
-use fixedgl::pixels::PixelFormat;
 use glam::{DVec3, Vec3, Vec4};
 
 const W: usize = 96;
@@ -109,12 +111,7 @@ fn context() -> Context {
 }
 
 fn pixels(c: &mut Context) -> Vec<u8> {
-    c.flush_vertices();
-    let format = PixelFormat::decode(GL_RGBA, GL_UNSIGNED_BYTE).unwrap();
-    let mut out = vec![0u8; c.read_pixels_len(W as i32, H as i32, format)];
-    c.read_pixels(0, 0, W as i32, H as i32, GL_RGBA, GL_UNSIGNED_BYTE, &mut out).unwrap();
-    assert_eq!(c.error, None, "a GL error is pending");
-    out
+    pixels::read_rgba(c, W, H)
 }
 
 fn clear(c: &mut Context) {

@@ -4,11 +4,13 @@
 //! shading (each triangle's colour is its provoking vertex's) and back faces
 //! culled (a triangle given the wrong winding at a run boundary vanishes).
 
+#[path = "support/pixels.rs"]
+mod pixels;
+
 use fixedgl::consts::*;
 use fixedgl::context::{Context, Visual};
 use fixedgl::enums::{Capability, PrimitiveMode, ShadeModel};
 use fixedgl::framebuffer::{ColorFormat, ColorLayout};
-use fixedgl::pixels::PixelFormat;
 use glam::Vec4;
 
 const W: usize = 200;
@@ -28,12 +30,7 @@ fn context() -> Context {
 }
 
 fn pixels(c: &mut Context) -> Vec<u8> {
-    c.flush_vertices();
-    let format = PixelFormat::decode(GL_RGBA, GL_UNSIGNED_BYTE).unwrap();
-    let mut out = vec![0u8; c.read_pixels_len(W as i32, H as i32, format)];
-    c.read_pixels(0, 0, W as i32, H as i32, GL_RGBA, GL_UNSIGNED_BYTE, &mut out).unwrap();
-    assert_eq!(c.error, None, "a GL error is pending");
-    out
+    pixels::read_rgba(c, W, H)
 }
 
 /// Vertex `i` of a long zig-zag: two rows of points wandering over the

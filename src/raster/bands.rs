@@ -93,34 +93,29 @@ pub fn estimated_area(vertices: &[ClipVertex], viewport: &Viewport, bounds: Rect
     width.max(0.0) * height.max(0.0)
 }
 
-/// How many threads a batch (or a textured draw) is worth: its estimated
-/// covered area against its vertex count.
+/// How many threads a draw is worth before setup: its estimated covered
+/// area against its vertex count.
 pub fn threads_for(area: f64, vertices: usize) -> usize {
-    let threads = max_threads();
-    if threads == 1 || vertices == 0 {
-        return 1;
-    }
-    if band_every_draw() {
-        return threads;
-    }
-    if area >= MIN_PARALLEL_PIXELS && area >= vertices as f64 * MIN_PIXELS_PER_VERTEX {
-        threads
-    } else {
-        1
-    }
+    threads_worth(area, vertices, MIN_PIXELS_PER_VERTEX)
 }
 
 /// How many threads set-up triangles are worth: `area`, their summed area
 /// in pixels (`TriangleList::area`), against their number.
 pub fn threads_for_triangles(area: f64, triangles: usize) -> usize {
+    threads_worth(area, triangles, MIN_PIXELS_PER_TRIANGLE)
+}
+
+/// All threads when `area` is at least `MIN_PARALLEL_PIXELS` and
+/// `min_pixels_each` per item, else one.
+fn threads_worth(area: f64, items: usize, min_pixels_each: f64) -> usize {
     let threads = max_threads();
-    if threads == 1 || triangles == 0 {
+    if threads == 1 || items == 0 {
         return 1;
     }
     if band_every_draw() {
         return threads;
     }
-    if area >= MIN_PARALLEL_PIXELS && area >= triangles as f64 * MIN_PIXELS_PER_TRIANGLE {
+    if area >= MIN_PARALLEL_PIXELS && area >= items as f64 * min_pixels_each {
         threads
     } else {
         1
