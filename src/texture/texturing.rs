@@ -383,29 +383,6 @@ impl UnitStage<'_> {
         }
     }
 
-    /// [`UnitStage::quad_lod`] of a 2D texture with q = 1: only s and t are
-    /// evaluated at the three corners (r and q do not enter ρ), so the
-    /// result is the same.
-    fn quad_lod_2d(&self, planes: &TexPlanes, x: usize, y: usize, exact: bool) -> f32 {
-        if !planes.valid {
-            return f32::NEG_INFINITY;
-        }
-        let p = &planes.coords[4 * self.unit..4 * self.unit + 2];
-        let at = |x: f64, y: f64| {
-            let (px, py) = (x + 0.5, y + 0.5);
-            let w = 1.0 / planes.inv_w.at(px, py);
-            [(p[0].at(px, py) * w) as f32, (p[1].at(px, py) * w) as f32]
-        };
-        let qx = (x & !1) as f64;
-        let qy = (y & !1) as f64;
-        let (tl, tr, bl) = (at(qx, qy + 1.0), at(qx + 1.0, qy + 1.0), at(qx, qy));
-        let s = &self.sampler;
-        let dx = [tr[0] - tl[0], tr[1] - tl[1], 0.0];
-        let dy = [bl[0] - tl[0], bl[1] - tl[1], 0.0];
-        let rho2 = sample::rho2(dx, dy, s.base_size, 2);
-        sample::adjust_lod(&s.params, sample::lod_from_rho2(rho2, exact))
-    }
-
     /// λ (after bias and clamps) of the 2×2 quad that holds pixel (x, y).
     /// The quad's upper row (y odd in GL's y-up window) is llvmpipe's first
     /// row: differences are right − left there and lower − upper on the left.
@@ -445,17 +422,17 @@ impl UnitStage<'_> {
             // λ once per 2×2 quad, then every fragment's levels in passes.
             let base = attr::TEX + 4 * self.unit;
             let len = span.len;
+            let mut lambdas = [0.0f32; SPAN_MAX / 2 + 1];
+            let first_quad = span.x >> 1;
+            let quads = ((span.x + len - 1) >> 1) - first_quad + 1;
+            span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, &mut lambdas[..quads]);
+            let mut quad_picks = [sample::LevelPick::default(); SPAN_MAX / 2 + 1];
+            for (pick, &lambda) in quad_picks.iter_mut().zip(&lambdas[..quads]) {
+                *pick = sample::LevelPick::new(p, sample::choose_levels(p, lambda));
+            }
             let mut picks = [sample::LevelPick::default(); SPAN_MAX];
-            let mut quad = usize::MAX;
-            let mut pick = sample::LevelPick::default();
             for (i, slot) in picks.iter_mut().enumerate().take(len) {
-                let x = span.x + i;
-                if x >> 1 != quad {
-                    quad = x >> 1;
-                    let lambda = self.quad_lod_2d(&span.tex_planes, x, span.y, exact);
-                    pick = sample::LevelPick::new(p, sample::choose_levels(p, lambda));
-                }
-                *slot = pick;
+                *slot = quad_picks[((span.x + i) >> 1) - first_quad];
             }
             let (s, t) = (&span.attrs[base][..len], &span.attrs[base + 1][..len]);
             return self.sampler.bilinear_fixed_2d_levels(s, t, &picks[..len], &mut out[..len]);
@@ -479,6 +456,41 @@ impl UnitStage<'_> {
                 self.sampler.sample(0, [c[0], c[1], c[2]], choice)
             };
         }
+    }
+}
+
+/// [`UnitStage::quad_lod`] of a 2D texture with q = 1 for the quads
+/// `first_quad ..` (quad q holds pixels 2q and 2q + 1) on row `y`, into
+/// `out`: only s and t are evaluated at the corners (r and q do not enter ρ),
+/// in passes over the quads so the f64 plane evaluations vectorize (AVX2
+/// too); the same numbers.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [f32]) {
+    const Q: usize = SPAN_MAX / 2 + 1;
+    let n = quads.min(Q).min(out.len());
+    if !planes.valid {
+        out[..n].fill(f32::NEG_INFINITY);
+        return;
+    }
+    let p = &planes.coords[4 * stage.unit..4 * stage.unit + 2];
+    let qy = (y & !1) as f64;
+    // Corners: top left (qx, qy + 1), top right (qx + 1, qy + 1), bottom left (qx, qy).
+    let (upper, lower) = (qy + 1.0 + 0.5, qy + 0.5);
+    let mut st = [[[0.0f32; Q]; 2]; 3];
+    for (corner, (dx, py)) in [(0.0, upper), (1.0, upper), (0.0, lower)].into_iter().enumerate() {
+        for q in 0..n {
+            let px = (2 * (first_quad + q)) as f64 + dx + 0.5;
+            let w = 1.0 / planes.inv_w.at(px, py);
+            st[corner][0][q] = (p[0].at(px, py) * w) as f32;
+            st[corner][1][q] = (p[1].at(px, py) * w) as f32;
+        }
+    }
+    let size = stage.sampler.base_size;
+    for q in 0..n {
+        let d = |a: usize, corner: usize| (st[corner][a][q] - st[0][a][q]) * size[a];
+        let (sx, tx, sy, ty) = (d(0, 1), d(1, 1), d(0, 2), d(1, 2));
+        let rho2 = (sx * sx + tx * tx).max(sy * sy + ty * ty);
+        out[q] = sample::adjust_lod(&stage.sampler.params, sample::lod_from_rho2(rho2, exact));
     }
 }
 
@@ -518,11 +530,17 @@ mod tests {
             planes.coords[6] = Plane { c: f(10), dx: f(11), dy: f(12) };
             let (x, y) = (k as usize % 37, k as usize % 23);
             for exact in [true, false] {
-                assert_eq!(stage.quad_lod_2d(&planes, x, y, exact).to_bits(), stage.quad_lod(&planes, x, y, exact).to_bits());
+                let mut lambdas = [0.0f32; 3];
+                span_quad_lods_2d(&stage, &planes, x >> 1, 3, y, exact, &mut lambdas);
+                for (q, lambda) in lambdas.iter().enumerate() {
+                    assert_eq!(lambda.to_bits(), stage.quad_lod(&planes, x + 2 * q, y, exact).to_bits());
+                }
             }
         }
         planes.valid = false;
         assert_eq!(stage.quad_lod(&planes, 5, 7, true), f32::NEG_INFINITY);
-        assert_eq!(stage.quad_lod_2d(&planes, 5, 7, true), f32::NEG_INFINITY);
+        let mut lambdas = [0.0f32; 2];
+        span_quad_lods_2d(&stage, &planes, 2, 2, 7, true, &mut lambdas);
+        assert_eq!(lambdas, [f32::NEG_INFINITY; 2]);
     }
 }
