@@ -208,6 +208,9 @@ impl Context {
         }
         let mut setup_state = SetupState::new(self);
         setup_state.stipple_restarts_per_line = !matches!(mode, PrimitiveMode::LineStrip | PrimitiveMode::LineLoop);
+        if matches!(mode, PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop) {
+            setup_state.copy_free_fill = false;
+        }
         let ops = self.fragment_ops();
         let bounds = self.fragment_bounds();
         let mut varyings = self.varyings();

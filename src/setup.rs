@@ -55,7 +55,9 @@ pub struct SetupState {
     /// Some face is drawn as points.
     pub point_mode: bool,
     /// Unclipped triangles may take the copy-free path (both faces filled,
-    /// no fill offset): decided here, once per draw.
+    /// no fill offset): decided here, once per draw. Only then are vertices
+    /// projected ahead (`Setup::new`); the draw clears it when its mode
+    /// makes no triangles (points and lines project their own).
     pub copy_free_fill: bool,
 }
 
@@ -240,11 +242,14 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
         let SetupBuffers { mut outcodes, mut projected } = buffers;
         outcodes.clear();
-        // Overwritten in place below (the array only grows): see `window_vertex_into`.
-        if projected.len() < vertices.len() {
-            projected.resize(vertices.len(), None);
+        // Overwritten in place below (the array only grows): see
+        // `window_vertex_into`. Read only by the copy-free fill path.
+        let projecting = state.copy_free_fill;
+        let projected_len = if projecting { vertices.len() } else { 0 };
+        if projected.len() < projected_len {
+            projected.resize(projected_len, None);
         }
-        projected.truncate(vertices.len());
+        projected.truncate(projected_len);
         let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple {
             euclidean: state.line_smooth,
             ..line::Stipple::new(factor, pattern)
@@ -264,13 +269,16 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             draw_segment,
         };
         // One pass: each vertex's outcode and, inside the volume, its window form.
-        for (v, slot) in vertices.iter().zip(projected.iter_mut()) {
+        for (i, v) in vertices.iter().enumerate() {
             let code = if v.clip.is_finite() && v.eye.is_finite() { setup.state.planes.outcode(v) } else { u32::MAX };
             outcodes.push(code);
-            if code == 0 {
-                setup.window_vertex_into(v, slot);
-            } else {
-                *slot = None;
+            if projecting {
+                let slot = &mut projected[i];
+                if code == 0 {
+                    setup.window_vertex_into(v, slot);
+                } else {
+                    *slot = None;
+                }
             }
         }
         setup.outcodes = outcodes;
