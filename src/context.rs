@@ -63,6 +63,8 @@ pub struct Context {
     pub setup_buffers: crate::setup::SetupBuffers,
     /// Drawn triangle lists kept for their memory (`Context::recycle_lists`).
     pub spare_lists: Vec<crate::setup::TriangleList>,
+    /// The span of the last draw rasterized at once, kept for its memory.
+    pub span_pool: Option<Box<crate::fragment::Span>>,
     /// The fragment state of a batch that grew big enough to tell and was
     /// not worth threads: draws with it are drawn at once until the next
     /// framebuffer access (no use recording them only to draw them on one
@@ -113,6 +115,7 @@ impl Context {
             clip_pool: Vec::new(),
             setup_buffers: Default::default(),
             spare_lists: Vec::new(),
+            span_pool: None,
             unbatched_key: None,
             pending_raster: None,
             lists: DisplayLists::default(),

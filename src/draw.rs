@@ -274,13 +274,15 @@ impl Context {
             self.rasterize_pending();
             let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
             let Some(fb) = self.framebuffer.as_mut() else { return };
-            let mut target = RasterTarget::new(fb.view(), ops, bounds, varyings);
+            let span = self.span_pool.take().unwrap_or_default();
+            let mut target = RasterTarget::with_span(fb.view(), ops, bounds, varyings, span);
             target.polygon = polygon_fill;
             target.texturing = texturing;
             let buffers = std::mem::take(&mut self.setup_buffers);
             let mut setup = Setup::new(setup_state, processed, SetupOutput::Raster(&mut target), buffers);
             assemble(&mut setup);
             self.setup_buffers = setup.finish();
+            self.span_pool = Some(target.into_span());
             return;
         }
         // Setup now, on this thread; the triangles join the pending batch,

@@ -110,6 +110,15 @@ pub struct RasterTarget<'a> {
 
 impl<'a> RasterTarget<'a> {
     pub fn new(fb: FramebufferView<'a>, ops: FragmentOps, bounds: Rect, varyings: Varyings) -> Self {
+        Self::with_span(fb, ops, bounds, varyings, Box::new(Span::new()))
+    }
+
+    /// [`RasterTarget::new`] with a span kept from an earlier draw (10 KB
+    /// that need no clearing: every rasterizer writes what a span's stages
+    /// read before they read it, except the texture planes, reset here).
+    /// [`RasterTarget::into_span`] gives it back.
+    pub fn with_span(fb: FramebufferView<'a>, ops: FragmentOps, bounds: Rect, varyings: Varyings, mut span: Box<Span>) -> Self {
+        span.tex_planes.valid = false;
         let (mut interpolated, mut constant) = (Vec::new(), Vec::new());
         varyings.indices(&mut interpolated, &mut constant);
         Self {
@@ -120,11 +129,16 @@ impl<'a> RasterTarget<'a> {
             varyings,
             interpolated,
             constant,
-            span: Box::new(Span::new()),
+            span,
             polygon: triangle::PolygonFill::default(),
             rows_visited: 0,
             early_depth: ops.depth.filter(|_| ops.alpha.is_none() && ops.stencil.is_none()),
         }
+    }
+
+    /// The span, for the next draw's target.
+    pub fn into_span(self) -> Box<Span> {
+        self.span
     }
 
     /// Writes fragment `i` of the span: the constant attributes from `v`, the
