@@ -107,7 +107,23 @@ impl DisplayLists {
 
 impl Context {
     /// Executes `command` now, records it in the list being compiled, or both.
+    #[inline(always)]
     pub fn submit<F>(&mut self, command: F)
+    where
+        F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+    {
+        // The common case inline (it is every glVertex and glColor of
+        // immediate mode); compiling out of line.
+        if self.lists.compiling.is_none() {
+            let result = command(self);
+            self.record(result);
+        } else {
+            self.submit_compiling(command);
+        }
+    }
+
+    #[inline(never)]
+    fn submit_compiling<F>(&mut self, command: F)
     where
         F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
     {
