@@ -387,6 +387,28 @@ mod tests {
     use super::*;
     use crate::vertex::attr;
 
+    #[test]
+    fn outcodes_follow_the_six_inequalities() {
+        let values = [0.0f32, -0.0, 1.0, -1.0, 0.5, -2.0, 3.0, 1e30, -1e30, f32::INFINITY, f32::NEG_INFINITY, f32::NAN];
+        let planes = ClipPlanes { user: vec![] };
+        let mut checked = 0;
+        for (i, &x) in values.iter().enumerate() {
+            for (j, &y) in values.iter().enumerate() {
+                for &z in &values[(i + j) % 4..(i + j) % 4 + 4] {
+                    for &w in &[1.0f32, 0.5, 0.0, -1.0, f32::NAN, 2.0] {
+                        let mut v = ClipVertex::ZERO;
+                        v.clip = Vec4::new(x, y, z, w);
+                        let d = [x + w, w - x, y + w, w - y, z + w, w - z];
+                        let want = d.iter().enumerate().fold(0u32, |code, (k, d)| code | (((!(*d >= 0.0)) as u32) << k));
+                        assert_eq!(planes.outcode(&v), want, "{:?}", v.clip);
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 3000);
+    }
+
     fn vertex(x: f32, y: f32, z: f32, w: f32, color: f32) -> ClipVertex {
         let mut v = ClipVertex::ZERO;
         v.clip = Vec4::new(x, y, z, w);
