@@ -9,8 +9,9 @@
 //! the edge is a left or a bottom edge in GL's y-up window space (llvmpipe's
 //! rule for OSMesa buffers, measured: docs/MESA-RASTER.md §1); two triangles sharing an edge therefore
 //! never both draw, nor both miss, a pixel on it. Each row's span is found by
-//! solving the three edge inequalities for x, so cost follows the covered
-//! area, not the bounding box. Attributes are planes through the unsnapped
+//! solving the three edge inequalities for x (each solution stepped from row
+//! to row as a quotient and remainder, [`EdgeWalk`]), so cost follows the
+//! covered area, not the bounding box. Attributes are planes through the unsnapped
 //! positions, evaluated at pixel centres; colours are interpolated
 //! perspective-correctly (both as llvmpipe).
 
@@ -33,6 +34,7 @@ pub struct Plane {
 
 impl Plane {
     /// The plane through three (x, y, value) points; `inv_area2` is 1 / (2·signed area).
+    #[inline]
     pub fn through(p: [(f64, f64); 3], v: [f64; 3], inv_area2: f64) -> Plane {
         let (e1x, e1y) = (p[1].0 - p[0].0, p[1].1 - p[0].1);
         let (e2x, e2y) = (p[2].0 - p[0].0, p[2].1 - p[0].1);
@@ -71,14 +73,15 @@ impl Edge {
 
     /// The edge function (plus bias) at pixel centre (px, py), fixed point:
     /// the centre is inside this edge when it is ≥ 0.
-    #[inline]
+    #[cfg(test)]
     fn value(&self, px: i64, py: i64) -> i64 {
         self.dx * (py - self.ay) - self.dy * (px - self.ax) + self.bias
     }
 
     /// Range of pixel indices x on the row with centre `py` (fixed point)
-    /// that are inside this edge, as (lowest, highest), inclusive.
-    #[inline]
+    /// that are inside this edge, as (lowest, highest), inclusive, by
+    /// division: the reference [`EdgeWalk`] is tested against.
+    #[cfg(test)]
     fn x_range(&self, py: i64) -> (i64, i64) {
         const ONE: i64 = 1 << crate::state::SUBPIXEL_BITS;
         // E(px) = dx·(py − ay) − dy·(px − ax), px = x·ONE (snapping made centres integral).
@@ -106,9 +109,93 @@ fn div_ceil(a: i64, b: i64) -> i64 {
     -((-a).div_euclid(b))
 }
 
-/// Rows of triangles at most this many columns wide are scanned pixel by
-/// pixel for their span instead of solved by division.
-const NARROW_COLUMNS: i64 = 8;
+/// ⌊a / b⌋ and a − b·⌊a / b⌋ (in 0 .. b) for b > 0, from one division.
+#[inline(always)]
+fn floor_div_rem(a: i64, b: i64) -> (i64, i64) {
+    if b <= 0 {
+        // Never: callers divide by |dy|·ONE > 0 or 1. (The test lets the
+        // compiler drop the division's checks for 0 and −1.)
+        return (0, 0);
+    }
+    let (q, r) = (a / b, a % b);
+    if r < 0 {
+        (q - 1, r + b)
+    } else {
+        (q, r)
+    }
+}
+
+/// One edge's bound on the columns of successive rows, stepped from row to
+/// row without a division.
+///
+/// On the row with centre py (fixed point) the edge function at column x is
+/// `−dy·ONE·x + offset`, `offset = dx·(py − ay) + dy·ax + bias`, and offset
+/// grows by dx·ONE a row. With s = |dy|·ONE a left edge (dy < 0) admits
+/// x ≥ −⌊offset/s⌋, a right edge (dy > 0) x ≤ ⌊offset/s⌋. ⌊offset/s⌋ is
+/// carried as quotient and remainder, so a row costs two additions and a
+/// compare an edge instead of a 64-bit division, and gives the same
+/// integers the division did. A horizontal edge bounds rows, not columns
+/// ([`flat_edge_rows`]); its walk bounds nothing.
+#[derive(Copy, Clone, Debug)]
+struct EdgeWalk {
+    /// ⌊offset / s⌋ and offset mod s on the current row.
+    q: i64,
+    r: i64,
+    s: i64,
+    /// dx·ONE as quotient and remainder of s: the change from row to row.
+    dq: i64,
+    dr: i64,
+    /// dy < 0: the edge gives the lowest column; dy > 0: the highest.
+    left: bool,
+    right: bool,
+}
+
+impl EdgeWalk {
+    /// The walk of `e` from the row with pixel index `row`; `more_rows`
+    /// false when that row is the only one (no step is taken).
+    #[inline(always)]
+    fn new(e: &Edge, row: i64, more_rows: bool) -> EdgeWalk {
+        const ONE: i64 = 1 << crate::state::SUBPIXEL_BITS;
+        let offset = e.dx * (row * ONE - e.ay) + e.dy * e.ax + e.bias;
+        let s = if e.dy == 0 { 1 } else { e.dy.abs() * ONE };
+        let (q, r) = floor_div_rem(offset, s);
+        let (dq, dr) = if more_rows { floor_div_rem(e.dx * ONE, s) } else { (0, 0) };
+        EdgeWalk { q, r, s, dq, dr, left: e.dy < 0, right: e.dy > 0 }
+    }
+
+    /// (lo, hi) narrowed to this edge's inside on the current row.
+    #[inline(always)]
+    fn clip(&self, lo: i64, hi: i64) -> (i64, i64) {
+        let lo = lo.max(if self.left { -self.q } else { i64::MIN });
+        let hi = hi.min(if self.right { self.q } else { i64::MAX });
+        (lo, hi)
+    }
+
+    #[inline(always)]
+    fn next_row(&mut self) {
+        self.q += self.dq;
+        self.r += self.dr;
+        if self.r >= self.s {
+            self.r -= self.s;
+            self.q += 1;
+        }
+    }
+}
+
+/// The rows (inclusive) whose centres are inside horizontal edge `e`: its
+/// function `dx·(py − ay) + bias` does not depend on x.
+#[inline(always)]
+fn flat_edge_rows(e: &Edge) -> (i64, i64) {
+    const ONE: i64 = 1 << crate::state::SUBPIXEL_BITS;
+    // dx·ONE·y + (bias − dx·ay) ≥ 0, solved for the row index y.
+    let offset = e.bias - e.dx * e.ay;
+    let q = floor_div_rem(offset, e.dx.abs() * ONE).0;
+    if e.dx > 0 {
+        (-q, i64::MAX)
+    } else {
+        (i64::MIN, q)
+    }
+}
 
 /// How a draw fills polygons beyond plain coverage, decided once per draw.
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
@@ -248,15 +335,18 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     if target.polygon.smooth {
         return rasterize_smooth(target, v);
     }
-    let snapped = v.map(|v| (snap(v.x), snap(v.y)));
-    let area2 = (snapped[1].0 - snapped[0].0) * (snapped[2].1 - snapped[0].1)
-        - (snapped[2].0 - snapped[0].0) * (snapped[1].1 - snapped[0].1);
+    // Setup is written out vertex by vertex, without `array::map` closures:
+    // they are not inlined here and cost a call per vertex, which small
+    // triangles feel (tiny_triangles: ~240 instructions a triangle).
+    let sa = (snap(v[0].x), snap(v[0].y));
+    let sb = (snap(v[1].x), snap(v[1].y));
+    let sc = (snap(v[2].x), snap(v[2].y));
+    let area2 = (sb.0 - sa.0) * (sc.1 - sa.1) - (sc.0 - sa.0) * (sb.1 - sa.1);
     if area2 == 0 {
         return;
     }
     // Make the triangle counter-clockwise; attribute planes don't care.
-    let order = if area2 > 0 { [0, 1, 2] } else { [0, 2, 1] };
-    let s = order.map(|i| snapped[i]);
+    let (w, s) = if area2 > 0 { ([v[0], v[1], v[2]], [sa, sb, sc]) } else { ([v[0], v[2], v[1]], [sa, sc, sb]) };
     let edges = [Edge::new(s[0], s[1]), Edge::new(s[1], s[2]), Edge::new(s[2], s[0])];
 
     let bounds = target.bounds;
@@ -276,18 +366,19 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     }
 
     // Attribute planes over the unsnapped positions.
-    let w = order.map(|i| v[i]);
-    let pos = w.map(|v| (v.x as f64, v.y as f64));
+    let pos = [(w[0].x as f64, w[0].y as f64), (w[1].x as f64, w[1].y as f64), (w[2].x as f64, w[2].y as f64)];
     let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
     if float_area2 == 0.0 || !float_area2.is_finite() {
         return;
     }
     let inv_area2 = 1.0 / float_area2;
-    let depth = Plane::through(pos, w.map(|v| v.z as f64), inv_area2);
-    let inv_w = Plane::through(pos, w.map(|v| v.inv_w as f64), inv_area2);
+    let depth = Plane::through(pos, [w[0].z as f64, w[1].z as f64, w[2].z as f64], inv_area2);
+    let iw = [w[0].inv_w as f64, w[1].inv_w as f64, w[2].inv_w as f64];
+    let inv_w = Plane::through(pos, iw, inv_area2);
     let mut planes = [Plane { c: 0.0, dx: 0.0, dy: 0.0 }; attr::COUNT];
     for &k in &target.interpolated {
-        planes[k] = Plane::through(pos, w.map(|v| v.attrs[k] as f64 * v.inv_w as f64), inv_area2);
+        let a = [w[0].attrs[k] as f64 * iw[0], w[1].attrs[k] as f64 * iw[1], w[2].attrs[k] as f64 * iw[2]];
+        planes[k] = Plane::through(pos, a, inv_area2);
     }
     if target.varyings.tex_lod {
         target.span.tex_planes.set(&inv_w, &planes);
@@ -298,28 +389,27 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     let early_depth = target.early_depth.filter(|_| target.polygon.stipple.is_none());
 
     target.rows_visited += (row_hi - row_lo + 1) as u64;
+    let (mut row_lo, mut row_hi) = (row_lo, row_hi);
+    for e in &edges {
+        if e.dy == 0 {
+            let (lo, hi) = flat_edge_rows(e);
+            (row_lo, row_hi) = (row_lo.max(lo), row_hi.min(hi));
+        }
+    }
+    let more_rows = row_hi > row_lo;
+    let mut walks = [
+        EdgeWalk::new(&edges[0], row_lo, more_rows),
+        EdgeWalk::new(&edges[1], row_lo, more_rows),
+        EdgeWalk::new(&edges[2], row_lo, more_rows),
+    ];
     for y in row_lo..=row_hi {
+        let (mut lo, mut hi) = (col_lo, col_hi);
+        for w in &mut walks {
+            (lo, hi) = w.clip(lo, hi);
+            w.next_row();
+        }
         if !target.fb.owns_row(y as usize) {
             continue;
-        }
-        let py_fixed = y * unit;
-        let (mut lo, mut hi) = (col_lo, col_hi);
-        if col_hi - col_lo < NARROW_COLUMNS {
-            // Few columns: test each pixel centre (the same predicate as
-            // `x_range`, without its three 64-bit divisions a row).
-            let inside = |x: i64| edges.iter().all(|e| e.value(x * unit, py_fixed) >= 0);
-            while lo <= hi && !inside(lo) {
-                lo += 1;
-            }
-            while hi >= lo && !inside(hi) {
-                hi -= 1;
-            }
-        } else {
-            for e in &edges {
-                let (a, b) = e.x_range(py_fixed);
-                lo = lo.max(a);
-                hi = hi.min(b);
-            }
         }
         let py = y as f64 + 0.5;
         let mut x = lo;
@@ -636,5 +726,55 @@ mod tests {
         rasterize(&mut t, [&tri[0], &tri[1], &tri[2]]);
         drop(t);
         assert_eq!(fb.read_rgba(0, 0), [255, 0, 0, 255]);
+    }
+
+    #[test]
+    fn edge_walk_gives_the_divided_column_bounds() {
+        // Random edges (horizontal and vertical ones too), walked over rows
+        // from a random start, against x_range's division on every row.
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |range: i64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * range as u64 + 1)) as i64 - range
+        };
+        let unit = 1i64 << crate::state::SUBPIXEL_BITS;
+        for case in 0..4000 {
+            let a = (next(4000), next(4000));
+            let mut b = (next(4000), next(4000));
+            match case % 4 {
+                0 => b.1 = a.1,
+                1 => b.0 = a.0,
+                _ => {}
+            }
+            if a == b {
+                continue;
+            }
+            let e = Edge::new(a, b);
+            let first = next(40);
+            if e.dy == 0 {
+                let (lo, hi) = flat_edge_rows(&e);
+                for y in first..first + 40 {
+                    let inside = e.x_range(y * unit).0 <= e.x_range(y * unit).1;
+                    assert_eq!(inside, lo <= y && y <= hi, "edge {e:?} row {y}");
+                }
+                continue;
+            }
+            let mut walk = EdgeWalk::new(&e, first, true);
+            for y in first..first + 40 {
+                let (lo, hi) = e.x_range(y * unit);
+                let (wlo, whi) = walk.clip(i64::MIN, i64::MAX);
+                assert_eq!((wlo, whi), (lo, hi), "edge {e:?} row {y}");
+                for x in [lo, hi] {
+                    if x.unsigned_abs() < 1 << 40 {
+                        assert!(e.value(x * unit, y * unit) >= 0);
+                        let outside = if x == lo { x - 1 } else { x + 1 };
+                        assert!(e.value(outside * unit, y * unit) < 0);
+                    }
+                }
+                walk.next_row();
+            }
+        }
     }
 }
