@@ -33,6 +33,8 @@ pub struct Plane {
 }
 
 impl Plane {
+    pub const ZERO: Plane = Plane { c: 0.0, dx: 0.0, dy: 0.0 };
+
     /// The plane through three (x, y, value) points; `inv_area2` is 1 / (2·signed area).
     #[inline]
     pub fn through(p: [(f64, f64); 3], v: [f64; 3], inv_area2: f64) -> Plane {
@@ -335,6 +337,22 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     if target.polygon.smooth {
         return rasterize_smooth(target, v);
     }
+    // The planes of the interpolated attributes, packed: the usual draws
+    // (smooth colour, a texture unit) need at most 8, and a triangle then
+    // clears 8 planes, not one per attribute slot.
+    if target.interpolated.len() <= FEW_PLANES {
+        scan::<FEW_PLANES>(target, v)
+    } else {
+        scan::<{ attr::COUNT }>(target, v)
+    }
+}
+
+/// Packed attribute planes a triangle of an ordinary draw needs at most.
+const FEW_PLANES: usize = 8;
+
+/// [`rasterize`] with room for `N` interpolated attributes' planes.
+#[inline(always)]
+fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     // Setup is written out vertex by vertex, without `array::map` closures:
     // they are not inlined here and cost a call per vertex, which small
     // triangles feel (tiny_triangles: ~240 instructions a triangle).
@@ -375,13 +393,18 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     let depth = Plane::through(pos, [w[0].z as f64, w[1].z as f64, w[2].z as f64], inv_area2);
     let iw = [w[0].inv_w as f64, w[1].inv_w as f64, w[2].inv_w as f64];
     let inv_w = Plane::through(pos, iw, inv_area2);
-    let mut planes = [Plane { c: 0.0, dx: 0.0, dy: 0.0 }; attr::COUNT];
-    for &k in &target.interpolated {
+    // planes[j] belongs to attribute target.interpolated[j].
+    let mut planes = [Plane::ZERO; N];
+    for (plane, &k) in planes.iter_mut().zip(&target.interpolated) {
         let a = [w[0].attrs[k] as f64 * iw[0], w[1].attrs[k] as f64 * iw[1], w[2].attrs[k] as f64 * iw[2]];
-        planes[k] = Plane::through(pos, a, inv_area2);
+        *plane = Plane::through(pos, a, inv_area2);
     }
     if target.varyings.tex_lod {
-        target.span.tex_planes.set(&inv_w, &planes);
+        let mut by_attr = [Plane::ZERO; attr::COUNT];
+        for (plane, &k) in planes.iter().zip(&target.interpolated) {
+            by_attr[k] = *plane;
+        }
+        target.span.tex_planes.set(&inv_w, &by_attr);
     }
     let depth_bits = target.fb.depth_bits;
     let first = v[0];
@@ -463,7 +486,7 @@ fn fill_span(
     first: &WindowVertex,
     depth: &Plane,
     inv_w: &Plane,
-    planes: &[Plane; attr::COUNT],
+    planes: &[Plane],
     px: f64,
     py: f64,
     len: usize,
@@ -492,8 +515,8 @@ fn fill_span(
     for i in 0..len {
         w[i] = 1.0 / (iw0 + STEPS_F32[i] * diw);
     }
-    for &k in &target.interpolated {
-        let (a0, da) = (planes[k].at(px, py) as f32, planes[k].dx as f32);
+    for (plane, &k) in planes.iter().zip(&target.interpolated) {
+        let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
         let out = &mut span.attrs[k];
         for i in 0..len {
             out[i] = (a0 + STEPS_F32[i] * da) * w[i];
