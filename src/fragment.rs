@@ -44,6 +44,32 @@ use crate::vertex::attr;
 /// Most fragments in one span.
 pub const SPAN_MAX: usize = 64;
 
+/// Span loops that may compute past a span's end run over whole groups of
+/// this many fragments (SPAN_MAX is a multiple): a short span (sphere_1light
+/// averages 3 fragments) then costs one vector iteration per array instead
+/// of a scalar remainder loop. The lanes past `len` get values nothing reads.
+pub const LANES: usize = 8;
+
+/// `out[i] = f(i)` for every lane of the first `groups` groups of [`LANES`].
+#[inline(always)]
+pub fn lanes<T: Copy>(out: &mut [T; SPAN_MAX], groups: usize, f: impl Fn(usize) -> T) {
+    lanes_update(out, groups, |i, _| f(i));
+}
+
+/// `out[i] = f(i, out[i])` for every lane of the first `groups` groups.
+/// (Keep `f` one element-wise expression of lane i: the 8 lanes are
+/// unrolled and then vectorized across lanes; an expression that combines
+/// several arrays per lane, like packing four channels, gets vectorized
+/// across those arrays instead, lane by lane.)
+#[inline(always)]
+pub fn lanes_update<T: Copy>(out: &mut [T; SPAN_MAX], groups: usize, f: impl Fn(usize, T) -> T) {
+    for (g, chunk) in out.as_chunks_mut::<LANES>().0.iter_mut().enumerate().take(groups) {
+        for (j, o) in chunk.iter_mut().enumerate() {
+            *o = f(g * LANES + j, *o);
+        }
+    }
+}
+
 /// A run of fragments on one row, `x .. x + len`.
 pub struct Span {
     pub x: usize,
@@ -107,7 +133,8 @@ impl Span {
         self.x = x;
         self.y = y;
         self.len = len;
-        self.alive[..len].fill(true);
+        // Whole array: two vector stores, where a fill of `len` is a memset call.
+        self.alive = [true; SPAN_MAX];
         self.has_coverage = false;
         self.depth_tested = false;
     }
@@ -364,7 +391,17 @@ pub(crate) fn depth_test(fb: &mut FramebufferView, span: &mut Span, test: DepthT
     let stored = fb.depth_span(span.x, span.y, span.len);
     // Branch-free bodies (select, not jump), one loop per function and mask.
     with_compare!(test.func, cmp => {
-        if test.write {
+        if test.write && span.len <= LANES {
+            // A short span in one scalar pass: the vector loops below would
+            // each run only their scalar remainder.
+            for i in 0..span.len {
+                let pass = span.alive[i] & cmp(span.depth[i], stored[i]);
+                if pass {
+                    stored[i] = span.depth[i];
+                }
+                span.alive[i] = pass;
+            }
+        } else if test.write {
             // The outcome as a u32 lane mask first: selecting u32 depths by a
             // bool array costs a pack and an unpack per vector.
             let len = span.len;
@@ -455,13 +492,13 @@ fn write_rgba_direct(fb: &mut FramebufferView, span: &Span) {
     let len = span.len;
     let row = fb.color_span(span.x, span.y, len);
     let [r, g, b, a] = [0, 1, 2, 3].map(|ch| &span.attrs[attr::COLOR + ch]);
+    // One channel at a time (see `lanes_update`).
     let mut words = [0u32; SPAN_MAX];
-    for i in 0..len {
-        words[i] = quantize_channel(r[i]) as u32
-            | (quantize_channel(g[i]) as u32) << 8
-            | (quantize_channel(b[i]) as u32) << 16
-            | (quantize_channel(a[i]) as u32) << 24;
-    }
+    let groups = len.div_ceil(LANES);
+    lanes(&mut words, groups, |i| quantize_channel(r[i]) as u32);
+    lanes_update(&mut words, groups, |i, w| w | (quantize_channel(g[i]) as u32) << 8);
+    lanes_update(&mut words, groups, |i, w| w | (quantize_channel(b[i]) as u32) << 16);
+    lanes_update(&mut words, groups, |i, w| w | (quantize_channel(a[i]) as u32) << 24);
     for ((px, &new), &alive) in row.chunks_exact_mut(4).zip(&words).zip(&span.alive) {
         let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
         px.copy_from_slice(&(if alive { new } else { old }).to_le_bytes());

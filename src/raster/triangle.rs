@@ -19,9 +19,9 @@ use super::{snap, RasterTarget, WindowVertex};
 use crate::context::Context;
 use crate::enums::Capability;
 use crate::error::GlResult;
-use crate::fragment::{DepthTest, SPAN_MAX};
+use crate::fragment::{lanes, DepthTest, LANES, SPAN_MAX};
 use crate::state::PixelStoreModes;
-use crate::framebuffer::{quantize_depth, quantize_depths};
+use crate::framebuffer::quantize_depth;
 use crate::vertex::attr;
 
 /// A linear function of window position: `value(x, y) = c + dx·x + dy·y`.
@@ -494,12 +494,15 @@ fn fill_span(
     early_depth: Option<DepthTest>,
 ) -> bool {
     let span = &mut *target.span;
+    let groups = len.div_ceil(LANES);
     let (z0, dz) = (depth.at(px, py), depth.dx);
-    let mut z = [0.0f32; SPAN_MAX];
-    for i in 0..len {
-        z[i] = (z0 + STEPS_F64[i] * dz) as f32;
+    let z = |i: usize| (z0 + STEPS_F64[i] * dz) as f32;
+    // The depth size decided outside the loop, so it is branch-free.
+    if depth_bits <= 24 {
+        lanes(&mut span.depth, groups, |i| quantize_depth(z(i), depth_bits));
+    } else {
+        lanes(&mut span.depth, groups, |i| quantize_depth(z(i), depth_bits));
     }
-    quantize_depths(&z[..len], depth_bits, &mut span.depth[..len]);
     if let Some(test) = early_depth {
         crate::fragment::depth_test(&mut target.fb, span, test);
         span.depth_tested = true;
@@ -512,18 +515,14 @@ fn fill_span(
     // the loops run four fragments an instruction.
     let mut w = [0.0f32; SPAN_MAX];
     let (iw0, diw) = (inv_w.at(px, py) as f32, inv_w.dx as f32);
-    for i in 0..len {
-        w[i] = 1.0 / (iw0 + STEPS_F32[i] * diw);
-    }
+    lanes(&mut w, groups, |i| 1.0 / (iw0 + STEPS_F32[i] * diw));
     for (plane, &k) in planes.iter().zip(&target.interpolated) {
         let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
-        let out = &mut span.attrs[k];
-        for i in 0..len {
-            out[i] = (a0 + STEPS_F32[i] * da) * w[i];
-        }
+        lanes(&mut span.attrs[k], groups, |i| (a0 + STEPS_F32[i] * da) * w[i]);
     }
     for &k in &target.constant {
-        span.attrs[k][..len].fill(first.attrs[k]);
+        let value = first.attrs[k];
+        lanes(&mut span.attrs[k], groups, |_| value);
     }
     true
 }
