@@ -393,6 +393,8 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     let depth = Plane::through(pos, [w[0].z as f64, w[1].z as f64, w[2].z as f64], inv_area2);
     let iw = [w[0].inv_w as f64, w[1].inv_w as f64, w[2].inv_w as f64];
     let inv_w = Plane::through(pos, iw, inv_area2);
+    // w = 1 at all three vertices (orthographic views): no divide per fragment.
+    let perspective = !(iw[0] == 1.0 && iw[1] == 1.0 && iw[2] == 1.0);
     // planes[j] belongs to attribute target.interpolated[j].
     let mut planes = [Plane::ZERO; N];
     for (plane, &k) in planes.iter_mut().zip(&target.interpolated) {
@@ -439,7 +441,7 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         while x <= hi {
             let len = ((hi - x + 1) as usize).min(SPAN_MAX);
             target.span.reset(x as usize, y as usize, len);
-            let any_alive = fill_span(target, first, &depth, &inv_w, &planes, x as f64 + 0.5, py, len, depth_bits, early_depth);
+            let any_alive = fill_span(target, first, &depth, &inv_w, &planes, x as f64 + 0.5, py, len, depth_bits, early_depth, perspective);
             if !any_alive {
                 target.span.len = 0;
                 x += len as i64;
@@ -492,6 +494,7 @@ fn fill_span(
     len: usize,
     depth_bits: u32,
     early_depth: Option<DepthTest>,
+    perspective: bool,
 ) -> bool {
     let span = &mut *target.span;
     let groups = len.div_ceil(LANES);
@@ -513,12 +516,22 @@ fn fill_span(
     // 1/w at each fragment, then each attribute as (a/w)·w, one array at a
     // time, in f32 (as llvmpipe) from the f64 value at the span's start, so
     // the loops run four fragments an instruction.
-    let mut w = [0.0f32; SPAN_MAX];
-    let (iw0, diw) = (inv_w.at(px, py) as f32, inv_w.dx as f32);
-    lanes(&mut w, groups, |i| 1.0 / (iw0 + STEPS_F32[i] * diw));
-    for (plane, &k) in planes.iter().zip(&target.interpolated) {
-        let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
-        lanes(&mut span.attrs[k], groups, |i| (a0 + STEPS_F32[i] * da) * w[i]);
+    if perspective {
+        let mut w = [0.0f32; SPAN_MAX];
+        let (iw0, diw) = (inv_w.at(px, py) as f32, inv_w.dx as f32);
+        lanes(&mut w, groups, |i| 1.0 / (iw0 + STEPS_F32[i] * diw));
+        for (plane, &k) in planes.iter().zip(&target.interpolated) {
+            let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
+            lanes(&mut span.attrs[k], groups, |i| (a0 + STEPS_F32[i] * da) * w[i]);
+        }
+    } else {
+        // All three 1/w are 1: the 1/w plane is exactly 1 everywhere (its
+        // slopes are ±0 and its constant 1), every w is 1.0 and the product
+        // by w changes no bit, so it is left out.
+        for (plane, &k) in planes.iter().zip(&target.interpolated) {
+            let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
+            lanes(&mut span.attrs[k], groups, |i| a0 + STEPS_F32[i] * da);
+        }
     }
     for &k in &target.constant {
         let value = first.attrs[k];
