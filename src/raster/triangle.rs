@@ -498,7 +498,10 @@ fn fill_span(
 ) -> bool {
     let span = &mut *target.span;
     let groups = len.div_ceil(LANES);
-    let (z0, dz) = (depth.at(px, py), depth.dx);
+    // black_box: without it the compiler hoists `STEPS · slope` for all 64
+    // lanes out of the row loop, ~70 instructions a triangle, which costs a
+    // triangle of a few short spans more than it saves.
+    let (z0, dz) = (depth.at(px, py), std::hint::black_box(depth.dx));
     let z = |i: usize| (z0 + STEPS_F64[i] * dz) as f32;
     // The depth size decided outside the loop, so it is branch-free.
     if depth_bits <= 24 {
@@ -518,7 +521,7 @@ fn fill_span(
     // the loops run four fragments an instruction.
     if perspective {
         let mut w = [0.0f32; SPAN_MAX];
-        let (iw0, diw) = (inv_w.at(px, py) as f32, inv_w.dx as f32);
+        let (iw0, diw) = (inv_w.at(px, py) as f32, std::hint::black_box(inv_w.dx as f32));
         lanes(&mut w, groups, |i| 1.0 / (iw0 + STEPS_F32[i] * diw));
         for (plane, &k) in planes.iter().zip(&target.interpolated) {
             let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
