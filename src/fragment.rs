@@ -320,7 +320,9 @@ fn process_span(ops: &FragmentOps, fb: &mut FramebufferView, span: &mut Span, te
         (None, Some(depth)) => depth_test(fb, span, depth),
         (None, None) => {}
     }
-    if (ops.alpha.is_some() || ops.stencil.is_some() || ops.depth.is_some()) && !span.any_alive() {
+    // A span whose depth test ran early was only handed on with survivors.
+    let may_have_died = ops.alpha.is_some() || ops.stencil.is_some() || (ops.depth.is_some() && !span.depth_tested);
+    if may_have_died && !span.any_alive() {
         return;
     }
     let plain_rgba = ops.logic_op.is_none()
@@ -491,7 +493,8 @@ fn stencil_and_depth(fb: &mut FramebufferView, span: &mut Span, st: StencilTest,
 fn write_rgba_direct(fb: &mut FramebufferView, span: &Span) {
     let len = span.len;
     let row = fb.color_span(span.x, span.y, len);
-    let [r, g, b, a] = [0, 1, 2, 3].map(|ch| &span.attrs[attr::COLOR + ch]);
+    let c = attr::COLOR;
+    let (r, g, b, a) = (&span.attrs[c], &span.attrs[c + 1], &span.attrs[c + 2], &span.attrs[c + 3]);
     // One channel at a time (see `lanes_update`).
     let mut words = [0u32; SPAN_MAX];
     let groups = len.div_ceil(LANES);
