@@ -285,6 +285,24 @@ impl FragmentOps {
         process_span(self, fb, span, None);
     }
 
+    /// Whether a span these operations get, once its depth test (if any)
+    /// has run, only needs its colour converted and stored: no lighting,
+    /// colour sum, fog, alpha or stencil test, blending or logic op, all
+    /// four channels written, an RGBA buffer. [`write_plain_rgba`] then does
+    /// all of [`FragmentOps::process`] (coverage and texturing aside: the
+    /// caller knows it has none).
+    pub fn only_writes_rgba(&self, fb: &FramebufferView) -> bool {
+        self.phong.is_none()
+            && !self.color_sum
+            && self.fog.is_none()
+            && self.alpha.is_none()
+            && self.stencil.is_none()
+            && self.logic_op.is_none()
+            && self.blend.is_none()
+            && self.color_mask == [true; 4]
+            && fb.layout.format == crate::framebuffer::ColorFormat::Rgba
+    }
+
     /// [`FragmentOps::process`] with the draw's texturing (after lighting,
     /// before the colour sum and fog).
     #[inline]
@@ -489,6 +507,11 @@ fn stencil_and_depth(fb: &mut FramebufferView, span: &mut Span, st: StencilTest,
 /// all channels written, an RGBA buffer): each fragment becomes one u32 from
 /// the four channel arrays and is selected against the stored pixel, all in
 /// vector lanes; the separate byte-per-channel conversion does not vectorize.
+#[inline(always)]
+pub fn write_plain_rgba(fb: &mut FramebufferView, span: &Span) {
+    write_rgba_direct(fb, span);
+}
+
 #[inline(always)]
 fn write_rgba_direct(fb: &mut FramebufferView, span: &Span) {
     let len = span.len;

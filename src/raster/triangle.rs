@@ -412,6 +412,13 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     let first = v[0];
     // A stipple kills fragments after the span is filled: no early test then.
     let early_depth = target.early_depth.filter(|_| target.polygon.stipple.is_none());
+    // Spans that, after fill_span, only need their colour stored skip the
+    // per-fragment stage's dispatch and checks (a span is ~3 fragments in
+    // sphere_1light, 1–2 in tiny_triangles, so those are a real share).
+    let direct_write = target.texturing.is_none()
+        && target.polygon.stipple.is_none()
+        && (target.ops.depth.is_none() || early_depth.is_some())
+        && target.ops.only_writes_rgba(&target.fb);
 
     target.rows_visited += (row_hi - row_lo + 1) as u64;
     let (mut row_lo, mut row_hi) = (row_lo, row_hi);
@@ -443,6 +450,12 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
             target.span.reset(x as usize, y as usize, len);
             let any_alive = fill_span(target, first, &depth, &inv_w, &planes, x as f64 + 0.5, py, len, depth_bits, early_depth, perspective);
             if !any_alive {
+                target.span.len = 0;
+                x += len as i64;
+                continue;
+            }
+            if direct_write {
+                crate::fragment::write_plain_rgba(&mut target.fb, &target.span);
                 target.span.len = 0;
                 x += len as i64;
                 continue;
