@@ -44,6 +44,32 @@ use crate::vertex::attr;
 /// Most fragments in one span.
 pub const SPAN_MAX: usize = 64;
 
+/// Span loops that may compute past a span's end run over whole groups of
+/// this many fragments (SPAN_MAX is a multiple): a short span (sphere_1light
+/// averages 3 fragments) then costs one vector iteration per array instead
+/// of a scalar remainder loop. The lanes past `len` get values nothing reads.
+pub const LANES: usize = 8;
+
+/// `out[i] = f(i)` for every lane of the first `groups` groups of [`LANES`].
+#[inline(always)]
+pub fn lanes<T: Copy>(out: &mut [T; SPAN_MAX], groups: usize, f: impl Fn(usize) -> T) {
+    lanes_update(out, groups, |i, _| f(i));
+}
+
+/// `out[i] = f(i, out[i])` for every lane of the first `groups` groups.
+/// (Keep `f` one element-wise expression of lane i: the 8 lanes are
+/// unrolled and then vectorized across lanes; an expression that combines
+/// several arrays per lane, like packing four channels, gets vectorized
+/// across those arrays instead, lane by lane.)
+#[inline(always)]
+pub fn lanes_update<T: Copy>(out: &mut [T; SPAN_MAX], groups: usize, f: impl Fn(usize, T) -> T) {
+    for (g, chunk) in out.as_chunks_mut::<LANES>().0.iter_mut().enumerate().take(groups) {
+        for (j, o) in chunk.iter_mut().enumerate() {
+            *o = f(g * LANES + j, *o);
+        }
+    }
+}
+
 /// A run of fragments on one row, `x .. x + len`.
 pub struct Span {
     pub x: usize,
@@ -107,7 +133,8 @@ impl Span {
         self.x = x;
         self.y = y;
         self.len = len;
-        self.alive[..len].fill(true);
+        // Whole array: two vector stores, where a fill of `len` is a memset call.
+        self.alive = [true; SPAN_MAX];
         self.has_coverage = false;
         self.depth_tested = false;
     }
@@ -258,6 +285,24 @@ impl FragmentOps {
         process_span(self, fb, span, None);
     }
 
+    /// Whether a span these operations get, once its depth test (if any)
+    /// has run, only needs its colour converted and stored: no lighting,
+    /// colour sum, fog, alpha or stencil test, blending or logic op, all
+    /// four channels written, an RGBA buffer. [`write_plain_rgba`] then does
+    /// all of [`FragmentOps::process`] (coverage and texturing aside: the
+    /// caller knows it has none).
+    pub fn only_writes_rgba(&self, fb: &FramebufferView) -> bool {
+        self.phong.is_none()
+            && !self.color_sum
+            && self.fog.is_none()
+            && self.alpha.is_none()
+            && self.stencil.is_none()
+            && self.logic_op.is_none()
+            && self.blend.is_none()
+            && self.color_mask == [true; 4]
+            && fb.layout.format == crate::framebuffer::ColorFormat::Rgba
+    }
+
     /// [`FragmentOps::process`] with the draw's texturing (after lighting,
     /// before the colour sum and fog).
     #[inline]
@@ -293,7 +338,9 @@ fn process_span(ops: &FragmentOps, fb: &mut FramebufferView, span: &mut Span, te
         (None, Some(depth)) => depth_test(fb, span, depth),
         (None, None) => {}
     }
-    if (ops.alpha.is_some() || ops.stencil.is_some() || ops.depth.is_some()) && !span.any_alive() {
+    // A span whose depth test ran early was only handed on with survivors.
+    let may_have_died = ops.alpha.is_some() || ops.stencil.is_some() || (ops.depth.is_some() && !span.depth_tested);
+    if may_have_died && !span.any_alive() {
         return;
     }
     let plain_rgba = ops.logic_op.is_none()
@@ -364,7 +411,17 @@ pub(crate) fn depth_test(fb: &mut FramebufferView, span: &mut Span, test: DepthT
     let stored = fb.depth_span(span.x, span.y, span.len);
     // Branch-free bodies (select, not jump), one loop per function and mask.
     with_compare!(test.func, cmp => {
-        if test.write {
+        if test.write && span.len <= LANES {
+            // A short span in one scalar pass: the vector loops below would
+            // each run only their scalar remainder.
+            for i in 0..span.len {
+                let pass = span.alive[i] & cmp(span.depth[i], stored[i]);
+                if pass {
+                    stored[i] = span.depth[i];
+                }
+                span.alive[i] = pass;
+            }
+        } else if test.write {
             // The outcome as a u32 lane mask first: selecting u32 depths by a
             // bool array costs a pack and an unpack per vector.
             let len = span.len;
@@ -451,17 +508,23 @@ fn stencil_and_depth(fb: &mut FramebufferView, span: &mut Span, st: StencilTest,
 /// the four channel arrays and is selected against the stored pixel, all in
 /// vector lanes; the separate byte-per-channel conversion does not vectorize.
 #[inline(always)]
+pub fn write_plain_rgba(fb: &mut FramebufferView, span: &Span) {
+    write_rgba_direct(fb, span);
+}
+
+#[inline(always)]
 fn write_rgba_direct(fb: &mut FramebufferView, span: &Span) {
     let len = span.len;
     let row = fb.color_span(span.x, span.y, len);
-    let [r, g, b, a] = [0, 1, 2, 3].map(|ch| &span.attrs[attr::COLOR + ch]);
+    let c = attr::COLOR;
+    let (r, g, b, a) = (&span.attrs[c], &span.attrs[c + 1], &span.attrs[c + 2], &span.attrs[c + 3]);
+    // One channel at a time (see `lanes_update`).
     let mut words = [0u32; SPAN_MAX];
-    for i in 0..len {
-        words[i] = quantize_channel(r[i]) as u32
-            | (quantize_channel(g[i]) as u32) << 8
-            | (quantize_channel(b[i]) as u32) << 16
-            | (quantize_channel(a[i]) as u32) << 24;
-    }
+    let groups = len.div_ceil(LANES);
+    lanes(&mut words, groups, |i| quantize_channel(r[i]) as u32);
+    lanes_update(&mut words, groups, |i, w| w | (quantize_channel(g[i]) as u32) << 8);
+    lanes_update(&mut words, groups, |i, w| w | (quantize_channel(b[i]) as u32) << 16);
+    lanes_update(&mut words, groups, |i, w| w | (quantize_channel(a[i]) as u32) << 24);
     for ((px, &new), &alive) in row.chunks_exact_mut(4).zip(&words).zip(&span.alive) {
         let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
         px.copy_from_slice(&(if alive { new } else { old }).to_le_bytes());
