@@ -1,7 +1,8 @@
 //! Triangle rasterization with integer edge functions.
 //!
 //! In: three [`WindowVertex`]es and a [`RasterTarget`]. Out: one span per
-//! covered run of each row.
+//! covered run of each row, handed to the per-fragment operations (or, when
+//! all they would do is store the colour, written to the buffer directly).
 //!
 //! Vertices are snapped to 1/256 pixel; coverage is decided in 64-bit integer
 //! arithmetic, so it is exact and the same for both triangles of a shared edge.
