@@ -249,10 +249,16 @@ pub struct FramebufferView<'a> {
     pub stencil_bits: u32,
     band_shift: u32,
     stride: usize,
-    first: usize,
+    /// Per band of the framebuffer: its index in `bands` when this view owns
+    /// it, else `NOT_OWNED` (a load where `% stride` was an integer division
+    /// per row and per span).
+    slot: Vec<u32>,
     /// The owned bands, in band order.
     bands: Vec<Band<'a>>,
 }
+
+/// `FramebufferView::slot` of a band another view owns.
+const NOT_OWNED: u32 = u32::MAX;
 
 /// One band's memory: colour bytes from `color_start` of the whole colour
 /// memory, depth and stencil values from row `first_row`.
@@ -289,7 +295,7 @@ impl Framebuffer {
             stencil_bits,
             band_shift,
             stride: threads,
-            first: t,
+            slot: (0..band_count).map(|b| if b % threads == t { (b / threads) as u32 } else { NOT_OWNED }).collect(),
             bands: Vec::with_capacity(band_count / threads + 1),
         };
         let mut first = view(0);
@@ -342,7 +348,7 @@ impl<'a> FramebufferView<'a> {
     /// Whether this view may write row `y`.
     #[inline]
     pub fn owns_row(&self, y: usize) -> bool {
-        (y >> self.band_shift) % self.stride == self.first
+        self.slot.get(y >> self.band_shift).is_some_and(|&s| s != NOT_OWNED)
     }
 
     /// Whether this view owns any row of `lo..=hi`.
@@ -352,13 +358,13 @@ impl<'a> FramebufferView<'a> {
         if last_band - first_band + 1 >= self.stride {
             return true;
         }
-        (first_band..=last_band).any(|b| b % self.stride == self.first)
+        (first_band..=last_band).any(|b| self.slot.get(b).is_some_and(|&s| s != NOT_OWNED))
     }
 
     #[inline]
     fn band(&mut self, y: usize) -> &mut Band<'a> {
         debug_assert!(self.owns_row(y));
-        let index = (y >> self.band_shift) / self.stride;
+        let index = self.slot[y >> self.band_shift] as usize;
         &mut self.bands[index]
     }
 
