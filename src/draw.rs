@@ -260,11 +260,11 @@ impl Context {
             let threads = bands::threads_for_triangles(list.area, list.tris.len());
             let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
             let Some(fb) = self.framebuffer.as_mut() else { return };
-            bands::rasterize_in_bands(fb, threads, |view| {
-                let mut target = RasterTarget::new(view, ops, bounds, varyings);
+            bands::rasterize_lists(fb, std::slice::from_ref(&list), threads, |view, span| {
+                let mut target = RasterTarget::with_span(view, ops, bounds, varyings, span);
                 target.polygon = polygon_fill;
                 target.texturing = texturing.clone();
-                list.rasterize(&mut target);
+                target
             });
             self.recycle_lists(std::iter::once(list));
             return;

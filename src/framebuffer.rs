@@ -237,8 +237,8 @@ impl Framebuffer {
 ///
 /// The framebuffer is cut into bands of `band_rows` rows; a view owns either
 /// all of them (one thread) or every `stride`-th band starting at `first`
-/// (one of `stride` threads, interleaved so that each gets a fair share of a
-/// scene wherever its geometry lies). Owning disjoint slices, threads need
+/// (one of `stride` threads, interleaved; the banded rasterizer makes one
+/// view per band, `raster::bands`). Owning disjoint slices, threads need
 /// no locks, and each pixel is written by one thread in primitive order, so
 /// the picture is the same as with one thread.
 pub struct FramebufferView<'a> {

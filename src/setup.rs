@@ -203,11 +203,18 @@ impl TriangleList {
         }
     }
 
+    /// The vertices of triangle `i`.
+    #[inline]
+    pub fn triangle(&self, i: usize) -> Option<[&WindowVertex; 3]> {
+        let tri = self.tris.get(i)?;
+        Some([self.vertex(tri[0])?, self.vertex(tri[1])?, self.vertex(tri[2])?])
+    }
+
     /// Rasterizes every triangle into `target` (which drops the rows it does not own).
     pub fn rasterize(&self, target: &mut RasterTarget) {
-        for tri in &self.tris {
-            if let (Some(a), Some(b), Some(c)) = (self.vertex(tri[0]), self.vertex(tri[1]), self.vertex(tri[2])) {
-                triangle::rasterize(target, [a, b, c]);
+        for i in 0..self.tris.len() {
+            if let Some(v) = self.triangle(i) {
+                triangle::rasterize(target, v);
             }
         }
     }

@@ -1,22 +1,22 @@
-//! Rasterizing one draw on several threads.
+//! Rasterizing set-up triangles on several threads.
 //!
-//! In: a draw's processed vertices and a closure that sets up and rasterizes
-//! the whole draw into a [`FramebufferView`]. Out: the same closure run on
-//! one thread per view, each view owning interleaved bands of
-//! 2^[`BAND_SHIFT`] rows (`Framebuffer::band_views`).
+//! In: the `setup::TriangleList`s of one or more draws (filled triangles
+//! only, set up once on the calling thread) and the fragment state they are
+//! drawn with. Out: their fragments in the framebuffer, on as many threads
+//! as their summed area is worth ([`threads_for_triangles`]).
 //!
-//! Only draws that make nothing but filled triangles take this path. Setup
-//! runs once, on the calling thread, into a `setup::TriangleList`; then every
-//! thread rasterizes the whole list into its own view, skipping a triangle
-//! whose rows are all in other bands before any per-triangle work, and rows
-//! of other bands before any per-row work. Each pixel sees exactly the
-//! fragments, in the order, it would see with one thread: the picture does
-//! not depend on the thread count. Draws with many small primitives stay on
-//! one thread (see [`threads_for_draw`]).
+//! The triangles are binned by band of 2^[`BAND_SHIFT`] rows; the
+//! framebuffer is cut into one view per band (`Framebuffer::band_views`,
+//! disjoint slices); threads take bands from a shared queue and rasterize
+//! each band's bin in order with the bounds cut to its rows. Each pixel sees
+//! exactly the fragments, in the order, it would see with one thread: the
+//! picture does not depend on the thread count. Consecutive draws with the
+//! same fragment state wait together ([`PendingTriangles`]) so that meshes
+//! drawn strip by strip are shared out as a whole.
 
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock};
 
-use crate::fragment::FragmentOps;
+use crate::fragment::{FragmentOps, Span};
 use crate::framebuffer::{Framebuffer, FramebufferView};
 use crate::raster::triangle::PolygonFill;
 use crate::raster::{RasterTarget, Varyings};
@@ -192,34 +192,87 @@ pub fn worth_batching(pending: Option<&PendingTriangles>, area: f64, vertices: u
 impl PendingTriangles {
 
     /// Rasterizes every list in order, on as many threads as the batch is
-    /// worth; gives the lists back for reuse.
+    /// worth; gives the lists back for reuse. On several threads the
+    /// triangles are first binned by band (`bin_by_band`), and the threads
+    /// take bands one at a time from a shared queue, each band's triangles
+    /// in batch order: a thread the scheduler delays holds up one band, not
+    /// half the picture, and no thread looks at triangles outside its band.
     pub fn rasterize(self, fb: &mut Framebuffer) -> Vec<TriangleList> {
         let threads = threads_for_triangles(self.area, self.triangles);
         let key = self.key;
-        rasterize_in_bands(fb, threads, |view| {
-            let mut target = RasterTarget::new(view, key.ops, key.bounds, key.varyings);
+        rasterize_lists(fb, &self.lists, threads, |view, span| {
+            let mut target = RasterTarget::with_span(view, key.ops, key.bounds, key.varyings, span);
             target.polygon = key.polygon;
-            for list in &self.lists {
-                list.rasterize(&mut target);
-            }
+            target
         });
         self.lists
     }
 }
 
-/// Runs `rasterize` over the whole framebuffer on one thread, or once per
-/// band view on `threads` threads (this one included).
-pub fn rasterize_in_bands(fb: &mut Framebuffer, threads: usize, rasterize: impl Fn(FramebufferView<'_>) + Sync) {
+/// Rasterizes `lists` in order into `fb` on `threads` threads, into targets
+/// `make_target` makes from a view and a span. On one thread: one target
+/// over the whole framebuffer. On several: the triangles are binned by band
+/// (`bin_by_band`) and the threads take bands one at a time from a shared
+/// queue, each band's triangles in list order, the target's bounds cut to
+/// the band's rows: a thread the scheduler delays holds up one band, not a
+/// share of the picture, and no thread walks rows or triangles outside the
+/// band it holds.
+pub fn rasterize_lists<'fb, F>(fb: &'fb mut Framebuffer, lists: &[TriangleList], threads: usize, make_target: F)
+where
+    F: Fn(FramebufferView<'fb>, Box<Span>) -> RasterTarget<'fb> + Sync,
+{
     if threads <= 1 {
-        rasterize(fb.view());
+        let mut target = make_target(fb.view(), Box::default());
+        for list in lists {
+            list.rasterize(&mut target);
+        }
         return;
     }
-    let (own, others) = fb.band_views(BAND_SHIFT, threads);
-    let rasterize = &rasterize;
-    std::thread::scope(|scope| {
-        for view in others {
-            scope.spawn(move || rasterize(view));
+    let bins = bin_by_band(lists, fb.height);
+    let width = fb.width as i32;
+    let (first, others) = fb.band_views(BAND_SHIFT, bins.len());
+    let queue = Mutex::new(std::iter::once(first).chain(others).zip(&bins).enumerate());
+    let work = || {
+        let mut span = Box::default();
+        // A poisoned queue means another thread panicked: stop too.
+        while let Some((band, (view, bin))) = queue.lock().ok().and_then(|mut q| q.next()) {
+            let mut target = make_target(view, span);
+            let rows = Rect { x: 0, y: (band << BAND_SHIFT) as i32, width, height: 1 << BAND_SHIFT };
+            target.bounds = crate::draw::intersect(target.bounds, rows);
+            for &(list, tri) in bin {
+                if let Some(v) = lists[list as usize].triangle(tri as usize) {
+                    crate::raster::triangle::rasterize(&mut target, v);
+                }
+            }
+            span = target.into_span();
         }
-        rasterize(own);
+    };
+    std::thread::scope(|scope| {
+        for _ in 1..threads {
+            scope.spawn(work);
+        }
+        work();
     });
+}
+
+/// Per band of 2^`BAND_SHIFT` rows of a framebuffer `height` rows high: the
+/// (list, triangle) pairs whose rows reach into it, in batch order. A
+/// triangle's rows are taken from its vertices' window y, one row wider on
+/// each side than any pixel centre or pixel square it can cover.
+fn bin_by_band(lists: &[TriangleList], height: usize) -> Vec<Vec<(u32, u32)>> {
+    let bands = height.div_ceil(1 << BAND_SHIFT).max(1);
+    let mut bins = vec![Vec::new(); bands];
+    for (l, list) in lists.iter().enumerate() {
+        for t in 0..list.tris.len() {
+            let Some(v) = list.triangle(t) else { continue };
+            let lo = v[0].y.min(v[1].y).min(v[2].y) - 1.0;
+            let hi = v[0].y.max(v[1].y).max(v[2].y) + 1.0;
+            // Saturating casts: window coordinates are finite here.
+            let (lo, hi) = ((lo.max(0.0) as usize) >> BAND_SHIFT, (hi.max(0.0) as usize) >> BAND_SHIFT);
+            for bin in &mut bins[lo.min(bands - 1)..=hi.min(bands - 1)] {
+                bin.push((l as u32, t as u32));
+            }
+        }
+    }
+    bins
 }
