@@ -8,7 +8,8 @@
 //!   materials, normals and positions; fixed seed, our own xorshift PRNG —
 //!   no dependency needed for that): every channel of the production
 //!   per-vertex colour is within 0.5/255 of the f64 value (both clamped to
-//!   [0, 1]). Inputs within a hair of a discontinuity of the equation are
+//!   [0, 1]). `LightingSetup::shade` runs the batch code (a block of one
+//!   vertex: the vectorized loops and the polynomial powers). Inputs within a hair of a discontinuity of the equation are
 //!   counted and skipped (see `near_discontinuity`): there the f32 and the f64
 //!   evaluation can legitimately fall on different sides.
 //! - `phong_fragments_follow_the_interpolated_normal`: a large triangle drawn

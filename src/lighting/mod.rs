@@ -26,6 +26,12 @@
 //! loop chosen by one `match` per batch. The infinite-viewer half vector of a
 //! directional light is computed once per draw.
 //!
+//! Files: `block.rs` lights the vertices of a batch in blocks of up to 64
+//! lanes (structure of arrays, vectorized; [`LightingSetup::shade`] goes
+//! through it too), with the powers of `pow.rs`; the scalar equation below
+//! (`eval`, `accumulate`, with libm's powf) lights Phong fragments;
+//! `commands.rs` holds glLight, glMaterial and their queries.
+//!
 //! Choices where the spec leaves room, and where Mesa differs: docs/LIGHTING.md.
 
 use glam::{Vec3, Vec4};
@@ -37,7 +43,9 @@ use crate::state::lighting::*;
 use crate::transform::VertexTransform;
 use crate::vertex::{attr, ClipVertex, SubmittedVertex};
 
+mod block;
 mod commands;
+mod pow;
 
 
 /// The attenuation denominator is kept at or above this, so that a zero
@@ -271,15 +279,27 @@ impl LightingSetup {
         } else {
             *materials
         };
+        // A block of one vertex (eight lanes, all this vertex), through the batch code.
+        let lanes = |v: Vec3| v.to_array().map(|x| [x; block::BLOCK]);
+        let g = block::Geometry { eye: lanes(eye), normal: lanes(normal) };
+        let m = [block::MaterialLanes::splat(&m[0]), block::MaterialLanes::splat(&m[1])];
+        let z = [0.0; block::BLOCK];
+        let mut s = block::ShadedLanes { color: [[z; 4]; 2], specular: [[z; 3]; 2] };
         macro_rules! go {
             ($($l:literal $s:literal $t:literal)*) => {
                 match (self.local_viewer, self.specular, self.two_side) {
-                    $(($l, $s, $t) => self.eval::<$l, $s, $t>(&m, eye, normal),)*
+                    $(($l, $s, $t) => block::shade_block::<$l, $s, $t>(self, &g, &m, 8, &mut s),)*
                 }
             };
         }
         go!(false false false false false true false true false false true true
-            true false false true false true true true false true true true)
+            true false false true false true true true false true true true);
+        let face = |f: usize| {
+            let (c, sp) = (&s.color[f], &s.specular[f]);
+            (Vec4::new(c[0][0], c[1][0], c[2][0], c[3][0]), Vec4::new(sp[0][0], sp[1][0], sp[2][0], 0.0))
+        };
+        let ((front, front_specular), (back, back_specular)) = (face(0), face(1));
+        Shaded { front, front_specular, back, back_specular }
     }
 
     /// The equation for both faces (the back one only when `TWO`).
@@ -547,7 +567,7 @@ impl Context {
         macro_rules! go {
             ($($l:literal $s:literal $t:literal $c:literal)*) => {
                 match (setup.local_viewer, setup.specular, setup.two_side, setup.color_material.is_some()) {
-                    $(($l, $s, $t, $c) => self.shade_batch::<$l, $s, $t, $c>(&setup, xf, mode, vertices, out),)*
+                    $(($l, $s, $t, $c) => block::shade_batch::<$l, $s, $t, $c>(&setup, &self.lighting, &xf.normal, mode, vertices, out),)*
                 }
             };
         }
@@ -555,31 +575,6 @@ impl Context {
             false true false false false true false true false true true false false true true true
             true false false false true false false true true false true false true false true true
             true true false false true true false true true true true false true true true true)
-    }
-
-    fn shade_batch<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM: bool>(
-        &self,
-        setup: &LightingSetup,
-        xf: &VertexTransform,
-        mode: NormalMode,
-        vertices: &[SubmittedVertex],
-        out: &mut [ClipVertex],
-    ) {
-        let mut normals: Vec<Vec3> = vertices.iter().map(|v| xf.eye_normal(v.attribs.normal)).collect();
-        match mode {
-            NormalMode::AsIs => {}
-            NormalMode::Normalize => normals.iter_mut().for_each(|n| *n = normalize_or_zero(*n)),
-            NormalMode::Rescale(f) => normals.iter_mut().for_each(|n| *n *= f),
-        }
-        for ((v, o), n) in vertices.iter().zip(out.iter_mut()).zip(normals) {
-            let materials = self.lighting.materials_at(v.attribs.material);
-            let m = setup.resolve::<CM>(materials, v.attribs.color);
-            let s = setup.eval::<LOCAL, SPEC, TWO>(&m, eye_point(o), n);
-            o.set_vec4(attr::COLOR, s.front);
-            o.set_vec4(attr::BACK_COLOR, s.back);
-            o.set_vec4(attr::SPECULAR, s.front_specular);
-            o.set_vec4(attr::BACK_SPECULAR, s.back_specular);
-        }
     }
 }
 

@@ -1,0 +1,482 @@
+//! Per-vertex lighting of a batch, up to 64 vertices at a time.
+//!
+//! In: a batch of submitted vertices (object normal, colour, material
+//! snapshot index) with their eye positions in the `ClipVertex`es, the draw's
+//! [`LightingSetup`], normal matrix and normal mode. Out: `attr::COLOR`,
+//! `BACK_COLOR`, `SPECULAR`, `BACK_SPECULAR` of each `ClipVertex`.
+//!
+//! Vertices are taken in blocks of up to [`BLOCK`] as structure of arrays
+//! (one `[f32; 64]` per component, the count rounded up to a multiple of 8
+//! by repeating the last vertex); every step of the equation is a loop over
+//! the lanes with selects instead of branches, which LLVM's loop vectorizer
+//! turns into SSE (4 wide) or, in the AVX2+FMA builds `multiversion` makes,
+//! 8-wide code. The powers use [`super::pow`] instead of libm's `powf`.
+//! Measured on the way (callgrind, tori_8lights): blocks of exactly 8 lanes
+//! were vectorized only in part (LLVM unrolls such loops completely first,
+//! and the SLP vectorizer matched few of the unrolled bodies); and with the
+//! per-light loops inlined into the batch loop no loop of theirs was
+//! vectorized at all, so [`light_lanes`] and [`combine`] are multiversioned
+//! functions of their own (one dispatch per light and block).
+//!
+//! Everything per draw stays decided once per batch, as in the scalar
+//! equation: the light kinds (no attenuation for directional lights, no spot
+//! term at cutoff 180), the viewer model, whether any specular term exists
+//! (no power at all without it), two-sidedness and colour material are
+//! const parameters; the infinite-viewer half vector of a directional light
+//! is the setup's. The operations and their order are those of the scalar
+//! equation in `lighting/mod.rs` (which Phong shading still uses), so
+//! results differ from it only by the powers. Two rare cases leave the
+//! lanes: vectors whose |v|² under- or overflows f32 (then the block is
+//! redone by [`unit_and_length`]), and blocks whose vertices have different
+//! material snapshots (glMaterial inside glBegin/glEnd: then the materials
+//! are gathered lane by lane; a block of one snapshot is a broadcast).
+//!
+//! tori_8lights (62 400 vertices, 8 lights, two-sided, local viewer, colour
+//! material; callgrind, 1 thread): `shade_vertices` took 256.5 M
+//! instructions a frame vertex by vertex with libm's powf (frame 843.1 M),
+//! and takes 122.1 M in blocks (frame 710.1 M).
+
+use glam::{Mat3, Vec3, Vec4};
+
+use super::pow::pow;
+use super::{unit_and_length, LightingSetup, NormalMode, PreparedLight, MAX_WEIGHT, MIN_ATTENUATION_DENOMINATOR};
+use super::{DIRECTIONAL, DIRECTIONAL_SPOT, POSITIONAL, POSITIONAL_ATT, POSITIONAL_ATT_SPOT, POSITIONAL_SPOT};
+use crate::state::lighting::{ColorMaterialMode, LightingState, Material};
+use crate::vertex::{attr, ClipVertex, SubmittedVertex};
+
+/// Most vertices in one block.
+pub const BLOCK: usize = 64;
+
+/// Lane counts are rounded up to a multiple of this (the widest vector).
+const WIDTH: usize = 8;
+
+/// One value per lane.
+pub type Lanes = [f32; BLOCK];
+
+const ZERO: Lanes = [0.0; BLOCK];
+
+/// Eye positions and eye normals of a block.
+#[derive(Copy, Clone, Debug)]
+pub struct Geometry {
+    pub eye: [Lanes; 3],
+    pub normal: [Lanes; 3],
+}
+
+/// The material of one face for each lane.
+#[derive(Copy, Clone, Debug)]
+pub struct MaterialLanes {
+    pub emission: [Lanes; 3],
+    pub ambient: [Lanes; 3],
+    pub diffuse: [Lanes; 4],
+    pub specular: [Lanes; 3],
+    pub shininess: Lanes,
+}
+
+impl MaterialLanes {
+    pub fn splat(m: &Material) -> Self {
+        let s3 = |v: Vec4| [[v.x; BLOCK], [v.y; BLOCK], [v.z; BLOCK]];
+        Self {
+            emission: s3(m.emission),
+            ambient: s3(m.ambient),
+            diffuse: [[m.diffuse.x; BLOCK], [m.diffuse.y; BLOCK], [m.diffuse.z; BLOCK], [m.diffuse.w; BLOCK]],
+            specular: s3(m.specular),
+            shininess: [m.shininess; BLOCK],
+        }
+    }
+
+    fn set_lane(&mut self, i: usize, m: &Material) {
+        for c in 0..3 {
+            self.emission[c][i] = m.emission[c];
+            self.ambient[c][i] = m.ambient[c];
+            self.specular[c][i] = m.specular[c];
+        }
+        for c in 0..4 {
+            self.diffuse[c][i] = m.diffuse[c];
+        }
+        self.shininess[i] = m.shininess;
+    }
+
+    /// Colour material: the property `mode` tracks becomes `color`.
+    fn track(&mut self, mode: ColorMaterialMode, color: &[Lanes; 4]) {
+        let rgb = [color[0], color[1], color[2]];
+        match mode {
+            ColorMaterialMode::Emission => self.emission = rgb,
+            ColorMaterialMode::Ambient => self.ambient = rgb,
+            ColorMaterialMode::Diffuse => self.diffuse = *color,
+            ColorMaterialMode::Specular => self.specular = rgb,
+            ColorMaterialMode::AmbientAndDiffuse => {
+                self.ambient = rgb;
+                self.diffuse = *color;
+            }
+        }
+    }
+}
+
+/// The lit colours of a block, clamped: primary RGBA and secondary RGB
+/// (its alpha is 0) of the front (0) and back (1) face.
+#[derive(Copy, Clone, Debug)]
+pub struct ShadedLanes {
+    pub color: [[Lanes; 4]; 2],
+    pub specular: [[Lanes; 3]; 2],
+}
+
+/// Per-light sums Σ A_i (the same for both faces), Σ D_i and Σ S_i per face.
+struct Sums {
+    ambient: [Lanes; 3],
+    diffuse: [[Lanes; 3]; 2],
+    specular: [[Lanes; 3]; 2],
+}
+
+/// Lane-wise [`unit_and_length`] of the first `len` lanes of `v`: the same
+/// operations where |v|² is a normal finite f32, the scalar function for
+/// the lanes where it is not.
+#[inline(always)]
+fn unit_lanes(v: &[Lanes; 3], len: usize, unit: &mut [Lanes; 3], length: &mut Lanes) {
+    let len = len.min(BLOCK); // (no bounds checks in the loops)
+    let mut odd = false;
+    for i in 0..len {
+        let len2 = v[0][i] * v[0][i] + v[1][i] * v[1][i] + v[2][i] * v[2][i];
+        let l = len2.sqrt();
+        let r = 1.0 / l;
+        for c in 0..3 {
+            unit[c][i] = v[c][i] * r;
+        }
+        length[i] = l;
+        odd |= !(len2 >= f32::MIN_POSITIVE && len2 < f32::INFINITY);
+    }
+    if odd {
+        unit_lanes_cold(v, len, unit, length);
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn unit_lanes_cold(v: &[Lanes; 3], len: usize, unit: &mut [Lanes; 3], length: &mut Lanes) {
+    let len = len.min(BLOCK); // (no bounds checks in the loops)
+    for i in 0..len {
+        let (u, l) = unit_and_length(Vec3::new(v[0][i], v[1][i], v[2][i]));
+        for c in 0..3 {
+            unit[c][i] = u[c];
+        }
+        length[i] = l;
+    }
+}
+
+/// The sums of the first `len` lanes (the back face's only when `TWO`; `shininess` per face).
+#[inline(always)]
+fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+    setup: &LightingSetup,
+    g: &Geometry,
+    shininess: [&Lanes; 2],
+    len: usize,
+    sums: &mut Sums,
+) {
+    let len = len.min(BLOCK); // (no bounds checks in the loops)
+    let mut view = [ZERO, ZERO, [1.0; BLOCK]];
+    if LOCAL {
+        let mut unit = [ZERO; 3];
+        unit_lanes(&g.eye, len, &mut unit, &mut ZERO.clone());
+        for c in 0..3 {
+            for i in 0..len {
+                view[c][i] = -unit[c][i];
+            }
+        }
+    }
+    let k = &setup.kinds;
+    let l = &setup.lights;
+    macro_rules! kind {
+        ($kind:expr, $pos:literal, $att:literal, $spot:literal) => {
+            for light in &l[k[$kind].0 as usize..k[$kind].1 as usize] {
+                light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, &view, shininess, len, sums);
+            }
+        };
+    }
+    kind!(DIRECTIONAL, false, false, false);
+    kind!(DIRECTIONAL_SPOT, false, false, true);
+    kind!(POSITIONAL, true, false, false);
+    kind!(POSITIONAL_ATT, true, true, false);
+    kind!(POSITIONAL_SPOT, true, false, true);
+    kind!(POSITIONAL_ATT_SPOT, true, true, true);
+}
+
+/// Adds light `l`'s terms at each lane to `sums` (front, and back with −n
+/// when `TWO`): the scalar `accumulate`, with selects for its branches.
+/// A function of its own, compiled for AVX2 too: inlined into the whole
+/// batch loop, LLVM vectorized none of its loops.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+    l: &PreparedLight,
+    g: &Geometry,
+    view: &[Lanes; 3],
+    shininess: [&Lanes; 2],
+    len: usize,
+    sums: &mut Sums,
+) {
+    let len = len.min(BLOCK); // (no bounds checks in the loops)
+    let mut vp = [ZERO; 3];
+    let mut distance = ZERO;
+    if POS {
+        let mut d = [ZERO; 3];
+        for c in 0..3 {
+            for i in 0..len {
+                d[c][i] = l.position[c] - g.eye[c][i];
+            }
+        }
+        unit_lanes(&d, len, &mut vp, &mut distance);
+    }
+    let vp_at = |c: usize, i: usize| if POS { vp[c][i] } else { l.position[c] };
+    let mut factor = [1.0f32; BLOCK];
+    if ATT || SPOT {
+        let [k0, k1, k2] = l.attenuation;
+        let s = l.spot_direction;
+        for i in 0..len {
+            let mut f = 1.0;
+            if ATT {
+                let d = distance[i];
+                let denominator = k0 + k1 * d + k2 * d * d;
+                f = 1.0 / denominator.max(MIN_ATTENUATION_DENOMINATOR);
+            }
+            if SPOT {
+                let cos = ((-vp_at(0, i)) * s.x + (-vp_at(1, i)) * s.y + (-vp_at(2, i)) * s.z).max(0.0);
+                let p = pow(cos, l.spot_exponent);
+                f *= if cos >= l.spot_cos_cutoff { p } else { 0.0 };
+            }
+            factor[i] = f;
+        }
+    }
+    let mut half = [ZERO; 3];
+    if SPEC && (POS || LOCAL) {
+        let mut h = [ZERO; 3];
+        for c in 0..3 {
+            for i in 0..len {
+                h[c][i] = vp_at(c, i) + view[c][i];
+            }
+        }
+        unit_lanes(&h, len, &mut half, &mut ZERO.clone());
+    }
+    let half_at = |c: usize, i: usize| if POS || LOCAL { half[c][i] } else { l.half[c] };
+    let n = &g.normal;
+    for i in 0..len {
+        let f = factor[i];
+        for c in 0..3 {
+            sums.ambient[c][i] += f * l.ambient[c];
+        }
+        let n_dot_l = n[0][i] * vp_at(0, i) + n[1][i] * vp_at(1, i) + n[2][i] * vp_at(2, i);
+        let front = n_dot_l > 0.0;
+        let back = TWO && n_dot_l < 0.0;
+        // Selects, not products with a 0/1 mask: an infinite light colour
+        // must not turn an unlit lane's sum into NaN.
+        let w_front = (f * n_dot_l).min(MAX_WEIGHT);
+        for c in 0..3 {
+            let s = sums.diffuse[0][c][i];
+            sums.diffuse[0][c][i] = if front { s + w_front * l.diffuse[c] } else { s };
+        }
+        if TWO {
+            let w_back = (f * -n_dot_l).min(MAX_WEIGHT);
+            for c in 0..3 {
+                let s = sums.diffuse[1][c][i];
+                sums.diffuse[1][c][i] = if back { s + w_back * l.diffuse[c] } else { s };
+            }
+        }
+        if SPEC {
+            // The faces are lit by turns (n·VP > 0 or < 0): one power a lane.
+            let n_dot_h = n[0][i] * half_at(0, i) + n[1][i] * half_at(1, i) + n[2][i] * half_at(2, i);
+            let (x, y) = if back { ((-n_dot_h).max(0.0), shininess[1][i]) } else { (n_dot_h.max(0.0), shininess[0][i]) };
+            let w = (f * pow(x, y)).min(MAX_WEIGHT);
+            for c in 0..3 {
+                let s = sums.specular[0][c][i];
+                sums.specular[0][c][i] = if front { s + w * l.specular[c] } else { s };
+            }
+            if TWO {
+                for c in 0..3 {
+                    let s = sums.specular[1][c][i];
+                    sums.specular[1][c][i] = if back { s + w * l.specular[c] } else { s };
+                }
+            }
+        }
+    }
+}
+
+/// Clamps to [0, 1]; NaN becomes 0 (as the scalar `clamp01`).
+#[inline(always)]
+fn clamp01(x: f32) -> f32 {
+    x.max(0.0).min(1.0)
+}
+
+/// Keeps a sum within ±MAX_WEIGHT as glam's `Vec3::clamp` does (NaN → −MAX).
+#[inline(always)]
+fn cap(x: f32) -> f32 {
+    let x = if x > -MAX_WEIGHT { x } else { -MAX_WEIGHT };
+    if x < MAX_WEIGHT {
+        x
+    } else {
+        MAX_WEIGHT
+    }
+}
+
+/// Material × sums of face `f`, clamped (the scalar `combine`).
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn combine(setup: &LightingSetup, m: &MaterialLanes, s: &Sums, f: usize, len: usize, out: &mut ShadedLanes) {
+    let len = len.min(BLOCK); // (no bounds checks in the loops)
+    let model = setup.model_ambient;
+    for c in 0..3 {
+        for i in 0..len {
+            let base = m.emission[c][i] + m.ambient[c][i] * cap(model[c] + s.ambient[c][i]) + m.diffuse[c][i] * cap(s.diffuse[f][c][i]);
+            let spec = m.specular[c][i] * cap(s.specular[f][c][i]);
+            if setup.separate_specular {
+                out.color[f][c][i] = clamp01(base);
+                out.specular[f][c][i] = clamp01(spec);
+            } else {
+                out.color[f][c][i] = clamp01(base + spec);
+                out.specular[f][c][i] = 0.0;
+            }
+        }
+    }
+    for i in 0..len {
+        out.color[f][3][i] = clamp01(m.diffuse[3][i]);
+    }
+}
+
+/// Lights the first `len` lanes of a block: geometry `g`, materials per
+/// face `m` (colour material already applied), into `out`. Without `TWO`
+/// the back colours are the front ones.
+#[inline(always)]
+pub fn shade_block<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+    setup: &LightingSetup,
+    g: &Geometry,
+    m: &[MaterialLanes; 2],
+    len: usize,
+    out: &mut ShadedLanes,
+) {
+    let len = len.min(BLOCK); // (no bounds checks in the loops)
+    let mut sums = Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2] };
+    light_sums::<LOCAL, SPEC, TWO>(setup, g, [&m[0].shininess, &m[1].shininess], len, &mut sums);
+    combine(setup, &m[0], &sums, 0, len, out);
+    if TWO {
+        combine(setup, &m[1], &sums, 1, len, out);
+    } else {
+        out.color[1] = out.color[0];
+        out.specular[1] = out.specular[0];
+    }
+}
+
+fn splat_both(m: &[Material; 2]) -> [MaterialLanes; 2] {
+    [MaterialLanes::splat(&m[0]), MaterialLanes::splat(&m[1])]
+}
+
+/// Lights the vertices of a batch (see the module doc). `state` holds the
+/// materials and the material snapshots the vertices refer to.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+pub fn shade_batch<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM: bool>(
+    setup: &LightingSetup,
+    state: &LightingState,
+    normal_matrix: &Mat3,
+    mode: NormalMode,
+    vertices: &[SubmittedVertex],
+    out: &mut [ClipVertex],
+) {
+    let n = vertices.len().min(out.len());
+    if n == 0 {
+        return;
+    }
+    // Kept between blocks: the materials of the last block whose vertices
+    // shared one snapshot, and the block's arrays.
+    let mut materials_index = vertices[0].attribs.material;
+    let mut uniform = splat_both(state.materials_at(materials_index));
+    // Whether `m` holds `uniform` (colour material changes only the tracked property).
+    let mut m = uniform;
+    let mut m_is_uniform = true;
+    let mut g = Geometry { eye: [ZERO; 3], normal: [ZERO; 3] };
+    let mut color = [ZERO; 4];
+    let mut shaded = ShadedLanes { color: [[ZERO; 4]; 2], specular: [[ZERO; 3]; 2] };
+    for start in (0..n).step_by(BLOCK) {
+        let vs = &vertices[start..n.min(start + BLOCK)];
+        let os = &mut out[start..n.min(start + BLOCK)];
+        // Short blocks repeat their last vertex up to a multiple of WIDTH,
+        // so no lane meets an odd case.
+        let len = (vs.len().div_ceil(WIDTH) * WIDTH).min(BLOCK);
+        let lane = |i: usize| i.min(vs.len() - 1);
+        let mut raw = [ZERO; 3];
+        for i in 0..len {
+            let e = super::eye_point(&os[lane(i)]);
+            let normal = vs[lane(i)].attribs.normal;
+            for c in 0..3 {
+                g.eye[c][i] = e[c];
+                raw[c][i] = normal[c];
+            }
+        }
+        // The normal matrix as glam's Mat3 * Vec3 computes it.
+        let (x, y, z) = (normal_matrix.x_axis, normal_matrix.y_axis, normal_matrix.z_axis);
+        for c in 0..3 {
+            for i in 0..len {
+                g.normal[c][i] = x[c] * raw[0][i] + y[c] * raw[1][i] + z[c] * raw[2][i];
+            }
+        }
+        match mode {
+            NormalMode::AsIs => {}
+            NormalMode::Normalize => {
+                let mut unit = [ZERO; 3];
+                unit_lanes(&g.normal, len, &mut unit, &mut ZERO.clone());
+                g.normal = unit;
+            }
+            NormalMode::Rescale(f) => {
+                for c in 0..3 {
+                    for i in 0..len {
+                        g.normal[c][i] *= f;
+                    }
+                }
+            }
+        }
+        let first = vs[0].attribs.material;
+        let mixed = vs.iter().any(|v| v.attribs.material != first);
+        if mixed {
+            for i in 0..len {
+                let snapshot = state.materials_at(vs[lane(i)].attribs.material);
+                for f in 0..2 {
+                    m[f].set_lane(i, &snapshot[f]);
+                }
+            }
+            m_is_uniform = false;
+        } else {
+            if first != materials_index {
+                materials_index = first;
+                uniform = splat_both(state.materials_at(first));
+                m_is_uniform = false;
+            }
+            if !m_is_uniform {
+                m = uniform;
+                m_is_uniform = true;
+            }
+        }
+        if CM {
+            if let Some((faces, cm_mode)) = setup.color_material {
+                for i in 0..len {
+                    let c = vs[lane(i)].attribs.color;
+                    for ch in 0..4 {
+                        color[ch][i] = c[ch];
+                    }
+                }
+                for f in 0..2 {
+                    if faces[f] {
+                        m[f].track(cm_mode, &color);
+                    }
+                }
+            }
+        }
+        shade_block::<LOCAL, SPEC, TWO>(setup, &g, &m, len, &mut shaded);
+        let s = &shaded;
+        for (i, o) in os.iter_mut().enumerate() {
+            for f in 0..2 {
+                let at = [attr::COLOR, attr::BACK_COLOR][f];
+                for ch in 0..4 {
+                    o.attrs[at + ch] = s.color[f][ch][i];
+                }
+                let at = [attr::SPECULAR, attr::BACK_SPECULAR][f];
+                for ch in 0..3 {
+                    o.attrs[at + ch] = s.specular[f][ch][i];
+                }
+                o.attrs[at + 3] = 0.0;
+            }
+        }
+    }
+}
