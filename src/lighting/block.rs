@@ -34,7 +34,7 @@
 //! tori_8lights (62 400 vertices, 8 lights, two-sided, local viewer, colour
 //! material; callgrind, 1 thread): `shade_vertices` took 256.5 M
 //! instructions a frame vertex by vertex with libm's powf (frame 843.1 M),
-//! and takes 122.1 M in blocks (frame 710.1 M).
+//! and takes 97.4 M in blocks (frame 685.3 M); sphere_1light 3.6 → 1.9 M.
 
 use glam::{Mat3, Vec3, Vec4};
 
@@ -121,10 +121,80 @@ pub struct ShadedLanes {
 }
 
 /// Per-light sums Σ A_i (the same for both faces), Σ D_i and Σ S_i per face.
-struct Sums {
+pub struct Sums {
     ambient: [Lanes; 3],
     diffuse: [[Lanes; 3]; 2],
     specular: [[Lanes; 3]; 2],
+}
+
+/// The arrays one light of a block works in.
+pub struct Temps {
+    d: [Lanes; 3],
+    vp: [Lanes; 3],
+    distance: Lanes,
+    factor: Lanes,
+    h: [Lanes; 3],
+    half: [Lanes; 3],
+}
+
+/// Every array of a block, made once per thread and kept between batches
+/// (with the material broadcast, remade only when the materials or colour
+/// material change): zeroing and filling the 64-lane arrays for each batch
+/// made sphere_1light's lighting (short strips, one light) cost 4.0 M
+/// instructions instead of 3.6 M vertex by vertex; kept, it costs 1.9 M.
+/// Each lane a block uses is written before it is read.
+pub struct Scratch {
+    g: Geometry,
+    raw: [Lanes; 3],
+    color: [Lanes; 4],
+    shaded: ShadedLanes,
+    sums: Sums,
+    temps: Temps,
+    view: [Lanes; 3],
+    m: [MaterialLanes; 2],
+    /// What `m` is a broadcast of (materials and colour material), if anything.
+    m_of: Option<([Material; 2], Option<([bool; 2], ColorMaterialMode)>)>,
+}
+
+impl Scratch {
+    pub fn new() -> Box<Self> {
+        let m = MaterialLanes::splat(&Material::default());
+        Box::new(Self {
+            g: Geometry { eye: [ZERO; 3], normal: [ZERO; 3] },
+            raw: [ZERO; 3],
+            color: [ZERO; 4],
+            shaded: ShadedLanes { color: [[ZERO; 4]; 2], specular: [[ZERO; 3]; 2] },
+            sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2] },
+            temps: Temps { d: [ZERO; 3], vp: [ZERO; 3], distance: ZERO, factor: ZERO, h: [ZERO; 3], half: [ZERO; 3] },
+            view: [ZERO; 3],
+            m: [m, m],
+            m_of: None,
+        })
+    }
+}
+
+impl Scratch {
+    /// A block whose lanes are all one vertex (`LightingSetup::shade`).
+    pub fn set_single(&mut self, eye: Vec3, normal: Vec3, m: &[Material; 2]) {
+        self.g = Geometry { eye: eye.to_array().map(|x| [x; BLOCK]), normal: normal.to_array().map(|x| [x; BLOCK]) };
+        self.m = [MaterialLanes::splat(&m[0]), MaterialLanes::splat(&m[1])];
+        self.m_of = None;
+    }
+
+    /// Lane 0 of `shaded`: primary and secondary colour of front and back.
+    pub fn shaded_lane0(&self, two_side: bool) -> ([Vec4; 2], [Vec4; 2]) {
+        let s = &self.shaded;
+        let f = |f: usize| {
+            let (c, sp) = (&s.color[f], &s.specular[f]);
+            (Vec4::new(c[0][0], c[1][0], c[2][0], c[3][0]), Vec4::new(sp[0][0], sp[1][0], sp[2][0], 0.0))
+        };
+        let (front, back) = (f(0), f(if two_side { 1 } else { 0 }));
+        ([front.0, back.0], [front.1, back.1])
+    }
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Box<Scratch>> = std::cell::RefCell::new(Scratch::new());
 }
 
 /// Lane-wise [`unit_and_length`] of the first `len` lanes of `v`: the same
@@ -162,7 +232,8 @@ fn unit_lanes_cold(v: &[Lanes; 3], len: usize, unit: &mut [Lanes; 3], length: &m
     }
 }
 
-/// The sums of the first `len` lanes (the back face's only when `TWO`; `shininess` per face).
+/// The sums of the first `len` lanes into `sums` (the back face's only
+/// when `TWO`; `shininess` per face).
 #[inline(always)]
 fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     setup: &LightingSetup,
@@ -170,15 +241,24 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     shininess: [&Lanes; 2],
     len: usize,
     sums: &mut Sums,
+    view: &mut [Lanes; 3],
+    temps: &mut Temps,
 ) {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
-    let mut view = [ZERO, ZERO, [1.0; BLOCK]];
+    for i in 0..len {
+        for c in 0..3 {
+            sums.ambient[c][i] = 0.0;
+            for f in 0..2 {
+                sums.diffuse[f][c][i] = 0.0;
+                sums.specular[f][c][i] = 0.0;
+            }
+        }
+    }
     if LOCAL {
-        let mut unit = [ZERO; 3];
-        unit_lanes(&g.eye, len, &mut unit, &mut ZERO.clone());
+        unit_lanes(&g.eye, len, view, &mut temps.distance);
         for c in 0..3 {
             for i in 0..len {
-                view[c][i] = -unit[c][i];
+                view[c][i] = -view[c][i];
             }
         }
     }
@@ -187,7 +267,7 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     macro_rules! kind {
         ($kind:expr, $pos:literal, $att:literal, $spot:literal) => {
             for light in &l[k[$kind].0 as usize..k[$kind].1 as usize] {
-                light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, &view, shininess, len, sums);
+                light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums, temps);
             }
         };
     }
@@ -211,21 +291,20 @@ fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: 
     shininess: [&Lanes; 2],
     len: usize,
     sums: &mut Sums,
+    temps: &mut Temps,
 ) {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
-    let mut vp = [ZERO; 3];
-    let mut distance = ZERO;
+    let Temps { d, vp, distance, factor, h, half } = temps;
     if POS {
-        let mut d = [ZERO; 3];
         for c in 0..3 {
             for i in 0..len {
                 d[c][i] = l.position[c] - g.eye[c][i];
             }
         }
-        unit_lanes(&d, len, &mut vp, &mut distance);
+        unit_lanes(d, len, vp, distance);
     }
     let vp_at = |c: usize, i: usize| if POS { vp[c][i] } else { l.position[c] };
-    let mut factor = [1.0f32; BLOCK];
+    let view_at = |c: usize, i: usize| if LOCAL { view[c][i] } else { [0.0, 0.0, 1.0][c] };
     if ATT || SPOT {
         let [k0, k1, k2] = l.attenuation;
         let s = l.spot_direction;
@@ -244,20 +323,18 @@ fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: 
             factor[i] = f;
         }
     }
-    let mut half = [ZERO; 3];
     if SPEC && (POS || LOCAL) {
-        let mut h = [ZERO; 3];
         for c in 0..3 {
             for i in 0..len {
-                h[c][i] = vp_at(c, i) + view[c][i];
+                h[c][i] = vp_at(c, i) + view_at(c, i);
             }
         }
-        unit_lanes(&h, len, &mut half, &mut ZERO.clone());
+        unit_lanes(h, len, half, distance);
     }
     let half_at = |c: usize, i: usize| if POS || LOCAL { half[c][i] } else { l.half[c] };
     let n = &g.normal;
     for i in 0..len {
-        let f = factor[i];
+        let f = if ATT || SPOT { factor[i] } else { 1.0 };
         for c in 0..3 {
             sums.ambient[c][i] += f * l.ambient[c];
         }
@@ -337,31 +414,17 @@ fn combine(setup: &LightingSetup, m: &MaterialLanes, s: &Sums, f: usize, len: us
     }
 }
 
-/// Lights the first `len` lanes of a block: geometry `g`, materials per
-/// face `m` (colour material already applied), into `out`. Without `TWO`
-/// the back colours are the front ones.
+/// Lights the first `len` lanes of the block in `scratch` (geometry `g`,
+/// materials `m` with colour material applied) into `scratch.shaded`.
+/// Without `TWO` only the front colours are made (the back ones are them).
 #[inline(always)]
-pub fn shade_block<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
-    setup: &LightingSetup,
-    g: &Geometry,
-    m: &[MaterialLanes; 2],
-    len: usize,
-    out: &mut ShadedLanes,
-) {
-    let len = len.min(BLOCK); // (no bounds checks in the loops)
-    let mut sums = Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2] };
-    light_sums::<LOCAL, SPEC, TWO>(setup, g, [&m[0].shininess, &m[1].shininess], len, &mut sums);
-    combine(setup, &m[0], &sums, 0, len, out);
+pub fn shade_block<const LOCAL: bool, const SPEC: bool, const TWO: bool>(setup: &LightingSetup, scratch: &mut Scratch, len: usize) {
+    let Scratch { g, m, sums, temps, view, shaded, .. } = scratch;
+    light_sums::<LOCAL, SPEC, TWO>(setup, g, [&m[0].shininess, &m[1].shininess], len, sums, view, temps);
+    combine(setup, &m[0], sums, 0, len, shaded);
     if TWO {
-        combine(setup, &m[1], &sums, 1, len, out);
-    } else {
-        out.color[1] = out.color[0];
-        out.specular[1] = out.specular[0];
+        combine(setup, &m[1], sums, 1, len, shaded);
     }
-}
-
-fn splat_both(m: &[Material; 2]) -> [MaterialLanes; 2] {
-    [MaterialLanes::splat(&m[0]), MaterialLanes::splat(&m[1])]
 }
 
 /// Lights the vertices of a batch (see the module doc). `state` holds the
@@ -379,16 +442,21 @@ pub fn shade_batch<const LOCAL: bool, const SPEC: bool, const TWO: bool, const C
     if n == 0 {
         return;
     }
-    // Kept between blocks: the materials of the last block whose vertices
-    // shared one snapshot, and the block's arrays.
-    let mut materials_index = vertices[0].attribs.material;
-    let mut uniform = splat_both(state.materials_at(materials_index));
-    // Whether `m` holds `uniform` (colour material changes only the tracked property).
-    let mut m = uniform;
-    let mut m_is_uniform = true;
-    let mut g = Geometry { eye: [ZERO; 3], normal: [ZERO; 3] };
-    let mut color = [ZERO; 4];
-    let mut shaded = ShadedLanes { color: [[ZERO; 4]; 2], specular: [[ZERO; 3]; 2] };
+    SCRATCH.with(|scratch| shade_batch_in::<LOCAL, SPEC, TWO, CM>(setup, state, normal_matrix, mode, &vertices[..n], &mut out[..n], &mut scratch.borrow_mut()));
+}
+
+#[inline(always)]
+fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM: bool>(
+    setup: &LightingSetup,
+    state: &LightingState,
+    normal_matrix: &Mat3,
+    mode: NormalMode,
+    vertices: &[SubmittedVertex],
+    out: &mut [ClipVertex],
+    scratch: &mut Scratch,
+) {
+    let n = vertices.len().min(out.len());
+    let cm = if CM { setup.color_material } else { None };
     for start in (0..n).step_by(BLOCK) {
         let vs = &vertices[start..n.min(start + BLOCK)];
         let os = &mut out[start..n.min(start + BLOCK)];
@@ -396,7 +464,7 @@ pub fn shade_batch<const LOCAL: bool, const SPEC: bool, const TWO: bool, const C
         // so no lane meets an odd case.
         let len = (vs.len().div_ceil(WIDTH) * WIDTH).min(BLOCK);
         let lane = |i: usize| i.min(vs.len() - 1);
-        let mut raw = [ZERO; 3];
+        let Scratch { g, raw, color, temps, m, m_of, .. } = &mut *scratch;
         for i in 0..len {
             let e = super::eye_point(&os[lane(i)]);
             let normal = vs[lane(i)].attribs.normal;
@@ -407,18 +475,15 @@ pub fn shade_batch<const LOCAL: bool, const SPEC: bool, const TWO: bool, const C
         }
         // The normal matrix as glam's Mat3 * Vec3 computes it.
         let (x, y, z) = (normal_matrix.x_axis, normal_matrix.y_axis, normal_matrix.z_axis);
+        let target = if mode == NormalMode::Normalize { &mut temps.d } else { &mut g.normal };
         for c in 0..3 {
             for i in 0..len {
-                g.normal[c][i] = x[c] * raw[0][i] + y[c] * raw[1][i] + z[c] * raw[2][i];
+                target[c][i] = x[c] * raw[0][i] + y[c] * raw[1][i] + z[c] * raw[2][i];
             }
         }
         match mode {
             NormalMode::AsIs => {}
-            NormalMode::Normalize => {
-                let mut unit = [ZERO; 3];
-                unit_lanes(&g.normal, len, &mut unit, &mut ZERO.clone());
-                g.normal = unit;
-            }
+            NormalMode::Normalize => unit_lanes(&temps.d, len, &mut g.normal, &mut temps.distance),
             NormalMode::Rescale(f) => {
                 for c in 0..3 {
                     for i in 0..len {
@@ -428,50 +493,44 @@ pub fn shade_batch<const LOCAL: bool, const SPEC: bool, const TWO: bool, const C
             }
         }
         let first = vs[0].attribs.material;
-        let mixed = vs.iter().any(|v| v.attribs.material != first);
-        if mixed {
+        if vs.iter().any(|v| v.attribs.material != first) {
             for i in 0..len {
                 let snapshot = state.materials_at(vs[lane(i)].attribs.material);
                 for f in 0..2 {
                     m[f].set_lane(i, &snapshot[f]);
                 }
             }
-            m_is_uniform = false;
+            *m_of = None;
         } else {
-            if first != materials_index {
-                materials_index = first;
-                uniform = splat_both(state.materials_at(first));
-                m_is_uniform = false;
-            }
-            if !m_is_uniform {
-                m = uniform;
-                m_is_uniform = true;
+            let materials = state.materials_at(first);
+            if *m_of != Some((*materials, cm)) {
+                *m = [MaterialLanes::splat(&materials[0]), MaterialLanes::splat(&materials[1])];
+                *m_of = Some((*materials, cm));
             }
         }
-        if CM {
-            if let Some((faces, cm_mode)) = setup.color_material {
-                for i in 0..len {
-                    let c = vs[lane(i)].attribs.color;
-                    for ch in 0..4 {
-                        color[ch][i] = c[ch];
-                    }
-                }
-                for f in 0..2 {
-                    if faces[f] {
-                        m[f].track(cm_mode, &color);
-                    }
+        if let Some((faces, cm_mode)) = cm {
+            for i in 0..len {
+                let c = vs[lane(i)].attribs.color;
+                for ch in 0..4 {
+                    color[ch][i] = c[ch];
                 }
             }
-        }
-        shade_block::<LOCAL, SPEC, TWO>(setup, &g, &m, len, &mut shaded);
-        let s = &shaded;
-        for (i, o) in os.iter_mut().enumerate() {
             for f in 0..2 {
-                let at = [attr::COLOR, attr::BACK_COLOR][f];
+                if faces[f] {
+                    m[f].track(cm_mode, color);
+                }
+            }
+        }
+        shade_block::<LOCAL, SPEC, TWO>(setup, scratch, len);
+        let s = &scratch.shaded;
+        let back = if TWO { 1 } else { 0 };
+        for (i, o) in os.iter_mut().enumerate() {
+            for (at, f) in [(attr::COLOR, 0), (attr::BACK_COLOR, back)] {
                 for ch in 0..4 {
                     o.attrs[at + ch] = s.color[f][ch][i];
                 }
-                let at = [attr::SPECULAR, attr::BACK_SPECULAR][f];
+            }
+            for (at, f) in [(attr::SPECULAR, 0), (attr::BACK_SPECULAR, back)] {
                 for ch in 0..3 {
                     o.attrs[at + ch] = s.specular[f][ch][i];
                 }

@@ -280,26 +280,19 @@ impl LightingSetup {
             *materials
         };
         // A block of one vertex (eight lanes, all this vertex), through the batch code.
-        let lanes = |v: Vec3| v.to_array().map(|x| [x; block::BLOCK]);
-        let g = block::Geometry { eye: lanes(eye), normal: lanes(normal) };
-        let m = [block::MaterialLanes::splat(&m[0]), block::MaterialLanes::splat(&m[1])];
-        let z = [0.0; block::BLOCK];
-        let mut s = block::ShadedLanes { color: [[z; 4]; 2], specular: [[z; 3]; 2] };
+        let mut scratch = block::Scratch::new();
+        scratch.set_single(eye, normal, &m);
         macro_rules! go {
             ($($l:literal $s:literal $t:literal)*) => {
                 match (self.local_viewer, self.specular, self.two_side) {
-                    $(($l, $s, $t) => block::shade_block::<$l, $s, $t>(self, &g, &m, 8, &mut s),)*
+                    $(($l, $s, $t) => block::shade_block::<$l, $s, $t>(self, &mut scratch, 8),)*
                 }
             };
         }
         go!(false false false false false true false true false false true true
             true false false true false true true true false true true true);
-        let face = |f: usize| {
-            let (c, sp) = (&s.color[f], &s.specular[f]);
-            (Vec4::new(c[0][0], c[1][0], c[2][0], c[3][0]), Vec4::new(sp[0][0], sp[1][0], sp[2][0], 0.0))
-        };
-        let ((front, front_specular), (back, back_specular)) = (face(0), face(1));
-        Shaded { front, front_specular, back, back_specular }
+        let (c, sp) = scratch.shaded_lane0(self.two_side);
+        Shaded { front: c[0], front_specular: sp[0], back: c[1], back_specular: sp[1] }
     }
 
     /// The equation for both faces (the back one only when `TWO`).
