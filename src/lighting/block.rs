@@ -539,3 +539,80 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::lighting::Light;
+    use glam::Vec4;
+
+    /// A batch of 70 vertices (a full block and a short one) whose material
+    /// snapshot changes within blocks, with colour material, two-sided
+    /// lighting, a local viewer and GL_NORMALIZE: every vertex gets exactly
+    /// the colours `LightingSetup::shade` gives it on its own.
+    #[test]
+    fn batches_with_material_changes_equal_vertices_lit_one_by_one() {
+        let mut state = LightingState::default();
+        let mut spot = Light::initial(1);
+        spot.position = Vec4::new(1.0, 2.0, 1.0, 1.0);
+        spot.spot_cutoff = 60.0;
+        spot.spot_exponent = 7.5;
+        spot.spot_direction = Vec3::new(-0.2, -0.5, -1.0);
+        spot.attenuation = [1.0, 0.1, 0.02];
+        spot.specular = Vec4::new(0.9, 0.8, 0.7, 1.0);
+        state.lights[0] = Light::initial(0);
+        state.lights[1] = spot;
+        state.model.local_viewer = true;
+        state.model.two_side = true;
+        state.model.separate_specular = true;
+        let shiny = |s: f32, d: f32| Material { specular: Vec4::new(0.6, 0.5, 0.4, 1.0), diffuse: Vec4::new(d, 0.3, 0.2, 1.0), shininess: s, ..Material::default() };
+        state.materials = [shiny(30.0, 0.5), shiny(90.0, 0.1)];
+        state.material_log = vec![[shiny(5.0, 0.9), shiny(128.0, 0.4)], [shiny(0.0, 0.2), shiny(17.0, 0.7)]];
+        let mut enabled = [false; 8];
+        enabled[0] = true;
+        enabled[1] = true;
+        let setup = LightingSetup::new(&state, enabled, Some((crate::enums::Face::Front, ColorMaterialMode::AmbientAndDiffuse)));
+        let mut vertices = Vec::new();
+        let mut out = Vec::new();
+        for i in 0..BLOCK + 6 {
+            let t = i as f32 * 0.37;
+            let mut v = SubmittedVertex { position: Vec4::ZERO, attribs: Default::default() };
+            v.attribs.normal = Vec3::new(t.sin(), t.cos(), 0.3 * (2.0 * t).sin()) * 1.7;
+            v.attribs.color = Vec4::new(0.5 + 0.5 * t.sin(), 0.4, 0.3, 0.8);
+            // Mixed snapshots in the first block, one in the short second block.
+            v.attribs.material = if i < BLOCK { [0, 1, 2, 1, 1][i % 5] } else { 1 };
+            vertices.push(v);
+            let mut o = ClipVertex::ZERO;
+            o.eye = Vec4::new(t.cos(), 0.5 * t.sin(), -3.0 - t * 0.1, 1.0);
+            out.push(o);
+        }
+        // First one snapshot throughout (kept as the broadcast), then the
+        // mixed block, whose lanes must not be taken for that broadcast.
+        let mixed: Vec<u32> = vertices.iter().map(|v| v.attribs.material).collect();
+        vertices.iter_mut().for_each(|v| v.attribs.material = 1);
+        shade_batch::<true, true, true, true>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
+        check(&setup, &state, &vertices, &out);
+        vertices.iter_mut().zip(mixed).for_each(|(v, m)| v.attribs.material = m);
+        shade_batch::<true, true, true, true>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
+        check(&setup, &state, &vertices, &out);
+        // Another batch, one snapshot throughout (the kept broadcast is remade).
+        vertices.iter_mut().for_each(|v| v.attribs.material = 2);
+        shade_batch::<true, true, true, true>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
+        check(&setup, &state, &vertices, &out);
+        vertices.iter_mut().for_each(|v| v.attribs.material = 0);
+        shade_batch::<true, true, true, true>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
+        check(&setup, &state, &vertices, &out);
+        assert_ne!(out[0].attrs[attr::SPECULAR..attr::SPECULAR + 3], [0.0; 3]);
+    }
+
+    fn check(setup: &LightingSetup, state: &LightingState, vertices: &[SubmittedVertex], out: &[ClipVertex]) {
+        for (i, (v, o)) in vertices.iter().zip(out).enumerate() {
+            let want = setup.shade(state.materials_at(v.attribs.material), o.eye.truncate(), super::super::normalize_or_zero(v.attribs.normal), v.attribs.color);
+            let got = |at: usize| Vec4::from_slice(&o.attrs[at..at + 4]);
+            assert_eq!(got(attr::COLOR), want.front, "vertex {i}");
+            assert_eq!(got(attr::BACK_COLOR), want.back, "vertex {i}");
+            assert_eq!(got(attr::SPECULAR), want.front_specular, "vertex {i}");
+            assert_eq!(got(attr::BACK_SPECULAR), want.back_specular, "vertex {i}");
+        }
+    }
+}
