@@ -137,6 +137,9 @@ pub struct Temps {
     half: [Lanes; 3],
 }
 
+/// Colour material as the setup holds it: which faces, which property.
+type ColorMaterialFaces = Option<([bool; 2], ColorMaterialMode)>;
+
 /// Every array of a block, made once per thread and kept between batches
 /// (with the material broadcast, remade only when the materials or colour
 /// material change): zeroing and filling the 64-lane arrays for each batch
@@ -153,7 +156,7 @@ pub struct Scratch {
     view: [Lanes; 3],
     m: [MaterialLanes; 2],
     /// What `m` is a broadcast of (materials and colour material), if anything.
-    m_of: Option<([Material; 2], Option<([bool; 2], ColorMaterialMode)>)>,
+    m_of: Option<([Material; 2], ColorMaterialFaces)>,
 }
 
 impl Scratch {
@@ -212,7 +215,7 @@ fn unit_lanes(v: &[Lanes; 3], len: usize, unit: &mut [Lanes; 3], length: &mut La
             unit[c][i] = v[c][i] * r;
         }
         length[i] = l;
-        odd |= !(len2 >= f32::MIN_POSITIVE && len2 < f32::INFINITY);
+        odd |= !(f32::MIN_POSITIVE..f32::INFINITY).contains(&len2);
     }
     if odd {
         unit_lanes_cold(v, len, unit, length);

@@ -31,7 +31,7 @@ const SQRT_HALF_BITS: i32 = 0x3f35_04f3;
 const TWO_POW_23: f32 = 8_388_608.0;
 
 /// (2/ln 2)/(2j + 1): the series log2((1 + s)/(1 − s)) = Σ L_j s^(2j+1).
-const L1: f32 = 2.885_390_1;
+const L1: f32 = 2.885_39;
 const L3: f32 = 0.961_796_7;
 const L5: f32 = 0.577_078_04;
 const L7: f32 = 0.412_198_6;
