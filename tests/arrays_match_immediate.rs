@@ -8,6 +8,7 @@
 //! the array entry points.
 
 #[path = "support/pixels.rs"]
+#[allow(dead_code)]
 mod pixels;
 
 use fixedgl::arrays::{ArrayBatch, ClientArray, ClientMemory, ClientPointer};

@@ -11,9 +11,8 @@
 mod pixels;
 
 use fixedgl::consts::*;
-use fixedgl::context::{Context, Visual};
+use fixedgl::context::Context;
 use fixedgl::enums::{Capability, PrimitiveMode};
-use fixedgl::framebuffer::{ColorFormat, ColorLayout};
 use fixedgl::state::PixelStoreModes;
 use fixedgl::texture::object::TexParam;
 use fixedgl::texture::specify::TexImageArgs;
@@ -23,12 +22,7 @@ const W: usize = 64;
 const H: usize = 48;
 
 fn context() -> Context {
-    let mut c = Context::new(Visual { format: ColorFormat::Rgba, depth_bits: 24, stencil_bits: 0, accum_bits: 0 });
-    let layout = ColorLayout { format: ColorFormat::Rgba, width: W, height: H, row_length: W, y_up: true };
-    assert!(c.attach_drawable(Box::new(vec![0u8; W * H * 4]), layout));
-    c.matrix_mode(fixedgl::enums::MatrixMode::Projection).unwrap();
-    c.ortho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0).unwrap();
-    c.matrix_mode(fixedgl::enums::MatrixMode::Modelview).unwrap();
+    let mut c = pixels::window_context(W, H);
     // A 16 × 16 texture with all its levels, each level its own colours.
     let modes = PixelStoreModes::default();
     let mut size = 16;

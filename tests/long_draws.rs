@@ -8,21 +8,15 @@
 mod pixels;
 
 use fixedgl::consts::*;
-use fixedgl::context::{Context, Visual};
+use fixedgl::context::Context;
 use fixedgl::enums::{Capability, PrimitiveMode, ShadeModel};
-use fixedgl::framebuffer::{ColorFormat, ColorLayout};
 use glam::Vec4;
 
 const W: usize = 200;
 const H: usize = 160;
 
 fn context() -> Context {
-    let mut c = Context::new(Visual { format: ColorFormat::Rgba, depth_bits: 24, stencil_bits: 0, accum_bits: 0 });
-    let layout = ColorLayout { format: ColorFormat::Rgba, width: W, height: H, row_length: W, y_up: true };
-    assert!(c.attach_drawable(Box::new(vec![0u8; W * H * 4]), layout));
-    c.matrix_mode(fixedgl::enums::MatrixMode::Projection).unwrap();
-    c.ortho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0).unwrap();
-    c.matrix_mode(fixedgl::enums::MatrixMode::Modelview).unwrap();
+    let mut c = pixels::window_context(W, H);
     c.shade_model(ShadeModel::Flat).unwrap();
     c.set_capability(Capability::CullFace, true).unwrap();
     c.clear(GL_COLOR_BUFFER_BIT).unwrap();

@@ -1,8 +1,22 @@
-//! Reading a core-API context's colour buffer back in tests.
+//! A core-API context for tests: made with a window-sized projection, and
+//! its colour buffer read back.
 
 use fixedgl::consts::*;
-use fixedgl::context::Context;
+use fixedgl::context::{Context, Visual};
+use fixedgl::framebuffer::{ColorFormat, ColorLayout};
 use fixedgl::pixels::PixelFormat;
+
+/// An RGBA context drawing into a `w` × `h` buffer with a 24-bit depth
+/// buffer, object coordinates mapped to window pixels (glOrtho(0, w, 0, h)).
+pub fn window_context(w: usize, h: usize) -> Context {
+    let mut c = Context::new(Visual { format: ColorFormat::Rgba, depth_bits: 24, stencil_bits: 0, accum_bits: 0 });
+    let layout = ColorLayout { format: ColorFormat::Rgba, width: w, height: h, row_length: w, y_up: true };
+    assert!(c.attach_drawable(Box::new(vec![0u8; w * h * 4]), layout));
+    c.matrix_mode(fixedgl::enums::MatrixMode::Projection).unwrap();
+    c.ortho(0.0, w as f64, 0.0, h as f64, -1.0, 1.0).unwrap();
+    c.matrix_mode(fixedgl::enums::MatrixMode::Modelview).unwrap();
+    c
+}
 
 /// The whole `w` × `h` colour buffer as RGBA bytes, after finishing every
 /// deferred draw; fails the test if a GL error is pending.
