@@ -65,7 +65,6 @@ const S_NHUGE: usize = 9;
 const S_TINY: usize = 10;
 const S_IMAX: usize = 11;
 const S_IMIN: usize = 12;
-const S_COUNT: usize = 13;
 
 fn parse_api(text: &str) -> (Vec<Proto>, Vec<Proto>) {
     let mut gl = Vec::new();
