@@ -252,11 +252,7 @@ impl Context {
             // thread its triangles are worth, each thread with its own copy
             // of the draw's texturing stage.
             self.rasterize_pending();
-            let mut list = self.spare_lists.pop().unwrap_or_default();
-            let buffers = std::mem::take(&mut self.setup_buffers);
-            let mut setup = Setup::new(setup_state, processed, SetupOutput::Record(&mut list), buffers);
-            assemble(&mut setup);
-            self.setup_buffers = setup.finish();
+            let list = self.set_up_into_list(setup_state, processed, assemble);
             let threads = bands::threads_for_triangles(list.area, list.tris.len());
             let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
             let Some(fb) = self.framebuffer.as_mut() else { return };
@@ -287,11 +283,7 @@ impl Context {
         }
         // Setup now, on this thread; the triangles join the pending batch,
         // rasterized by every thread into its bands at the next flush.
-        let mut list = self.spare_lists.pop().unwrap_or_default();
-        let buffers = std::mem::take(&mut self.setup_buffers);
-        let mut setup = Setup::new(setup_state, processed, SetupOutput::Record(&mut list), buffers);
-        assemble(&mut setup);
-        self.setup_buffers = setup.finish();
+        let list = self.set_up_into_list(setup_state, processed, assemble);
         if self.pending_raster.as_ref().is_some_and(|p| p.key != key) {
             self.rasterize_pending();
         }
@@ -309,6 +301,17 @@ impl Context {
             let lists = pending.rasterize(fb);
             self.recycle_lists(lists);
         }
+    }
+
+    /// Sets up `processed` (primitives as `assemble` makes them) into a
+    /// triangle list, a kept one when there is one.
+    fn set_up_into_list(&mut self, state: SetupState, processed: &[ClipVertex], assemble: impl Fn(&mut Setup)) -> TriangleList {
+        let mut list = self.spare_lists.pop().unwrap_or_default();
+        let buffers = std::mem::take(&mut self.setup_buffers);
+        let mut setup = Setup::new(state, processed, SetupOutput::Record(&mut list), buffers);
+        assemble(&mut setup);
+        self.setup_buffers = setup.finish();
+        list
     }
 
     /// Keeps drawn triangle lists for their memory: a run's list holds a few
