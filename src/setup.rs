@@ -276,16 +276,20 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             draw_segment,
         };
         // One pass: each vertex's outcode and, inside the volume, its window form.
-        for (i, v) in vertices.iter().enumerate() {
-            let code = if v.clip.is_finite() && v.eye.is_finite() { setup.state.planes.outcode(v) } else { u32::MAX };
-            outcodes.push(code);
-            if projecting {
+        if projecting {
+            for (i, v) in vertices.iter().enumerate() {
+                let code = setup.vertex_outcode(v);
+                outcodes.push(code);
                 let slot = &mut projected[i];
                 if code == 0 {
                     setup.window_vertex_into(v, slot);
                 } else {
                     *slot = None;
                 }
+            }
+        } else {
+            for v in vertices {
+                outcodes.push(setup.vertex_outcode(v));
             }
         }
         setup.outcodes = outcodes;
@@ -302,6 +306,17 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             std::mem::swap(&mut list.projected, &mut projected);
         }
         SetupBuffers { outcodes: self.outcodes, projected }
+    }
+
+    /// Bit k set when `v` is outside clip plane k; all bits for a vertex
+    /// with a non-finite position.
+    #[inline(always)]
+    fn vertex_outcode(&self, v: &ClipVertex) -> u32 {
+        if v.clip.is_finite() && v.eye.is_finite() {
+            self.state.planes.outcode(v)
+        } else {
+            u32::MAX
+        }
     }
 
     /// Window x, y, z and 1/w of `v`, if it has them (w > 0, finite results).
