@@ -119,7 +119,7 @@ impl Context {
             return Ok(());
         }
         let value = if value.is_nan() { 0.0 } else { value };
-        let Some(fb) = self.framebuffer.as_mut() else { return Ok(()) };
+        let Some(fb) = self.framebuffer.get() else { return Ok(()) };
         let x0 = rect.x as usize;
         match op {
             AccumOp::Accum | AccumOp::Load => {

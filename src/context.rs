@@ -65,14 +65,10 @@ pub struct Context {
     pub spare_lists: Vec<crate::setup::TriangleList>,
     /// The span of the last draw rasterized at once, kept for its memory.
     pub span_pool: Option<Box<crate::fragment::Span>>,
-    /// The fragment state of a batch that grew big enough to tell and was
-    /// not worth threads: draws with it are drawn at once until the next
-    /// framebuffer access (no use recording them only to draw them on one
-    /// thread later, out of the cache).
-    pub unbatched_key: Option<crate::raster::bands::BatchKey>,
-    /// Set-up triangles of recent draws waiting to be rasterized on all cores
-    /// (`raster::bands::PendingTriangles`).
-    pub pending_raster: Option<crate::raster::bands::PendingTriangles>,
+    /// Set-up triangles of recent draws waiting to be rasterized, a batch
+    /// per fragment state, oldest first (`raster::bands::PendingTriangles`);
+    /// they go to the raster worker a chunk at a time (`Context::draw`).
+    pub pending_raster: Vec<crate::raster::bands::PendingTriangles>,
     pub lists: DisplayLists,
     /// Vertex-array state (client state, with the arrays' enables).
     pub arrays: ClientArrays,
@@ -82,8 +78,9 @@ pub struct Context {
     pub render: crate::render_mode::RenderModeState,
     /// The accumulation buffer and glClearAccum's value.
     pub accum: crate::accum::Accum,
-    /// The drawable; `None` until the context is first made current.
-    pub framebuffer: Option<Framebuffer>,
+    /// The framebuffer (none until the context is first made current),
+    /// here or away at the raster worker (`raster::worker`).
+    pub framebuffer: crate::raster::worker::Drawable,
     /// Whether the viewport and scissor were sized to a drawable yet.
     sized_to_drawable: bool,
     /// OSMESA_ROW_LENGTH (0: the drawable's width) and OSMESA_Y_UP.
@@ -116,14 +113,13 @@ impl Context {
             setup_buffers: Default::default(),
             spare_lists: Vec::new(),
             span_pool: None,
-            unbatched_key: None,
-            pending_raster: None,
+            pending_raster: Vec::new(),
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),
             attrib: AttribStacks::default(),
             render: Default::default(),
             accum: Default::default(),
-            framebuffer: None,
+            framebuffer: Default::default(),
             sized_to_drawable: false,
             osmesa_row_length: 0,
             osmesa_y_up: true,
@@ -179,8 +175,6 @@ impl Context {
     pub fn framebuffer_access(&mut self) -> GlResult {
         self.state_change()?;
         self.rasterize_pending();
-        // A new frame, most often: batches get another chance.
-        self.unbatched_key = None;
         Ok(())
     }
 
@@ -198,16 +192,14 @@ impl Context {
         }
         self.accum.resize(self.visual.accum_bits > 0, layout.width, layout.height);
         // Keep depth and stencil contents when the same-sized drawable is rebound.
-        if let Some(old) = self.framebuffer.take() {
+        let mut fb = fb;
+        if let Some(old) = self.framebuffer.get() {
             if old.width == fb.width && old.height == fb.height {
-                let mut fb = fb;
-                fb.depth = old.depth;
-                fb.stencil = old.stencil;
-                self.framebuffer = Some(fb);
-                return true;
+                fb.depth = std::mem::take(&mut old.depth);
+                fb.stencil = std::mem::take(&mut old.stencil);
             }
         }
-        self.framebuffer = Some(fb);
+        self.framebuffer.replace(fb);
         true
     }
 

@@ -174,7 +174,7 @@ impl Context {
     }
 
     fn draw_assembled(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], mesh_row: bool) {
-        if vertices.is_empty() || self.framebuffer.is_none() {
+        if vertices.is_empty() || self.framebuffer.shape().is_none() {
             return;
         }
         match run_split(mode).filter(|_| !mesh_row && vertices.len() > RUN_VERTICES) {
@@ -226,18 +226,9 @@ impl Context {
         let makes_only_triangles = !unfilled && !matches!(mode, PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop);
         let area = bands::estimated_area(processed, &setup_state.viewport, bounds);
         let key = bands::BatchKey { ops, bounds, varyings, polygon: polygon_fill };
-        let batched = makes_only_triangles
-            && tex_varyings.is_none()
-            && if self.unbatched_key == Some(key) {
-                // Unless this draw alone is worth threads.
-                bands::threads_for(area, processed.len()) > 1
-            } else {
-                let worth = bands::worth_batching(self.pending_raster.as_ref(), area, processed.len());
-                if !worth && self.pending_raster.as_ref().is_some_and(|p| p.key == key) {
-                    self.unbatched_key = Some(key);
-                }
-                worth
-            };
+        // With a raster worker, filled untextured triangles are set up here
+        // and rasterized there while this thread goes on with the next draws.
+        let batched = makes_only_triangles && tex_varyings.is_none() && bands::max_threads() > 1;
         let assemble = |setup: &mut Setup| {
             let clipped = setup.outcodes.iter().any(|&c| c != 0);
             let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
@@ -255,7 +246,7 @@ impl Context {
             let list = self.set_up_into_list(setup_state, processed, assemble);
             let threads = bands::threads_for_triangles(list.area, list.tris.len());
             let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
-            let Some(fb) = self.framebuffer.as_mut() else { return };
+            let Some(fb) = self.framebuffer.get() else { return };
             bands::rasterize_lists(fb, std::slice::from_ref(&list), threads, |view, span| {
                 let mut target = RasterTarget::with_span(view, ops, bounds, varyings, span);
                 target.polygon = polygon_fill;
@@ -269,7 +260,7 @@ impl Context {
             // Drawn now, in order after whatever waits.
             self.rasterize_pending();
             let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
-            let Some(fb) = self.framebuffer.as_mut() else { return };
+            let Some(fb) = self.framebuffer.get() else { return };
             let span = self.span_pool.take().unwrap_or_default();
             let mut target = RasterTarget::with_span(fb.view(), ops, bounds, varyings, span);
             target.polygon = polygon_fill;
@@ -281,26 +272,55 @@ impl Context {
             self.span_pool = Some(target.into_span());
             return;
         }
-        // Setup now, on this thread; the triangles join the pending batch,
-        // rasterized by every thread into its bands at the next flush.
+        // Setup now, on this thread; the triangles join the pending batch of
+        // their fragment state, and the batches go to the raster worker a
+        // chunk at a time: at once when it is idle, or when they are too big
+        // to wait any longer.
         let list = self.set_up_into_list(setup_state, processed, assemble);
-        if self.pending_raster.as_ref().is_some_and(|p| p.key != key) {
-            self.rasterize_pending();
+        match self.pending_raster.last_mut() {
+            Some(pending) if pending.key == key => pending.add(list, processed.len()),
+            _ => {
+                let mut pending = bands::PendingTriangles::new(key);
+                pending.add(list, processed.len());
+                self.pending_raster.push(pending);
+            }
         }
-        let pending = self.pending_raster.get_or_insert_with(|| bands::PendingTriangles::new(key));
-        pending.add(list, processed.len());
-        if pending.is_full() {
-            self.rasterize_pending();
+        let waiting: usize = self.pending_raster.iter().map(|p| p.vertices()).sum();
+        if waiting >= bands::MAX_PENDING_VERTICES || (waiting >= DISPATCH_VERTICES && !self.framebuffer.busy()) {
+            self.dispatch_pending();
         }
     }
 
-    /// Rasterizes the pending batch of triangles, on as many threads as it is worth.
-    pub fn rasterize_pending(&mut self) {
-        let Some(pending) = self.pending_raster.take() else { return };
-        if let Some(fb) = self.framebuffer.as_mut() {
-            let lists = pending.rasterize(fb);
-            self.recycle_lists(lists);
+    /// Sends the pending batches to the raster worker, which rasterizes them
+    /// on the threads this one leaves free.
+    fn dispatch_pending(&mut self) {
+        let batches = std::mem::take(&mut self.pending_raster);
+        let threads = (bands::max_threads() - 1).max(1);
+        if let Err(batches) = self.framebuffer.send(batches, threads) {
+            self.rasterize_here(batches);
         }
+        let returned = std::mem::take(&mut self.framebuffer.returned);
+        self.recycle_lists(returned);
+    }
+
+    /// Rasterizes all pending triangles, waiting for the raster worker to
+    /// finish what it was sent first: afterwards the framebuffer holds every
+    /// fragment drawn so far.
+    pub fn rasterize_pending(&mut self) {
+        let batches = std::mem::take(&mut self.pending_raster);
+        self.rasterize_here(batches);
+        let returned = std::mem::take(&mut self.framebuffer.returned);
+        self.recycle_lists(returned);
+    }
+
+    /// Rasterizes `batches` on this thread and as many more as each is worth.
+    fn rasterize_here(&mut self, batches: Vec<bands::PendingTriangles>) {
+        let Some(fb) = self.framebuffer.get() else { return };
+        let mut lists = Vec::new();
+        for batch in batches {
+            lists.extend(batch.rasterize(fb));
+        }
+        self.recycle_lists(lists);
     }
 
     /// Sets up `processed` (primitives as `assemble` makes them) into a
@@ -373,7 +393,7 @@ impl Context {
 
     /// The rectangle fragments may be written in: the framebuffer, cut by the scissor box.
     pub fn fragment_bounds(&self) -> Rect {
-        let Some(fb) = self.framebuffer.as_ref() else {
+        let Some(fb) = self.framebuffer.shape() else {
             return Rect { x: 0, y: 0, width: 0, height: 0 };
         };
         let full = fb.bounds();
@@ -392,6 +412,12 @@ impl Context {
 /// Mesa splits long draws too (its vertex buffer wraps); like it, the quad
 /// diagonal (`primitive::QuadDiagonal`) is then chosen per run.
 const RUN_VERTICES: usize = 1020;
+
+/// Set-up vertices that wait for an idle raster worker: small enough that
+/// the worker starts soon after the first draws of a frame and the lists
+/// it reads are still in the cache, large enough that handing them over
+/// (a channel message and a thread wake-up) is a small part of their cost.
+const DISPATCH_VERTICES: usize = 4096;
 
 /// Triangle lists kept for reuse: enough for the largest pending batch
 /// (`bands::MAX_PENDING_VERTICES` / `RUN_VERTICES` = 128 runs).

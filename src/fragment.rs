@@ -232,7 +232,7 @@ impl FragmentOps {
         use crate::enums::Capability as C;
         let on = |cap| ctx.enabled.contains(cap);
         let f = &ctx.fragment;
-        let (depth_bits, stencil_bits) = ctx.framebuffer.as_ref().map_or((0, 0), |fb| (fb.depth_bits, fb.stencil_bits));
+        let (depth_bits, stencil_bits) = ctx.framebuffer.shape().map_or((0, 0), |fb| (fb.depth_bits, fb.stencil_bits));
         let depth = (depth_bits > 0 && on(C::DepthTest)).then_some(DepthTest { func: f.depth_func, write: f.depth_mask });
         let stencil = (stencil_bits > 0 && on(C::StencilTest)).then(|| {
             let s = &f.stencil;
@@ -1019,7 +1019,7 @@ mod commands {
             }
             let state = self.fragment;
             let stencil_mask = state.stencil.write_mask as u8;
-            let Some(fb) = self.framebuffer.as_mut() else { return Ok(()) };
+            let Some(fb) = self.framebuffer.get() else { return Ok(()) };
             if mask & GL_COLOR_BUFFER_BIT != 0 && state.draw_buffer != GL_NONE {
                 let c = state.clear_color.to_array().map(quantize_channel);
                 fb.clear_color(rect, c, state.color_mask);

@@ -116,7 +116,7 @@ impl Context {
         let r = &self.raster;
         let f = &self.fragment;
         let c = &self.current;
-        let fb = self.framebuffer.as_ref();
+        let fb = self.framebuffer.shape();
         let has_alpha = self.visual.format.offsets().1.is_some();
         let pack = &self.pixel_store.pack;
         let unpack = &self.pixel_store.unpack;

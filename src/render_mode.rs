@@ -310,7 +310,7 @@ impl Context {
     /// culling and polygon mode go to the mode's recorder.
     pub fn record_primitives(&mut self, mode: PrimitiveMode, vertices: &[ClipVertex]) {
         let state = SetupState::new(self);
-        let height = self.framebuffer.as_ref().map_or(0, |fb| fb.height);
+        let height = self.framebuffer.shape().map_or(0, |fb| fb.height);
         match self.render.mode {
             RenderMode::Render => {}
             RenderMode::Select => Unrasterized::new(&state, height, vertices, &mut self.render.select).assemble(mode),

@@ -378,7 +378,7 @@ fn draw_triangle(model: ShadeModel) -> Vec<[u8; 4]> {
     }
     ctx.end().unwrap();
     ctx.finish().unwrap();
-    let fb = ctx.framebuffer.as_ref().unwrap();
+    let fb = ctx.framebuffer.get().unwrap();
     (0..H).flat_map(|y| (0..W).map(move |x| (x, y))).map(|(x, y)| fb.read_rgba(x, y)).collect()
 }
 

@@ -153,7 +153,7 @@ fn rgba_of(values: &[f64], format: u32) -> [f64; 4] {
 }
 
 fn framebuffer_pixels(c: &Context) -> Vec<[u8; 4]> {
-    let fb = c.framebuffer.as_ref().unwrap();
+    let fb = c.framebuffer.here().unwrap();
     (0..H).flat_map(|y| (0..W).map(move |x| (x, y))).map(|(x, y)| fb.read_rgba(x, y)).collect()
 }
 
@@ -257,7 +257,7 @@ fn depth_in_every_type() {
         }
         clear(&mut c);
         c.draw_pixels(W as i32, H as i32, GL_DEPTH_COMPONENT, ty, &bytes, &tight()).unwrap();
-        let fb = c.framebuffer.as_ref().unwrap();
+        let fb = c.framebuffer.get().unwrap();
         let max = 16777215.0f32;
         let stored: Vec<u32> = (0..H).flat_map(|y| (0..W).map(move |x| (x, y))).map(|(x, y)| fb.depth[y * 16 + x]).collect();
         for (i, (&s, &e)) in stored.iter().zip(&expected).enumerate() {
@@ -444,7 +444,7 @@ fn transfer_applies_to_drawn_indices_and_depth() {
     c.pixel_transfer(GL_DEPTH_BIAS, 0.25).unwrap();
     let depth: Vec<u8> = (0..W * H).flat_map(|_| 0.75f32.to_ne_bytes()).collect();
     c.draw_pixels(W as i32, H as i32, GL_DEPTH_COMPONENT, GL_FLOAT, &depth, &tight()).unwrap();
-    assert_eq!(c.framebuffer.as_ref().unwrap().depth[0], (0.625f32 * 16777215.0).round_ties_even() as u32);
+    assert_eq!(c.framebuffer.get().unwrap().depth[0], (0.625f32 * 16777215.0).round_ties_even() as u32);
     c.pixel_transfer(GL_DEPTH_SCALE, 1.0).unwrap();
     c.pixel_transfer(GL_DEPTH_BIAS, 0.0).unwrap();
     // LSB_FIRST bitmaps of colour indices: bit 0 of each byte is the first pixel.

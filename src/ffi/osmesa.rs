@@ -204,7 +204,7 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
                 _ => c.record(Err(crate::error::GlError::InvalidEnum)),
             }
             let (row_length, y_up) = (c.osmesa_row_length, c.osmesa_y_up);
-            if let Some(fb) = c.framebuffer.as_mut() {
+            if let Some(fb) = c.framebuffer.get() {
                 let mut layout = fb.layout;
                 layout.row_length = row_length.max(layout.width);
                 layout.y_up = y_up;
@@ -221,7 +221,7 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
     }
     let answer = guard(|| {
         context::with_current(|c| {
-            let fb = c.framebuffer.as_ref();
+            let fb = c.framebuffer.shape();
             match pname as u32 {
                 OSMESA_WIDTH => fb.map(|f| f.width as GLint),
                 OSMESA_HEIGHT => fb.map(|f| f.height as GLint),
@@ -278,7 +278,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     let found = unsafe {
         with_context(ctx, |c| {
             c.flush_vertices();
-            let fb = c.framebuffer.as_mut()?;
+            let fb = c.framebuffer.get()?;
             if fb.depth.is_empty() {
                 return None;
             }
@@ -319,7 +319,7 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
         with_context(ctx, |c| {
             c.flush_vertices();
             let f = osmesa_format(c.visual.format) as GLint;
-            let fb = c.framebuffer.as_mut()?;
+            let fb = c.framebuffer.get()?;
             Some((fb.width as GLint, fb.height as GLint, f, fb.color_bytes_mut().as_mut_ptr() as *mut c_void))
         })
     };

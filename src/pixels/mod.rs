@@ -160,7 +160,7 @@ impl Context {
     }
 
     fn check_buffers(&self, format: Format) -> GlResult {
-        let (depth, stencil) = self.framebuffer.as_ref().map_or((self.visual.depth_bits, self.visual.stencil_bits), |fb| (fb.depth_bits, fb.stencil_bits));
+        let (depth, stencil) = self.framebuffer.shape().map_or((self.visual.depth_bits, self.visual.stencil_bits), |fb| (fb.depth_bits, fb.stencil_bits));
         match format {
             Format::DepthComponent if depth == 0 => Err(GlError::InvalidOperation),
             Format::StencilIndex if stencil == 0 => Err(GlError::InvalidOperation),
@@ -180,7 +180,7 @@ impl Context {
             return Ok(());
         }
         let layout = ImageLayout::new(modes, f, w, h);
-        if layout.is_empty() || !self.raster_pos.valid || self.framebuffer.is_none() {
+        if layout.is_empty() || !self.raster_pos.valid || self.framebuffer.shape().is_none() {
             return Ok(());
         }
         if bytes.len() < layout.len() {
@@ -240,7 +240,7 @@ impl Context {
         let rp = self.raster_pos;
         let zoom = self.pixel_transfer.zoom;
         let texturing = crate::texture::Texturing::for_raster_pos(&self.texture, &rp);
-        if let Some(fb) = self.framebuffer.as_mut() {
+        if let Some(fb) = self.framebuffer.get() {
             rect::draw_image(fb, ops, texturing, bounds, &rp, zoom, image);
         }
     }
@@ -257,7 +257,7 @@ impl Context {
         let rp = self.raster_pos;
         let zoom = self.pixel_transfer.zoom;
         let write_mask = self.fragment.stencil.write_mask as u8;
-        if let Some(fb) = self.framebuffer.as_mut() {
+        if let Some(fb) = self.framebuffer.get() {
             rect::draw_stencil(fb, bounds, &rp, zoom, w, h, values, present, write_mask);
         }
     }
@@ -281,7 +281,7 @@ impl Context {
         self.check_read_buffer(f.format)?;
         let modes = self.pixel_store.pack;
         let layout = ImageLayout::new(&modes, f, w, h);
-        let Some(fb) = self.framebuffer.as_ref() else { return Ok(()) };
+        let Some(fb) = self.framebuffer.get() else { return Ok(()) };
         if layout.is_empty() {
             return Ok(());
         }
@@ -355,7 +355,7 @@ impl Context {
             return Ok(());
         }
         check_image_size(w, h)?;
-        let Some(fb) = self.framebuffer.as_ref() else { return Ok(()) };
+        let Some(fb) = self.framebuffer.get() else { return Ok(()) };
         let t = &self.pixel_transfer;
         let mut present = Vec::with_capacity(w * h);
         let mut colors = Vec::new();
@@ -432,7 +432,7 @@ impl Context {
             let ops = self.pixel_fragment_ops();
             let bounds = self.fragment_bounds();
             let texturing = crate::texture::Texturing::for_raster_pos(&self.texture, &rp);
-            if let Some(fb) = self.framebuffer.as_mut() {
+            if let Some(fb) = self.framebuffer.get() {
                 rect::draw_bitmap(fb, ops, texturing, bounds, &rp, origin, w, h, &bits);
             }
         }

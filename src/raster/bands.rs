@@ -165,32 +165,14 @@ impl PendingTriangles {
     pub fn is_full(&self) -> bool {
         self.vertices >= MAX_PENDING_VERTICES
     }
-}
 
-/// Whether a draw should join the pending batch rather than be rasterized at
-/// once: a large draw that would stay on one thread by itself gains nothing
-/// from waiting, and its set-up vertices would only grow the memory the
-/// batch holds (the 131 072 tiny triangles benchmark: 115 ms a frame
-/// recorded, against 96 ms drawn at once).
-///
-/// The batch counts with it: once a growing batch holds enough vertices to
-/// tell and would still stay on one thread (a finely tessellated mesh of
-/// small triangles: the cost-curve sphere at 131 584 vertices took 195 ns a
-/// vertex batched against 132 drawn at once), the draws are drawn at once.
-pub fn worth_batching(pending: Option<&PendingTriangles>, area: f64, vertices: usize) -> bool {
-    if max_threads() == 1 {
-        return false;
-    }
-    match pending {
-        // A batch big enough to tell: its own triangles decide.
-        Some(p) if p.vertices >= MAX_PENDING_VERTICES / 8 => threads_for_triangles(p.area, p.triangles) > 1,
-        Some(p) => p.vertices + vertices < MAX_PENDING_VERTICES / 8 || threads_for(p.area + area, p.vertices + vertices) > 1,
-        None => vertices < MAX_PENDING_VERTICES / 8 || threads_for(area, vertices) > 1,
+    /// The set-up vertices the batch holds.
+    pub fn vertices(&self) -> usize {
+        self.vertices
     }
 }
 
 impl PendingTriangles {
-
     /// Rasterizes every list in order, on as many threads as the batch is
     /// worth; gives the lists back for reuse. On several threads the
     /// triangles are first binned by band (`bin_by_band`), and the threads
@@ -198,7 +180,12 @@ impl PendingTriangles {
     /// in batch order: a thread the scheduler delays holds up one band, not
     /// half the picture, and no thread looks at triangles outside its band.
     pub fn rasterize(self, fb: &mut Framebuffer) -> Vec<TriangleList> {
-        let threads = threads_for_triangles(self.area, self.triangles);
+        self.rasterize_on(fb, max_threads())
+    }
+
+    /// [`PendingTriangles::rasterize`] on at most `threads` threads.
+    pub fn rasterize_on(self, fb: &mut Framebuffer, threads: usize) -> Vec<TriangleList> {
+        let threads = threads_for_triangles(self.area, self.triangles).min(threads.max(1));
         let key = self.key;
         rasterize_lists(fb, &self.lists, threads, |view, span| {
             let mut target = RasterTarget::with_span(view, key.ops, key.bounds, key.varyings, span);

@@ -12,6 +12,7 @@ pub mod bands;
 pub mod line;
 pub mod point;
 pub mod triangle;
+pub mod worker;
 
 use glam::Vec4;
 

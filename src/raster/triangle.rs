@@ -276,7 +276,7 @@ pub fn resolvable_difference(bits: u32) -> f64 {
 impl PolygonOffset {
     pub fn for_draw(ctx: &Context) -> Self {
         let on = |c| ctx.enabled.contains(c);
-        let bits = ctx.framebuffer.as_ref().map_or(0, |fb| fb.depth_bits);
+        let bits = ctx.framebuffer.shape().map_or(0, |fb| fb.depth_bits);
         let (factor, units) = ctx.raster.polygon_offset;
         PolygonOffset {
             fill: on(Capability::PolygonOffsetFill),

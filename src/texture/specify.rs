@@ -426,7 +426,7 @@ impl Context {
     /// the groups row after row; `None` when nothing is inside. (Memory is
     /// bounded by the framebuffer, whatever the rectangle's size.)
     fn read_clipped(&self, rect: ReadRect) -> Option<ClippedRead> {
-        let fb = self.framebuffer.as_ref()?;
+        let fb = self.framebuffer.here()?;
         let clip = |start: i32, len: i32, limit: usize| {
             let lo = (start as i64).max(0);
             let hi = (start as i64 + len.max(0) as i64).min(limit as i64);

@@ -1,0 +1,217 @@
+//! Rasterizing batches on a thread of their own, while the calling thread
+//! transforms, lights and sets up the draws that follow.
+//!
+//! In: batches of set-up triangles ([`PendingTriangles`]) and the context's
+//! framebuffer, both moved to the context's raster worker thread. Out: the
+//! framebuffer, back with the batches' fragments in it, and their triangle
+//! lists for reuse.
+//!
+//! [`Drawable`] is where a context's framebuffer lives: here, or away at the
+//! worker. Everything that touches pixels asks for it with
+//! [`Drawable::get`], which first waits for the worker, so the worker can
+//! only ever be ahead of the calling thread by the batches it was sent, and
+//! batches are rasterized one after the other in the order they were sent:
+//! every pixel sees its fragments in the order of the GL commands. What the
+//! draws need to know while the framebuffer is away (its size and depth and
+//! stencil bits) is kept in a [`Shape`].
+//!
+//! Everything here is safe Rust: the framebuffer (and the application's
+//! colour memory it writes) changes hands by value through channels.
+
+use std::panic::AssertUnwindSafe;
+use std::sync::mpsc;
+use std::thread::JoinHandle;
+
+use crate::framebuffer::Framebuffer;
+use crate::raster::bands::PendingTriangles;
+use crate::setup::TriangleList;
+use crate::state::Rect;
+
+/// What draws need to know of the framebuffer, even while it is away.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Shape {
+    pub width: usize,
+    pub height: usize,
+    pub depth_bits: u32,
+    pub stencil_bits: u32,
+}
+
+impl Shape {
+    fn of(fb: &Framebuffer) -> Shape {
+        Shape { width: fb.width, height: fb.height, depth_bits: fb.depth_bits, stencil_bits: fb.stencil_bits }
+    }
+
+    /// The whole framebuffer as a rectangle.
+    pub fn bounds(&self) -> Rect {
+        Rect { x: 0, y: 0, width: self.width as i32, height: self.height as i32 }
+    }
+}
+
+/// Work for the worker: rasterize `batches` in order into `fb`, each on at
+/// most `threads` threads.
+struct Job {
+    fb: Framebuffer,
+    batches: Vec<PendingTriangles>,
+    threads: usize,
+}
+
+/// A finished job: the framebuffer and the batch's lists.
+struct Done {
+    fb: Framebuffer,
+    lists: Vec<TriangleList>,
+}
+
+/// The worker thread and its two channels.
+struct Worker {
+    jobs: mpsc::Sender<Job>,
+    done: mpsc::Receiver<Done>,
+    thread: JoinHandle<()>,
+}
+
+impl Worker {
+    fn start() -> Option<Worker> {
+        let (jobs, job_queue) = mpsc::channel::<Job>();
+        let (done_queue, done) = mpsc::channel::<Done>();
+        let thread = std::thread::Builder::new()
+            .name("fixedgl-raster".into())
+            .spawn(move || {
+                while let Ok(Job { mut fb, batches, threads }) = job_queue.recv() {
+                    // The framebuffer goes back even if rasterizing panicked
+                    // (it never should): the context keeps its drawable.
+                    let rasterize = || batches.into_iter().flat_map(|batch| batch.rasterize_on(&mut fb, threads)).collect();
+                    let lists = std::panic::catch_unwind(AssertUnwindSafe(rasterize)).unwrap_or_default();
+                    if done_queue.send(Done { fb, lists }).is_err() {
+                        break;
+                    }
+                }
+            })
+            .ok()?;
+        Some(Worker { jobs, done, thread })
+    }
+}
+
+/// The framebuffer of a context: here, or away at its raster worker.
+#[derive(Default)]
+pub struct Drawable {
+    here: Option<Framebuffer>,
+    shape: Option<Shape>,
+    /// A job was sent and its `Done` not received yet.
+    away: bool,
+    worker: Option<Worker>,
+    /// Triangle lists the worker gave back, for the context to reuse.
+    pub returned: Vec<TriangleList>,
+}
+
+impl Drawable {
+    /// The framebuffer's shape, `None` until one is attached. Never waits.
+    pub fn shape(&self) -> Option<Shape> {
+        self.shape
+    }
+
+    /// The framebuffer, once the worker has finished with it.
+    pub fn get(&mut self) -> Option<&mut Framebuffer> {
+        self.wait();
+        self.here.as_mut()
+    }
+
+    /// The framebuffer if it is here, without waiting: for readers that
+    /// come after a [`Drawable::get`] (every pixel read follows
+    /// `Context::framebuffer_access`, which waits).
+    pub fn here(&self) -> Option<&Framebuffer> {
+        self.here.as_ref()
+    }
+
+    /// Replaces the framebuffer (after the worker has finished with the
+    /// old one), giving the old one back.
+    pub fn replace(&mut self, fb: Framebuffer) -> Option<Framebuffer> {
+        self.wait();
+        self.shape = Some(Shape::of(&fb));
+        self.here.replace(fb)
+    }
+
+    /// Whether the worker is still rasterizing a batch. Never waits.
+    pub fn busy(&mut self) -> bool {
+        if !self.away {
+            return false;
+        }
+        let Some(worker) = &self.worker else { return false };
+        match worker.done.try_recv() {
+            Ok(done) => {
+                self.receive(done);
+                false
+            }
+            Err(mpsc::TryRecvError::Empty) => true,
+            Err(mpsc::TryRecvError::Disconnected) => {
+                self.lose_worker();
+                false
+            }
+        }
+    }
+
+    /// Sends `batches` to the worker (once it is done with what it has), to
+    /// be rasterized in order, each on at most `threads` threads. Gives them
+    /// back when there is no worker or framebuffer to do it with: the caller
+    /// then rasterizes them itself.
+    pub fn send(&mut self, batches: Vec<PendingTriangles>, threads: usize) -> Result<(), Vec<PendingTriangles>> {
+        self.wait();
+        if self.worker.is_none() {
+            self.worker = Worker::start();
+        }
+        let (Some(worker), Some(fb)) = (&self.worker, self.here.take()) else {
+            return Err(batches);
+        };
+        match worker.jobs.send(Job { fb, batches, threads }) {
+            Ok(()) => {
+                self.away = true;
+                Ok(())
+            }
+            Err(mpsc::SendError(job)) => {
+                self.here = Some(job.fb);
+                self.worker = None;
+                Err(job.batches)
+            }
+        }
+    }
+
+    /// Waits until the framebuffer is back from the worker.
+    fn wait(&mut self) {
+        if !self.away {
+            return;
+        }
+        let Some(worker) = &self.worker else {
+            self.away = false;
+            return;
+        };
+        match worker.done.recv() {
+            Ok(done) => self.receive(done),
+            Err(mpsc::RecvError) => self.lose_worker(),
+        }
+    }
+
+    fn receive(&mut self, done: Done) {
+        self.away = false;
+        self.here = Some(done.fb);
+        self.returned.extend(done.lists);
+    }
+
+    /// The worker thread ended without giving the framebuffer back (it cannot,
+    /// short of an abort): the context has no drawable any more.
+    fn lose_worker(&mut self) {
+        self.away = false;
+        self.worker = None;
+        self.shape = None;
+    }
+}
+
+impl Drop for Drawable {
+    /// The worker finishes with the application's memory before the context
+    /// goes: its queue is closed and the thread joined.
+    fn drop(&mut self) {
+        self.wait();
+        if let Some(Worker { jobs, done, thread }) = self.worker.take() {
+            drop(jobs);
+            drop(done);
+            let _ = thread.join();
+        }
+    }
+}
