@@ -291,12 +291,13 @@ impl Context {
         }
     }
 
-    /// Sends the pending batches to the raster worker, which rasterizes them
-    /// on the threads this one leaves free.
+    /// Sends the pending batches to the raster worker. It may split them
+    /// over every thread, this one included: batches of small triangles stay
+    /// on one, and with large ones this thread soon has nothing to do but
+    /// wait for the picture.
     fn dispatch_pending(&mut self) {
         let batches = std::mem::take(&mut self.pending_raster);
-        let threads = (bands::max_threads() - 1).max(1);
-        if let Err(batches) = self.framebuffer.send(batches, threads) {
+        if let Err(batches) = self.framebuffer.send(batches, bands::max_threads()) {
             self.rasterize_here(batches);
         }
         let returned = std::mem::take(&mut self.framebuffer.returned);

@@ -231,6 +231,9 @@ pub struct Setup<'v, 't, 'fb> {
     pub output: SetupOutput<'t, 'fb>,
     polygon: Vec<ClipVertex>,
     window: Vec<WindowVertex>,
+    /// Per vertex of a recording setup: its back-face copy in the list's
+    /// `made` (two-sided lighting), or [`NOT_MADE`]; empty until needed.
+    back_made: Vec<u32>,
     stipple: Option<line::Stipple>,
     /// The point and line rasterizers of this draw (aliased or smooth), chosen once.
     draw_point: point::PointFn,
@@ -243,11 +246,16 @@ pub struct Setup<'v, 't, 'fb> {
 pub struct SetupBuffers {
     outcodes: Vec<u32>,
     projected: Vec<Option<WindowVertex>>,
+    back_made: Vec<u32>,
 }
+
+/// A vertex with no back-face copy yet (`Setup::back_made`).
+const NOT_MADE: u32 = u32::MAX;
 
 impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
-        let SetupBuffers { mut outcodes, mut projected } = buffers;
+        let SetupBuffers { mut outcodes, mut projected, mut back_made } = buffers;
+        back_made.clear();
         outcodes.clear();
         // Overwritten in place below (the array only grows): see
         // `window_vertex_into`. Read only by the copy-free fill path.
@@ -271,6 +279,7 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             projected: Vec::new(),
             polygon: Vec::new(),
             window: Vec::new(),
+            back_made,
             stipple,
             draw_point,
             draw_segment,
@@ -305,7 +314,7 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         if let SetupOutput::Record(list) = self.output {
             std::mem::swap(&mut list.projected, &mut projected);
         }
-        SetupBuffers { outcodes: self.outcodes, projected }
+        SetupBuffers { outcodes: self.outcodes, projected, back_made: self.back_made }
     }
 
     /// Bit k set when `v` is outside clip plane k; all bits for a vertex
@@ -472,6 +481,28 @@ impl Setup<'_, '_, '_> {
             }
             return;
         }
+        if let (false, SetupOutput::Record(list)) = (self.state.flat, &mut self.output) {
+            // A back face of a two-sided draw being recorded: each vertex's
+            // back-colour copy is made once per run and shared by all its
+            // back faces (a mesh vertex has up to six), not copied per triangle.
+            if self.back_made.is_empty() {
+                self.back_made.resize(self.projected.len(), NOT_MADE);
+            }
+            let mut tri = [0u32; 3];
+            for (k, w) in [a, b, c].into_iter().enumerate() {
+                let made = &mut self.back_made[v[k]];
+                if *made == NOT_MADE {
+                    *made = list.made.len() as u32 | TriangleList::MADE;
+                    let mut back = *w;
+                    back.show_back_colours();
+                    list.made.push(back);
+                }
+                tri[k] = *made;
+            }
+            list.tris.push(tri);
+            list.area += 0.5 * area2.abs();
+            return;
+        }
         let mut w = [*a, *b, *c];
         if self.state.flat {
             let p = self.vertices[provoking].attrs;
@@ -481,8 +512,7 @@ impl Setup<'_, '_, '_> {
         }
         if back_colours {
             for w in &mut w {
-                w.attrs.copy_within(attr::BACK_COLOR..attr::BACK_COLOR + 4, attr::COLOR);
-                w.attrs.copy_within(attr::BACK_SPECULAR..attr::BACK_SPECULAR + 4, attr::SPECULAR);
+                w.show_back_colours();
             }
         }
         self.output.triangle([&w[0], &w[1], &w[2]]);
@@ -525,8 +555,7 @@ impl Setup<'_, '_, '_> {
         if !culled {
             if !front && self.state.two_sided {
                 for w in window.iter_mut() {
-                    w.attrs.copy_within(attr::BACK_COLOR..attr::BACK_COLOR + 4, attr::COLOR);
-                    w.attrs.copy_within(attr::BACK_SPECULAR..attr::BACK_SPECULAR + 4, attr::SPECULAR);
+                    w.show_back_colours();
                 }
             }
             let mode = if front { self.state.polygon_mode.0 } else { self.state.polygon_mode.1 };
@@ -562,7 +591,7 @@ impl Setup<'_, '_, '_> {
                         let mut w = *w;
                         w.z += dz;
                         if !front && self.state.two_sided {
-                            w.attrs.copy_within(attr::BACK_COLOR..attr::BACK_COLOR + 4, attr::COLOR);
+                            w.show_back_colours();
                         }
                         if let SetupOutput::Raster(target) = &mut self.output {
                             (self.draw_point)(target, &w, self.state.point_size);

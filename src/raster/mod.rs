@@ -37,6 +37,14 @@ pub struct WindowVertex {
 }
 
 impl WindowVertex {
+    /// Puts the back face's colours in the front slots the rasterizers
+    /// read (two-sided lighting, for a back-facing primitive).
+    #[inline]
+    pub fn show_back_colours(&mut self) {
+        self.attrs.copy_within(attr::BACK_COLOR..attr::BACK_COLOR + 4, attr::COLOR);
+        self.attrs.copy_within(attr::BACK_SPECULAR..attr::BACK_SPECULAR + 4, attr::SPECULAR);
+    }
+
     #[inline]
     pub fn color(&self) -> Vec4 {
         Vec4::from_slice(&self.attrs[attr::COLOR..attr::COLOR + 4])
