@@ -32,6 +32,10 @@ const VIEW_PLANES: [Vec4; 6] = [
     Vec4::new(0.0, 0.0, -1.0, 1.0),
 ];
 
+/// Bit i of the index moved to bit 2i (three bits): the x, y, z of a vector
+/// compare to the outcode bits of their view planes.
+const SPREAD_BITS: [u32; 8] = [0, 1, 4, 5, 16, 17, 20, 21];
+
 /// Outcode bits of the view volume's planes.
 const VIEW_PLANE_BITS: u32 = 0x3f;
 
@@ -214,13 +218,14 @@ impl ClipPlanes {
     }
 
     /// Bit k set when `v` is outside plane k (NaN counts as outside).
+    #[inline]
     pub fn outcode(&self, v: &ClipVertex) -> u32 {
-        let c = v.clip;
-        let view = [c.x + c.w, c.w - c.x, c.y + c.w, c.w - c.y, c.z + c.w, c.w - c.z];
-        let mut code = 0;
-        for (k, d) in view.iter().enumerate() {
-            code |= ((!(*d >= 0.0)) as u32) << k;
-        }
+        // The six view-volume distances as two vector compares: w + c has
+        // planes 0, 2, 4 (x, y, z from below), w − c planes 1, 3, 5.
+        let (c, w) = (v.clip, glam::Vec4::splat(v.clip.w));
+        let inside_low = (w + c).cmpge(glam::Vec4::ZERO).bitmask();
+        let inside_high = (w - c).cmpge(glam::Vec4::ZERO).bitmask();
+        let mut code = SPREAD_BITS[(!inside_low & 7) as usize] | SPREAD_BITS[(!inside_high & 7) as usize] << 1;
         for (k, plane) in self.user.iter().enumerate() {
             code |= ((!(plane.dot(v.eye) >= 0.0)) as u32) << (6 + k);
         }

@@ -321,7 +321,10 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     /// with a non-finite position.
     #[inline(always)]
     fn vertex_outcode(&self, v: &ClipVertex) -> u32 {
-        if v.clip.is_finite() && v.eye.is_finite() {
+        // x − x is 0 exactly for finite x (NaN for ±∞ and NaN): one vector
+        // compare for each position.
+        let finite = |p: glam::Vec4| (p - p).cmpeq(glam::Vec4::ZERO).all();
+        if finite(v.clip) && finite(v.eye) {
             self.state.planes.outcode(v)
         } else {
             u32::MAX
