@@ -214,21 +214,20 @@ impl Context {
         let ops = self.fragment_ops();
         let bounds = self.fragment_bounds();
         let mut varyings = self.varyings();
-        // Textured draws are drawn at once, never batched (their samplers
-        // borrow the texture objects, which a pending batch would outlive).
-        let tex_varyings = crate::texture::Texturing::for_draw(&self.texture, processed).map(|t| t.varyings());
-        if let Some(v) = tex_varyings {
-            (varyings.tex, varyings.tex_lod) = v;
+        // The texturing holds the texture images it samples (shared, and
+        // copied if changed later), so a batch may outlive this state.
+        let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
+        if let Some(t) = &texturing {
+            (varyings.tex, varyings.tex_lod) = t.varyings();
         }
         let unfilled = setup_state.polygon_mode != (PolygonMode::Fill, PolygonMode::Fill);
         let stippled = self.enabled.contains(Capability::PolygonStipple);
         let polygon_fill = crate::raster::triangle::PolygonFill::for_draw(self);
         let makes_only_triangles = !unfilled && !matches!(mode, PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop);
-        let area = bands::estimated_area(processed, &setup_state.viewport, bounds);
         let key = bands::BatchKey { ops, bounds, varyings, polygon: polygon_fill };
-        // With a raster worker, filled untextured triangles are set up here
-        // and rasterized there while this thread goes on with the next draws.
-        let batched = makes_only_triangles && tex_varyings.is_none() && bands::max_threads() > 1;
+        // With a raster worker, filled triangles are set up here and
+        // rasterized there while this thread goes on with the next draws.
+        let batched = makes_only_triangles && bands::max_threads() > 1;
         let assemble = |setup: &mut Setup| {
             let clipped = setup.outcodes.iter().any(|&c| c != 0);
             let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
@@ -238,28 +237,9 @@ impl Context {
                 primitive::assemble(mode, processed.len(), diagonal, |i| processed[i].edge_flag, setup);
             }
         };
-        if makes_only_triangles && tex_varyings.is_some() && bands::threads_for(area, processed.len()) > 1 {
-            // A large textured draw: set up here, rasterized now on every
-            // thread its triangles are worth, each thread with its own copy
-            // of the draw's texturing stage.
-            self.rasterize_pending();
-            let list = self.set_up_into_list(setup_state, processed, assemble);
-            let threads = bands::threads_for_triangles(list.area, list.tris.len());
-            let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
-            let Some(fb) = self.framebuffer.get() else { return };
-            bands::rasterize_lists(fb, std::slice::from_ref(&list), threads, |view, span| {
-                let mut target = RasterTarget::with_span(view, ops, bounds, varyings, span);
-                target.polygon = polygon_fill;
-                target.texturing = texturing.clone();
-                target
-            });
-            self.recycle_lists(std::iter::once(list));
-            return;
-        }
         if !batched {
             // Drawn now, in order after whatever waits.
             self.rasterize_pending();
-            let texturing = crate::texture::Texturing::for_draw(&self.texture, processed);
             let Some(fb) = self.framebuffer.get() else { return };
             let span = self.span_pool.take().unwrap_or_default();
             let mut target = RasterTarget::with_span(fb.view(), ops, bounds, varyings, span);
@@ -278,9 +258,9 @@ impl Context {
         // to wait any longer.
         let list = self.set_up_into_list(setup_state, processed, assemble);
         match self.pending_raster.last_mut() {
-            Some(pending) if pending.key == key => pending.add(list, processed.len()),
+            Some(pending) if pending.key == key && pending.texturing == texturing => pending.add(list, processed.len()),
             _ => {
-                let mut pending = bands::PendingTriangles::new(key);
+                let mut pending = bands::PendingTriangles::new(key, texturing);
                 pending.add(list, processed.len());
                 self.pending_raster.push(pending);
             }

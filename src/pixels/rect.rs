@@ -79,7 +79,7 @@ fn fragment_template(rp: &RasterPos) -> [f32; attr::COUNT] {
 pub fn draw_image<'a>(
     fb: &'a mut Framebuffer,
     ops: FragmentOps,
-    texturing: Option<crate::texture::Texturing<'a>>,
+    texturing: Option<crate::texture::Texturing>,
     bounds: Rect,
     rp: &RasterPos,
     zoom: (f32, f32),
@@ -179,7 +179,7 @@ pub fn draw_stencil(fb: &mut Framebuffer, bounds: Rect, rp: &RasterPos, zoom: (f
 pub fn draw_bitmap<'a>(
     fb: &'a mut Framebuffer,
     ops: FragmentOps,
-    texturing: Option<crate::texture::Texturing<'a>>,
+    texturing: Option<crate::texture::Texturing>,
     bounds: Rect,
     rp: &RasterPos,
     origin: (i64, i64),

@@ -21,28 +21,24 @@ use crate::framebuffer::{Framebuffer, FramebufferView};
 use crate::raster::triangle::PolygonFill;
 use crate::raster::{RasterTarget, Varyings};
 use crate::setup::TriangleList;
-use crate::state::{Rect, Viewport};
-use crate::vertex::ClipVertex;
+use crate::state::Rect;
+use crate::texture::Texturing;
 
 /// Rows per band: 16. Small enough to share a scene's rows fairly between two
 /// threads wherever its geometry lies, large enough that a triangle's rows
 /// stay in few bands.
 pub const BAND_SHIFT: u32 = 4;
 
-/// Batches estimated to cover fewer pixels than this stay on one thread. A
+/// Batches covering fewer pixels than this stay on one thread. A
 /// thread start costs about as much as filling 10 000 pixels on a quiet
 /// machine, but when the other cores are busy the new thread can wait a
 /// scheduler slice (measured: a 0.05 ms scene took 4 ms a frame with a
 /// compiler running), so only batches worth several milliseconds are shared.
 const MIN_PARALLEL_PIXELS: f64 = 65536.0;
 
-/// Draws with fewer estimated pixels per vertex than this stay on one thread:
-/// their time goes to per-triangle work, which every thread repeats for the
-/// triangles that reach into its bands.
-const MIN_PIXELS_PER_VERTEX: f64 = 2.0;
-
 /// Set-up batches whose triangles cover fewer pixels on average than this
-/// stay on one thread, for the same reason. Measured (CPU time of all
+/// stay on one thread: their time goes to per-triangle work, which every
+/// thread repeats for the triangles that reach into its bands. Measured (CPU time of all
 /// threads, 2 threads against 1): +57 % for the 8-light tori (about 4 pixels
 /// a triangle), +70 % for the tiny triangles (1), +22 % for the 64 × 64
 /// sphere (35, which still gains in wall time), +1 % for full-screen quads.
@@ -65,38 +61,6 @@ pub fn max_threads() -> usize {
 fn band_every_draw() -> bool {
     static EVERY: OnceLock<bool> = OnceLock::new();
     *EVERY.get_or_init(|| std::env::var("FIXEDGL_BAND_EVERY_DRAW").is_ok_and(|v| v.trim() == "1"))
-}
-
-/// An estimate of a draw's covered area in pixels: the window-space bounding
-/// box of its vertices within `bounds`, the whole viewport when a vertex
-/// needs clipping.
-pub fn estimated_area(vertices: &[ClipVertex], viewport: &Viewport, bounds: Rect) -> f64 {
-    if vertices.is_empty() {
-        return 0.0;
-    }
-    let (mut lo, mut hi) = ((1.0f32, 1.0f32), (-1.0f32, -1.0f32));
-    for v in vertices {
-        let c = v.clip;
-        if !(c.w > 0.0 && c.x.abs() <= c.w && c.y.abs() <= c.w) {
-            (lo, hi) = ((-1.0, -1.0), (1.0, 1.0));
-            break;
-        }
-        let (x, y) = (c.x / c.w, c.y / c.w);
-        lo = (lo.0.min(x), lo.1.min(y));
-        hi = (hi.0.max(x), hi.1.max(y));
-    }
-    if !(hi.0 >= lo.0 && hi.1 >= lo.1) {
-        return 0.0;
-    }
-    let width = ((hi.0 - lo.0) as f64 * 0.5 * viewport.width as f64).min(bounds.width as f64);
-    let height = ((hi.1 - lo.1) as f64 * 0.5 * viewport.height as f64).min(bounds.height as f64);
-    width.max(0.0) * height.max(0.0)
-}
-
-/// How many threads a draw is worth before setup: its estimated covered
-/// area against its vertex count.
-pub fn threads_for(area: f64, vertices: usize) -> usize {
-    threads_worth(area, vertices, MIN_PIXELS_PER_VERTEX)
 }
 
 /// How many threads set-up triangles are worth: `area`, their summed area
@@ -132,13 +96,16 @@ pub struct BatchKey {
     pub polygon: PolygonFill,
 }
 
-/// Filled triangles of consecutive draws, set up and waiting to be
-/// rasterized together (`Context::rasterize_pending`): strips of a mesh drawn
-/// one glBegin/glEnd at a time are too small to share out alone. Any state
-/// change, framebuffer access or flush rasterizes the batch first
-/// (`Context::flush_vertices`), so deferring changes no picture.
+/// Filled triangles of consecutive draws with equal fragment state and
+/// texturing, set up and waiting to be rasterized together (by the raster
+/// worker, or by `Context::rasterize_pending`): strips of a mesh drawn one
+/// glBegin/glEnd at a time are too small to share out alone. The batch
+/// holds the state its triangles are drawn with (texture images included:
+/// they are shared, and copied if changed meanwhile), and whatever touches
+/// the framebuffer rasterizes it first, so deferring changes no picture.
 pub struct PendingTriangles {
     pub key: BatchKey,
+    pub texturing: Option<Texturing>,
     lists: Vec<TriangleList>,
     /// The lists' summed triangle area and triangle count.
     area: f64,
@@ -151,8 +118,8 @@ pub struct PendingTriangles {
 pub const MAX_PENDING_VERTICES: usize = 1 << 17;
 
 impl PendingTriangles {
-    pub fn new(key: BatchKey) -> Self {
-        Self { key, lists: Vec::new(), area: 0.0, triangles: 0, vertices: 0 }
+    pub fn new(key: BatchKey, texturing: Option<Texturing>) -> Self {
+        Self { key, texturing, lists: Vec::new(), area: 0.0, triangles: 0, vertices: 0 }
     }
 
     pub fn add(&mut self, list: TriangleList, vertices: usize) {
@@ -186,10 +153,11 @@ impl PendingTriangles {
     /// [`PendingTriangles::rasterize`] on at most `threads` threads.
     pub fn rasterize_on(self, fb: &mut Framebuffer, threads: usize) -> Vec<TriangleList> {
         let threads = threads_for_triangles(self.area, self.triangles).min(threads.max(1));
-        let key = self.key;
+        let (key, texturing) = (self.key, &self.texturing);
         rasterize_lists(fb, &self.lists, threads, |view, span| {
             let mut target = RasterTarget::with_span(view, key.ops, key.bounds, key.varyings, span);
             target.polygon = key.polygon;
+            target.texturing = texturing.clone();
             target
         });
         self.lists

@@ -98,7 +98,7 @@ pub struct RasterTarget<'a> {
     pub fb: FramebufferView<'a>,
     pub ops: FragmentOps,
     /// The draw's texturing stage, `None` when no unit textures.
-    pub texturing: Option<crate::texture::Texturing<'a>>,
+    pub texturing: Option<crate::texture::Texturing>,
     /// Fragments outside this rectangle are never produced.
     pub bounds: Rect,
     pub varyings: Varyings,

@@ -11,6 +11,7 @@
 
 use crate::consts::*;
 use crate::error::{GlError, GlResult};
+use std::sync::Arc;
 
 /// The base internal format: which components a texture has (GL 2.1 table 3.15);
 /// the texture environment's functions depend on it.
@@ -276,7 +277,10 @@ pub struct TexImage {
     pub base: BaseFormat,
     /// RGBA8 after expansion: Luminance L → (L, L, L, 255), Alpha A → (0, 0, 0, A),
     /// Intensity I → (I, I, I, I), Rgb → (R, G, B, 255).
-    pub texels: Vec<[u8; 4]>,
+    /// Shared with the samplers of draws still waiting to be rasterized
+    /// (`raster::worker`): a change to the image copies it first
+    /// (`Arc::make_mut`), so those draws keep the texels they were made with.
+    pub texels: Arc<Vec<[u8; 4]>>,
     /// For internal formats of more than 8 bits (RGB10, RGBA16 ...): the
     /// stored components ([`InternalFormat::stored`]), so glGetTexImage
     /// returns them whole. Empty otherwise: the bytes then determine them.
@@ -286,7 +290,7 @@ pub struct TexImage {
 impl TexImage {
     pub fn new(width: usize, height: usize, depth: usize, border: usize, internal_format: u32, base: BaseFormat, texels: Vec<[u8; 4]>) -> Self {
         debug_assert_eq!(texels.len(), width * height * depth);
-        Self { width, height, depth, border, internal_format, base, texels, wide: Vec::new() }
+        Self { width, height, depth, border, internal_format, base, texels: Arc::new(texels), wide: Vec::new() }
     }
 
     /// An image of `format` with every texel the stored form of `fill`.
@@ -301,7 +305,7 @@ impl TexImage {
             border,
             internal_format: format.reported(),
             base: format.base,
-            texels: vec![format.widen(stored); n],
+            texels: Arc::new(vec![format.widen(stored); n]),
             wide,
         }
     }
@@ -311,11 +315,17 @@ impl TexImage {
         InternalFormat::decode(self.internal_format as i32).expect("images keep a valid internal format")
     }
 
+    /// The texels, to change them: copied first if a waiting draw shares them.
+    #[inline]
+    pub fn texels_mut(&mut self) -> &mut Vec<[u8; 4]> {
+        Arc::make_mut(&mut self.texels)
+    }
+
     /// Stores one RGBA group at texel index `i` (row-major, slices after each other).
     #[inline]
     pub fn store(&mut self, i: usize, format: &InternalFormat, rgba: [f64; 4]) {
         let stored = format.stored(rgba);
-        self.texels[i] = format.widen(stored);
+        self.texels_mut()[i] = format.widen(stored);
         if let Some(w) = self.wide.get_mut(i) {
             *w = stored.map(|c| c as u16);
         }
@@ -326,7 +336,7 @@ impl TexImage {
     #[inline]
     pub fn store_copied(&mut self, i: usize, format: &InternalFormat, bytes: [u8; 4]) {
         let stored = format.stored_from_framebuffer(bytes);
-        self.texels[i] = format.widen(stored);
+        self.texels_mut()[i] = format.widen(stored);
         if let Some(w) = self.wide.get_mut(i) {
             *w = stored.map(|c| c as u16);
         }

@@ -139,12 +139,12 @@ mod tests {
         let mut t = TextureObject::new(TextureTarget::Tex2D);
         t.faces[0].push(Some(image(2, 2, GL_RGBA, &[[1, 2, 1, 200], [1, 0, 1, 100], [1, 1, 0, 50], [0, 0, 0, 51]])));
         generate(&mut t, 0);
-        assert_eq!(t.image(0, 1).unwrap().texels, vec![[1, 1, 1, 101]]);
+        assert_eq!(t.image(0, 1).unwrap().texels.as_slice(), vec![[1, 1, 1, 101]]);
         let mut t = TextureObject::new(TextureTarget::Tex2D);
         t.faces[0].push(Some(image(4, 1, GL_RGBA, &[[0, 0, 0, 0], [1, 3, 255, 254], [10, 20, 30, 40], [11, 21, 31, 41]])));
         generate(&mut t, 0);
-        assert_eq!(t.image(0, 1).unwrap().texels, vec![[1, 2, 128, 127], [11, 21, 31, 41]]);
-        assert_eq!(t.image(0, 2).unwrap().texels, vec![[6, 12, 80, 84]]);
+        assert_eq!(t.image(0, 1).unwrap().texels.as_slice(), vec![[1, 2, 128, 127], [11, 21, 31, 41]]);
+        assert_eq!(t.image(0, 2).unwrap().texels.as_slice(), vec![[6, 12, 80, 84]]);
         assert!(t.image(0, 3).is_none());
     }
 
@@ -154,7 +154,7 @@ mod tests {
         t.faces[0].push(Some(image(4, 1, GL_RGB5, &[[0, 0, 0, 0], [1, 3, 255, 254], [10, 20, 30, 40], [11, 21, 31, 41]])));
         generate(&mut t, 0);
         // Bytes (0, 8) → 4 → 5-bit 0; (0, 255) → 128 → 16 (132); (16, 24) → 20 → 2 (16).
-        assert_eq!(t.image(0, 1).unwrap().texels, vec![[0, 0, 132, 255], [8, 16, 33, 255]]);
+        assert_eq!(t.image(0, 1).unwrap().texels.as_slice(), vec![[0, 0, 132, 255], [8, 16, 33, 255]]);
     }
 
     #[test]

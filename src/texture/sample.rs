@@ -113,9 +113,9 @@ impl SamplerParams {
 }
 
 /// One stored level (one face) as the sampler reads it.
-#[derive(Copy, Clone, Debug)]
-pub struct Level<'a> {
-    texels: &'a [[u8; 4]],
+#[derive(Clone, Debug)]
+pub struct Level {
+    texels: std::sync::Arc<Vec<[u8; 4]>>,
     /// Size without the border, per axis (1 for unused axes).
     size: [i32; 3],
     /// The border width on each axis (0 for unused axes).
@@ -125,10 +125,19 @@ pub struct Level<'a> {
     slice: usize,
 }
 
-impl<'a> Level<'a> {
+/// Levels are equal when they read the same stored texels (the same
+/// allocation: an image changed since is a copy) the same way.
+impl PartialEq for Level {
+    fn eq(&self, other: &Level) -> bool {
+        std::sync::Arc::ptr_eq(&self.texels, &other.texels)
+            && (self.size, self.border, self.row, self.slice) == (other.size, other.border, other.row, other.slice)
+    }
+}
+
+impl Level {
     /// A level of a `dims`-dimensional image. `None` when the stored texels
     /// do not cover the declared size (never the case for a complete texture).
-    pub fn new(image: &'a TexImage, dims: usize) -> Option<Level<'a>> {
+    pub fn new(image: &TexImage, dims: usize) -> Option<Level> {
         let b = image.border as i32;
         let stored = [image.width, image.height, image.depth];
         let mut size = [1i32; 3];
@@ -140,7 +149,7 @@ impl<'a> Level<'a> {
         if image.texels.len() < image.width * image.height * image.depth || image.width == 0 {
             return None;
         }
-        Some(Level { texels: &image.texels, size, border, row: image.width, slice: image.width * image.height })
+        Some(Level { texels: image.texels.clone(), size, border, row: image.width, slice: image.width * image.height })
     }
 
     pub fn size(&self) -> [i32; 3] {
@@ -155,8 +164,8 @@ impl<'a> Level<'a> {
 
     /// The stored texels, their row length and the border width (for the
     /// fast paths that index them directly).
-    pub fn raw(&self) -> (&'a [[u8; 4]], usize, i32) {
-        (self.texels, self.row, self.border[0])
+    pub fn raw(&self) -> (&[[u8; 4]], usize, i32) {
+        (&self.texels, self.row, self.border[0])
     }
 
     /// The texel at (i, j, k) of the inner image, indices in [−border, size + border).
@@ -564,12 +573,12 @@ pub fn adjust_lod(p: &SamplerParams, lambda_base: f32) -> f32 {
 }
 
 /// A texture object bound and complete on a unit, ready to sample.
-#[derive(Clone, Debug)]
-pub struct Sampler<'a> {
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sampler {
     pub target: TextureTarget,
     pub params: SamplerParams,
     /// `levels[face][level]`; one face except for cube maps (+X, −X, +Y, −Y, +Z, −Z).
-    levels: Vec<Vec<Option<Level<'a>>>>,
+    levels: Vec<Vec<Option<Level>>>,
     /// Axes used: 1, 2 or 3 (cube maps sample 2D faces).
     pub dims: usize,
     /// Base level size per axis, as floats (ρ is measured in its texels).
@@ -578,16 +587,16 @@ pub struct Sampler<'a> {
     pub fixed_point: bool,
 }
 
-impl<'a> Sampler<'a> {
+impl Sampler {
     /// A sampler over `faces[face][level]` of an object with `params`;
     /// `None` if the base level is missing.
-    pub fn new(target: TextureTarget, params: SamplerParams, faces: &'a [Vec<Option<TexImage>>]) -> Option<Sampler<'a>> {
+    pub fn new(target: TextureTarget, params: SamplerParams, faces: &[Vec<Option<TexImage>>]) -> Option<Sampler> {
         let dims = match target {
             TextureTarget::Tex1D => 1,
             TextureTarget::Tex2D | TextureTarget::CubeMap => 2,
             TextureTarget::Tex3D => 3,
         };
-        let levels: Vec<Vec<Option<Level<'a>>>> =
+        let levels: Vec<Vec<Option<Level>>> =
             faces.iter().map(|f| f.iter().map(|l| l.as_ref().and_then(|img| Level::new(img, dims))).collect()).collect();
         let base = levels.first()?.get(params.base_level)?.as_ref()?;
         let size = base.size;
@@ -608,11 +617,11 @@ impl<'a> Sampler<'a> {
     }
 
     /// The base level of the first face (it exists: [`Sampler::new`] checked).
-    pub fn base_level(&self) -> &Level<'a> {
+    pub fn base_level(&self) -> &Level {
         self.levels[0][self.params.base_level].as_ref().expect("base level checked at construction")
     }
 
-    fn level(&self, face: usize, level: usize) -> Option<&Level<'a>> {
+    fn level(&self, face: usize, level: usize) -> Option<&Level> {
         self.levels.get(face)?.get(level)?.as_ref()
     }
 

@@ -191,7 +191,7 @@ impl Context {
             self.flush_vertices();
             let image = (fits && inner_texels <= MAX_TEXELS).then(|| {
                 let (internal_format, base, border) = (internal.reported(), internal.base, a.border as usize);
-                TexImage { width: w, height: h, depth: d, border, internal_format, base, texels: Vec::new(), wide: Vec::new() }
+                TexImage { width: w, height: h, depth: d, border, internal_format, base, texels: Default::default(), wide: Vec::new() }
             });
             self.set_proxy_level(target.target, a.level as usize, image);
             return Ok(());
@@ -292,7 +292,7 @@ impl Context {
                 let row_start = layout.first + first + z * image_stride + y * layout.row_stride;
                 let start = ((offset.2 + z) * image.height + offset.1 + y) * image.width + offset.0;
                 let pixels = &bytes[row_start..row_start + w * n];
-                let out = &mut image.texels[start..start + w];
+                let out = &mut image.texels_mut()[start..start + w];
                 for (texel, px) in out.iter_mut().zip(pixels.chunks_exact(n)) {
                     let get = |k: usize, missing: u8| src[k].map_or(missing, |i| px[i]);
                     let (r, g, b, a) = (get(0, 0), get(1, 0), get(2, 0), get(3, 255));
@@ -597,7 +597,7 @@ mod tests {
         c.tex_image(&args2d(2, 2, 0), Some(&bytes), &modes).unwrap();
         let o = c.texture.bound_object(0, TextureTarget::Tex2D).unwrap();
         let img = o.image(0, 0).unwrap();
-        assert_eq!(img.texels, vec![[0, 1, 2, 3], [4, 5, 6, 7], [8, 9, 10, 11], [12, 13, 14, 15]]);
+        assert_eq!(img.texels.as_slice(), vec![[0, 1, 2, 3], [4, 5, 6, 7], [8, 9, 10, 11], [12, 13, 14, 15]]);
     }
 
     #[test]

@@ -157,10 +157,10 @@ enum LodMode {
 }
 
 /// One enabled unit of a draw.
-#[derive(Clone)]
-struct UnitStage<'a> {
+#[derive(Clone, PartialEq)]
+struct UnitStage {
     unit: usize,
-    sampler: Sampler<'a>,
+    sampler: Sampler,
     env: EnvOp,
     /// Some vertex has q ≠ 1: coordinates are divided by q per fragment.
     projective: bool,
@@ -169,20 +169,22 @@ struct UnitStage<'a> {
     bilinear_levels: bool,
 }
 
-/// The texturing of one draw.
-#[derive(Clone)]
-pub struct Texturing<'a> {
-    units: Vec<UnitStage<'a>>,
+/// The texturing of one draw. Equal texturings sample the same texels in
+/// the same way: consecutive draws with equal ones share a batch
+/// (`raster::bands::PendingTriangles`).
+#[derive(Clone, PartialEq)]
+pub struct Texturing {
+    units: Vec<UnitStage>,
     /// Some combiner reads GL_PRIMARY_COLOR.
     reads_primary: bool,
     /// The one-unit NEAREST / REPEAT / 2D / MODULATE or REPLACE case.
     fast_nearest: bool,
 }
 
-impl<'a> Texturing<'a> {
+impl Texturing {
     /// The texturing of the next draw over `processed` vertices, or `None`
     /// when no unit is enabled with a complete texture.
-    pub fn for_draw(state: &'a TextureState, processed: &[ClipVertex]) -> Option<Texturing<'a>> {
+    pub fn for_draw(state: &TextureState, processed: &[ClipVertex]) -> Option<Texturing> {
         let mut units = Vec::new();
         for (u, target, object, params) in enabled_units(state) {
             let Some(sampler) = Sampler::new(target, params, &object.faces) else { continue };
@@ -227,7 +229,7 @@ impl<'a> Texturing<'a> {
 
     /// The texturing of pixel rectangles and bitmaps: every fragment has the
     /// raster position's coordinates (so λ is −∞: magnification).
-    pub fn for_raster_pos(state: &'a TextureState, rp: &crate::raster_pos::RasterPos) -> Option<Texturing<'a>> {
+    pub fn for_raster_pos(state: &TextureState, rp: &crate::raster_pos::RasterPos) -> Option<Texturing> {
         let mut v = ClipVertex::ZERO;
         for (u, c) in rp.tex_coords.iter().enumerate() {
             v.set_vec4(attr::TEX + 4 * u, *c);
@@ -353,7 +355,7 @@ impl<'a> Texturing<'a> {
     }
 }
 
-impl UnitStage<'_> {
+impl UnitStage {
     /// The unit's coordinates of fragment `i` (divided by q when projective).
     #[inline(always)]
     fn coords(&self, span: &Span, i: usize) -> [f32; 4] {

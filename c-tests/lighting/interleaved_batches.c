@@ -3,7 +3,9 @@
  * state changes between strips (depth function, blending, colour mask),
  * lines and points (drawn at once), a glClear of part of the depth buffer
  * through the scissor, glCopyPixels of a finished region, and a mid-frame
- * glReadPixels whose values are checked and drawn back as a bar.
+ * glReadPixels whose values are checked and drawn back as a bar; then
+ * textured strips, the texture changed by glTexSubImage2D between them
+ * (the strips drawn before must keep the texels they were drawn with).
  * 256 x 256; each band of strips has more than 4096 vertices. */
 #include "harness.h"
 #include <math.h>
@@ -103,6 +105,50 @@ void scene(void)
     glEnable(GL_LIGHTING);
     glColor3f(0.9f, 0.5f, 0.8f);
     sheet(-0.6f, 1.0f, -1.0f, -0.5f, 40, 64, 0.9f);
+
+    /* Textured strips at the bottom left, the texture changed in between. */
+    {
+        GLubyte texels[8 * 8 * 3], dark[4 * 4 * 3];
+        GLuint name;
+        for (int i = 0; i < 64; i++) {
+            int on = ((i % 8) / 2 + (i / 16)) % 2;
+            texels[3 * i] = on ? 230 : 40;
+            texels[3 * i + 1] = on ? 200 : 60;
+            texels[3 * i + 2] = on ? 90 : 160;
+        }
+        for (int i = 0; i < 16 * 3; i++)
+            dark[i] = (GLubyte)(20 + 10 * (i % 3));
+        glGenTextures(1, &name);
+        glBindTexture(GL_TEXTURE_2D, name);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 8, 8, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
+        glEnable(GL_TEXTURE_2D);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_ALWAYS);
+        glColor3f(1, 1, 1);
+        for (int k = 0; k < 2; k++) {
+            float y0 = -0.45f + 0.2f * k;
+            for (int r = 0; r < 8; r++) {
+                float ya = y0 + 0.02f * r, yb = ya + 0.02f;
+                glBegin(GL_QUAD_STRIP);
+                for (int c = 0; c <= 16; c++) {
+                    float x = -1.0f + 0.05f * c;
+                    glTexCoord2f(c / 4.0f, r / 4.0f);
+                    glVertex3f(x, ya, 0.0f);
+                    glTexCoord2f(c / 4.0f, (r + 1) / 4.0f);
+                    glVertex3f(x, yb, 0.0f);
+                }
+                glEnd();
+            }
+            /* Darkens the texture's lower left quarter for the second band. */
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGB, GL_UNSIGNED_BYTE, dark);
+        }
+        glDisable(GL_TEXTURE_2D);
+        glDepthFunc(GL_LEQUAL);
+        glDeleteTextures(1, &name);
+    }
 
     /* The probe drawn back as a bar, unlit, at the bottom right. */
     glDisable(GL_LIGHTING);
