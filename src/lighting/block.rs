@@ -127,14 +127,10 @@ pub struct Sums {
     specular: [[Lanes; 3]; 2],
 }
 
-/// The arrays one light of a block works in.
+/// Arrays the normals and the view vectors of a block are made in.
 pub struct Temps {
     d: [Lanes; 3],
-    vp: [Lanes; 3],
     distance: Lanes,
-    factor: Lanes,
-    h: [Lanes; 3],
-    half: [Lanes; 3],
 }
 
 /// Colour material as the setup holds it: which faces, which property.
@@ -168,7 +164,7 @@ impl Scratch {
             color: [ZERO; 4],
             shaded: ShadedLanes { color: [[ZERO; 4]; 2], specular: [[ZERO; 3]; 2] },
             sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2] },
-            temps: Temps { d: [ZERO; 3], vp: [ZERO; 3], distance: ZERO, factor: ZERO, h: [ZERO; 3], half: [ZERO; 3] },
+            temps: Temps { d: [ZERO; 3], distance: ZERO },
             view: [ZERO; 3],
             m: [m, m],
             m_of: None,
@@ -247,6 +243,34 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     view: &mut [Lanes; 3],
     temps: &mut Temps,
 ) {
+    if LOCAL {
+        unit_lanes(&g.eye, len, view, &mut temps.distance);
+        let len = len.min(BLOCK); // (no bounds checks in the loops)
+        for c in 0..3 {
+            for i in 0..len {
+                view[c][i] = -view[c][i];
+            }
+        }
+    }
+    if !all_lights::<LOCAL, SPEC, TWO, false>(setup, g, view, shininess, len, sums) {
+        // Some vector's |v|² under- or overflowed f32: the block again, every
+        // vector through `unit_and_length` (the same values where it did not).
+        all_lights::<LOCAL, SPEC, TWO, true>(setup, g, view, shininess, len, sums);
+    }
+}
+
+/// Zeroes `sums` and adds every light's terms; false if some lane met a
+/// vector whose |v|² is not a normal finite f32 (only without `EXACT`:
+/// then the sums are not to be used).
+#[inline(always)]
+fn all_lights<const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT: bool>(
+    setup: &LightingSetup,
+    g: &Geometry,
+    view: &[Lanes; 3],
+    shininess: [&Lanes; 2],
+    len: usize,
+    sums: &mut Sums,
+) -> bool {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
     for i in 0..len {
         for c in 0..3 {
@@ -257,20 +281,17 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
             }
         }
     }
-    if LOCAL {
-        unit_lanes(&g.eye, len, view, &mut temps.distance);
-        for c in 0..3 {
-            for i in 0..len {
-                view[c][i] = -view[c][i];
-            }
-        }
-    }
     let k = &setup.kinds;
     let l = &setup.lights;
+    let mut ok = true;
     macro_rules! kind {
         ($kind:expr, $pos:literal, $att:literal, $spot:literal) => {
             for light in &l[k[$kind].0 as usize..k[$kind].1 as usize] {
-                light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums, temps);
+                ok &= if EXACT {
+                    light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums)
+                } else {
+                    light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums)
+                };
             }
         };
     }
@@ -280,12 +301,30 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     kind!(POSITIONAL_ATT, true, true, false);
     kind!(POSITIONAL_SPOT, true, false, true);
     kind!(POSITIONAL_ATT_SPOT, true, true, true);
+    ok
+}
+
+/// `(v / |v|, |v|)` of one lane as [`unit_and_length`] computes it where
+/// |v|² is a normal finite f32, and |v|² (for the caller's check); with
+/// `EXACT`, [`unit_and_length`] itself.
+#[inline(always)]
+fn unit_lane<const EXACT: bool>(v: [f32; 3]) -> ([f32; 3], f32, f32) {
+    if EXACT {
+        let (u, l) = unit_and_length(Vec3::from_array(v));
+        return (u.to_array(), l, 1.0);
+    }
+    let len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    let l = len2.sqrt();
+    let r = 1.0 / l;
+    ([v[0] * r, v[1] * r, v[2] * r], l, len2)
 }
 
 /// Adds light `l`'s terms at each lane to `sums` (front, and back with −n
-/// when `TWO`): the scalar `accumulate`, with selects for its branches.
-/// A function of its own, compiled for AVX2 too: inlined into the whole
-/// batch loop, LLVM vectorized none of its loops.
+/// when `TWO`): the scalar `accumulate`, with selects for its branches, in
+/// one loop over the lanes, which LLVM vectorizes (eight lanes wide in the
+/// AVX2 build). A function of its own: inlined into the whole batch loop,
+/// LLVM vectorized none of its loops. False if some lane's |v|² under- or
+/// overflowed (see [`all_lights`]).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     l: &PreparedLight,
@@ -294,54 +333,67 @@ fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: 
     shininess: [&Lanes; 2],
     len: usize,
     sums: &mut Sums,
-    temps: &mut Temps,
-) {
+) -> bool {
+    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, false>(l, g, view, shininess, len, sums)
+}
+
+/// [`light_lanes`] with every vector through [`unit_and_length`] (not
+/// vectorized; blocks with an odd vector only).
+#[cold]
+#[inline(never)]
+fn light_lanes_exact<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+    l: &PreparedLight,
+    g: &Geometry,
+    view: &[Lanes; 3],
+    shininess: [&Lanes; 2],
+    len: usize,
+    sums: &mut Sums,
+) -> bool {
+    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, true>(l, g, view, shininess, len, sums)
+}
+
+#[inline(always)]
+fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT: bool>(
+    l: &PreparedLight,
+    g: &Geometry,
+    view: &[Lanes; 3],
+    shininess: [&Lanes; 2],
+    len: usize,
+    sums: &mut Sums,
+) -> bool {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
-    let Temps { d, vp, distance, factor, h, half } = temps;
-    if POS {
-        for c in 0..3 {
-            for i in 0..len {
-                d[c][i] = l.position[c] - g.eye[c][i];
-            }
-        }
-        unit_lanes(d, len, vp, distance);
-    }
-    let vp_at = |c: usize, i: usize| if POS { vp[c][i] } else { l.position[c] };
-    let view_at = |c: usize, i: usize| if LOCAL { view[c][i] } else { [0.0, 0.0, 1.0][c] };
-    if ATT || SPOT {
-        let [k0, k1, k2] = l.attenuation;
-        let s = l.spot_direction;
-        for i in 0..len {
-            let mut f = 1.0;
-            if ATT {
-                let d = distance[i];
-                let denominator = k0 + k1 * d + k2 * d * d;
-                f = 1.0 / denominator.max(MIN_ATTENUATION_DENOMINATOR);
-            }
-            if SPOT {
-                let cos = ((-vp_at(0, i)) * s.x + (-vp_at(1, i)) * s.y + (-vp_at(2, i)) * s.z).max(0.0);
-                let p = pow(cos, l.spot_exponent);
-                f *= if cos >= l.spot_cos_cutoff { p } else { 0.0 };
-            }
-            factor[i] = f;
-        }
-    }
-    if SPEC && (POS || LOCAL) {
-        for c in 0..3 {
-            for i in 0..len {
-                h[c][i] = vp_at(c, i) + view_at(c, i);
-            }
-        }
-        unit_lanes(h, len, half, distance);
-    }
-    let half_at = |c: usize, i: usize| if POS || LOCAL { half[c][i] } else { l.half[c] };
+    let p = l.position.to_array();
+    let [k0, k1, k2] = l.attenuation;
+    let s = l.spot_direction.to_array();
+    let (ambient, diffuse, specular) = (l.ambient.to_array(), l.diffuse.to_array(), l.specular.to_array());
     let n = &g.normal;
+    // Whether every |v|² was ≥ the least normal f32 (false for NaN), and
+    // below ∞: two accumulations of one comparison each, which stay two
+    // vector compares (together LLVM makes them an integer class test).
+    let (mut not_small, mut not_large) = (true, true);
     for i in 0..len {
-        let f = if ATT || SPOT { factor[i] } else { 1.0 };
-        for c in 0..3 {
-            sums.ambient[c][i] += f * l.ambient[c];
+        let (vp, distance) = if POS {
+            let (vp, distance, len2) = unit_lane::<EXACT>([p[0] - g.eye[0][i], p[1] - g.eye[1][i], p[2] - g.eye[2][i]]);
+            not_small &= len2 >= f32::MIN_POSITIVE;
+            not_large &= len2 < f32::INFINITY;
+            (vp, distance)
+        } else {
+            (p, 0.0)
+        };
+        let mut f = 1.0;
+        if ATT {
+            let denominator = k0 + k1 * distance + k2 * distance * distance;
+            f = 1.0 / denominator.max(MIN_ATTENUATION_DENOMINATOR);
         }
-        let n_dot_l = n[0][i] * vp_at(0, i) + n[1][i] * vp_at(1, i) + n[2][i] * vp_at(2, i);
+        if SPOT {
+            let cos = ((-vp[0]) * s[0] + (-vp[1]) * s[1] + (-vp[2]) * s[2]).max(0.0);
+            let p = pow(cos, l.spot_exponent);
+            f *= if cos >= l.spot_cos_cutoff { p } else { 0.0 };
+        }
+        for c in 0..3 {
+            sums.ambient[c][i] += f * ambient[c];
+        }
+        let n_dot_l = n[0][i] * vp[0] + n[1][i] * vp[1] + n[2][i] * vp[2];
         let front = n_dot_l > 0.0;
         let back = TWO && n_dot_l < 0.0;
         // Selects, not products with a 0/1 mask: an infinite light colour
@@ -349,32 +401,50 @@ fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: 
         let w_front = (f * n_dot_l).min(MAX_WEIGHT);
         for c in 0..3 {
             let s = sums.diffuse[0][c][i];
-            sums.diffuse[0][c][i] = if front { s + w_front * l.diffuse[c] } else { s };
+            sums.diffuse[0][c][i] = if front { s + w_front * diffuse[c] } else { s };
         }
         if TWO {
             let w_back = (f * -n_dot_l).min(MAX_WEIGHT);
             for c in 0..3 {
                 let s = sums.diffuse[1][c][i];
-                sums.diffuse[1][c][i] = if back { s + w_back * l.diffuse[c] } else { s };
+                sums.diffuse[1][c][i] = if back { s + w_back * diffuse[c] } else { s };
             }
         }
         if SPEC {
+            let half = if POS || LOCAL {
+                let v = if LOCAL { [view[0][i], view[1][i], view[2][i]] } else { [0.0, 0.0, 1.0] };
+                let (half, _, len2) = unit_lane::<EXACT>([vp[0] + v[0], vp[1] + v[1], vp[2] + v[2]]);
+                // VP and the view vector are unit or caught above: |h|² ≤ 4.
+                not_small &= len2 >= f32::MIN_POSITIVE;
+                half
+            } else {
+                l.half.to_array()
+            };
             // The faces are lit by turns (n·VP > 0 or < 0): one power a lane.
-            let n_dot_h = n[0][i] * half_at(0, i) + n[1][i] * half_at(1, i) + n[2][i] * half_at(2, i);
-            let (x, y) = if back { ((-n_dot_h).max(0.0), shininess[1][i]) } else { (n_dot_h.max(0.0), shininess[0][i]) };
+            let n_dot_h = n[0][i] * half[0] + n[1][i] * half[1] + n[2][i] * half[2];
+            let (x, y) = if TWO {
+                // The exponent by products, exact for finite shininess: a
+                // select of the two loads would become a gather.
+                let b = if back { 1.0 } else { 0.0 };
+                let x = if back { (-n_dot_h).max(0.0) } else { n_dot_h.max(0.0) };
+                (x, shininess[0][i] * (1.0 - b) + shininess[1][i] * b)
+            } else {
+                (n_dot_h.max(0.0), shininess[0][i])
+            };
             let w = (f * pow(x, y)).min(MAX_WEIGHT);
             for c in 0..3 {
                 let s = sums.specular[0][c][i];
-                sums.specular[0][c][i] = if front { s + w * l.specular[c] } else { s };
+                sums.specular[0][c][i] = if front { s + w * specular[c] } else { s };
             }
             if TWO {
                 for c in 0..3 {
                     let s = sums.specular[1][c][i];
-                    sums.specular[1][c][i] = if back { s + w * l.specular[c] } else { s };
+                    sums.specular[1][c][i] = if back { s + w * specular[c] } else { s };
                 }
             }
         }
     }
+    not_small && not_large
 }
 
 /// Clamps to [0, 1]; NaN becomes 0 (as the scalar `clamp01`).
