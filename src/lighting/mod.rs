@@ -18,8 +18,9 @@
 //! sums over the lights do not depend on the material: colour material and
 //! glMaterial between glBegin and glEnd then cost nothing in the light loop.
 //!
-//! What each light needs is decided once per draw ([`LightingSetup::new`]):
-//! lights are sorted into six kinds (directional or positional, with or
+//! What each light needs is decided once per lighting state
+//! ([`LightingSetup::new`], kept by [`LightingSetup::with_cached`] while
+//! the values it is made of stay the same): lights are sorted into six kinds (directional or positional, with or
 //! without attenuation, with or without a spot), each kind evaluated by its
 //! own monomorphised loop, and the viewer model, the presence of any
 //! specular term and two-sidedness are const parameters of the vertex
@@ -155,6 +156,55 @@ pub struct LightingSetup {
     color_material: Option<([bool; 2], ColorMaterialMode)>,
 }
 
+/// Whether a material of `state` (the current ones or a snapshot of
+/// glMaterial inside glBegin/glEnd) has a non-zero specular colour.
+fn any_material_specular(state: &LightingState) -> bool {
+    state.materials.iter().chain(state.material_log.iter().flatten()).any(|m| m.specular.truncate() != Vec3::ZERO)
+}
+
+/// Everything [`LightingSetup::new`] reads: the lights and which are
+/// enabled, the light model, colour material and whether some material
+/// has a specular colour. Compared bit for bit ([`SetupInputs::same`]), so
+/// that −0 and 0 or NaNs are told apart as the setup might tell them.
+#[derive(Clone)]
+struct SetupInputs {
+    lights: [Light; MAX_LIGHTS],
+    enabled: [bool; MAX_LIGHTS],
+    model: LightModel,
+    color_material: Option<(Face, ColorMaterialMode)>,
+    material_specular: bool,
+}
+
+impl SetupInputs {
+    /// Whether `self` are the inputs `state`, `enabled`, `color_material`.
+    fn same(&self, state: &LightingState, enabled: [bool; MAX_LIGHTS], color_material: Option<(Face, ColorMaterialMode)>) -> bool {
+        let same4 = |a: Vec4, b: Vec4| a.to_array().map(f32::to_bits) == b.to_array().map(f32::to_bits);
+        let same_light = |a: &Light, b: &Light| {
+            let rest = |l: &Light| {
+                let ([d0, d1, d2], [a0, a1, a2]) = (l.spot_direction.to_array(), l.attenuation);
+                [d0, d1, d2, l.spot_exponent, l.spot_cutoff, a0, a1, a2].map(f32::to_bits)
+            };
+            same4(a.ambient, b.ambient)
+                && same4(a.diffuse, b.diffuse)
+                && same4(a.specular, b.specular)
+                && same4(a.position, b.position)
+                && rest(a) == rest(b)
+        };
+        let (m, n) = (&self.model, &state.model);
+        self.enabled == enabled
+            && self.color_material == color_material
+            && (m.local_viewer, m.two_side, m.separate_specular) == (n.local_viewer, n.two_side, n.separate_specular)
+            && same4(m.ambient, n.ambient)
+            && self.material_specular == any_material_specular(state)
+            && self.lights.iter().zip(&state.lights).zip(enabled).all(|((a, b), on)| !on || same_light(a, b))
+    }
+}
+
+thread_local! {
+    /// The last setup made on this thread and what it was made of.
+    static SETUP_CACHE: std::cell::RefCell<Option<Box<(SetupInputs, LightingSetup)>>> = const { std::cell::RefCell::new(None) };
+}
+
 /// The lit colours of one vertex (or fragment), clamped to [0, 1].
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Shaded {
@@ -194,8 +244,7 @@ impl LightingSetup {
             ([f.contains(&0), f.contains(&1)], mode)
         });
         let tracks_specular = matches!(color_material, Some((_, ColorMaterialMode::Specular)));
-        let material_specular = tracks_specular
-            || state.materials.iter().chain(state.material_log.iter().flatten()).any(|m| m.specular.truncate() != Vec3::ZERO);
+        let material_specular = tracks_specular || any_material_specular(state);
 
         let mut by_kind: [Vec<PreparedLight>; KINDS] = Default::default();
         for (light, _) in state.lights.iter().zip(enabled).filter(|(_, on)| *on) {
@@ -251,6 +300,35 @@ impl LightingSetup {
             specular: any_light_specular && material_specular,
             color_material,
         }
+    }
+
+    /// `f` of [`LightingSetup::new`]'s setup, made again only when what it
+    /// is made of changed since the last call on this thread: a draw per
+    /// glBegin/glEnd under one lighting state (tori_8lights: 1 200 a frame)
+    /// derived it each time, ~3 300 instructions. Keyed by the values
+    /// themselves, not by a counter the commands bump: nothing that changes
+    /// the state (glPopAttrib, display lists, another context on the
+    /// thread) can leave it stale.
+    pub fn with_cached<R>(
+        state: &LightingState,
+        enabled: [bool; MAX_LIGHTS],
+        color_material: Option<(Face, ColorMaterialMode)>,
+        f: impl FnOnce(&LightingSetup) -> R,
+    ) -> R {
+        SETUP_CACHE.with(|cache| {
+            let mut cache = cache.borrow_mut();
+            if !cache.as_ref().is_some_and(|c| c.0.same(state, enabled, color_material)) {
+                let inputs = SetupInputs {
+                    lights: state.lights,
+                    enabled,
+                    model: state.model,
+                    color_material,
+                    material_specular: any_material_specular(state),
+                };
+                *cache = Some(Box::new((inputs, Self::new(state, enabled, color_material))));
+            }
+            f(&cache.as_ref().expect("just made").1)
+        })
     }
 
     /// The materials of a vertex: `materials` with colour material applied.
@@ -520,10 +598,15 @@ impl Context {
             .then_some((self.lighting.color_material_face, self.lighting.color_material_mode))
     }
 
+    /// `f` of the lighting setup of the next draw.
+    pub fn with_lighting_setup<R>(&self, f: impl FnOnce(&LightingSetup) -> R) -> R {
+        let enabled = std::array::from_fn(|i| self.enabled.contains(Capability::light(i)));
+        LightingSetup::with_cached(&self.lighting, enabled, self.color_material(), f)
+    }
+
     /// The lighting setup of the next draw.
     pub fn lighting_setup(&self) -> LightingSetup {
-        let enabled = std::array::from_fn(|i| self.enabled.contains(Capability::light(i)));
-        LightingSetup::new(&self.lighting, enabled, self.color_material())
+        self.with_lighting_setup(|setup| *setup)
     }
 
     /// The per-fragment lighting of the next draw, if any.
@@ -556,18 +639,19 @@ impl Context {
             }
             return;
         }
-        let setup = self.lighting_setup();
-        macro_rules! go {
-            ($($l:literal $s:literal $t:literal $c:literal)*) => {
-                match (setup.local_viewer, setup.specular, setup.two_side, setup.color_material.is_some()) {
-                    $(($l, $s, $t, $c) => block::shade_batch::<$l, $s, $t, $c>(&setup, &self.lighting, &xf.normal, mode, vertices, out),)*
-                }
-            };
-        }
-        go!(false false false false false false false true false false true false false false true true
-            false true false false false true false true false true true false false true true true
-            true false false false true false false true true false true false true false true true
-            true true false false true true false true true true true false true true true true)
+        self.with_lighting_setup(|setup| {
+            macro_rules! go {
+                ($($l:literal $s:literal $t:literal $c:literal)*) => {
+                    match (setup.local_viewer, setup.specular, setup.two_side, setup.color_material.is_some()) {
+                        $(($l, $s, $t, $c) => block::shade_batch::<$l, $s, $t, $c>(setup, &self.lighting, &xf.normal, mode, vertices, out),)*
+                    }
+                };
+            }
+            go!(false false false false false false false true false false true false false false true true
+                false true false false false true false true false true true false false true true true
+                true false false false true false false true true false true false true false true true
+                true true false false true true false true true true true false true true true true)
+        })
     }
 }
 
@@ -625,6 +709,44 @@ mod tests {
         let setup = LightingSetup::new(&s, on, None);
         let c = setup.shade(&s.materials, Vec3::ZERO, -Vec3::Z, Vec4::ONE);
         assert!(c.front.is_finite());
+    }
+
+    /// The cached setup is the one `new` makes, whichever input changed
+    /// (a disabled light's changes aside, which it does not read).
+    #[test]
+    fn cached_setup_follows_every_input() {
+        let mut s = LightingState::default();
+        let mut on = [false; 8];
+        on[0] = true;
+        let check = |s: &LightingState, on: [bool; 8], cm: Option<(Face, ColorMaterialMode)>| {
+            let new = LightingSetup::new(s, on, cm);
+            assert_eq!(LightingSetup::with_cached(s, on, cm, |c| *c), new);
+            assert_eq!(LightingSetup::with_cached(s, on, cm, |c| *c), new);
+        };
+        check(&s, on, None);
+        s.lights[0].diffuse.x = 0.5;
+        check(&s, on, None);
+        s.lights[3].position = Vec4::new(1.0, 2.0, 3.0, 1.0);
+        check(&s, on, None);
+        on[3] = true;
+        check(&s, on, None);
+        s.lights[3].attenuation[2] = 0.25;
+        check(&s, on, None);
+        s.lights[3].spot_cutoff = 30.0;
+        check(&s, on, None);
+        s.model.two_side = true;
+        check(&s, on, None);
+        s.model.ambient.y = 0.7;
+        check(&s, on, None);
+        s.materials[1].specular = Vec4::ONE;
+        check(&s, on, None);
+        s.material_log = vec![[Material::default(); 2]];
+        s.materials[1].specular = Vec4::ZERO;
+        check(&s, on, None);
+        check(&s, on, Some((Face::Back, ColorMaterialMode::Specular)));
+        check(&s, on, Some((Face::Front, ColorMaterialMode::Specular)));
+        s.lights[0].position.x = -0.0;
+        check(&s, on, None);
     }
 
     #[test]
