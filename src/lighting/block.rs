@@ -7,16 +7,21 @@
 //!
 //! Vertices are taken in blocks of up to [`BLOCK`] as structure of arrays
 //! (one `[f32; 64]` per component, the count rounded up to a multiple of 8
-//! by repeating the last vertex); every step of the equation is a loop over
-//! the lanes with selects instead of branches, which LLVM's loop vectorizer
-//! turns into SSE (4 wide) or, in the AVX2+FMA builds `multiversion` makes,
-//! 8-wide code. The powers use [`super::pow`] instead of libm's `powf`.
+//! by repeating the last vertex). Each light is one loop over the lanes
+//! ([`light_lanes`]: VP, attenuation, spot, h, both faces' terms) with
+//! selects instead of branches and no calls, which LLVM's loop vectorizer
+//! turns into SSE (4 wide) or, in the AVX2+FMA build `multiversion` makes,
+//! 8-wide code; the powers use [`super::pow`] instead of libm's `powf`.
 //! Measured on the way (callgrind, tori_8lights): blocks of exactly 8 lanes
 //! were vectorized only in part (LLVM unrolls such loops completely first,
-//! and the SLP vectorizer matched few of the unrolled bodies); and with the
+//! and the SLP vectorizer matched few of the unrolled bodies); with the
 //! per-light loops inlined into the batch loop no loop of theirs was
 //! vectorized at all, so [`light_lanes`] and [`combine`] are multiversioned
-//! functions of their own (one dispatch per light and block).
+//! functions of their own (one dispatch per light and block); and a light
+//! done in several passes through temporary arrays, whose last loop chose
+//! between the faces' shininess arrays per lane (LLVM made that a gather
+//! and the loop 4 wide), cost ~64 instructions per light and vertex where
+//! the one 8-wide loop costs ~30.
 //!
 //! Everything per draw stays decided once per batch, as in the scalar
 //! equation: the light kinds (no attenuation for directional lights, no spot
@@ -26,15 +31,20 @@
 //! is the setup's. The operations and their order are those of the scalar
 //! equation in `lighting/mod.rs` (which Phong shading still uses), so
 //! results differ from it only by the powers. Two rare cases leave the
-//! lanes: vectors whose |v|² under- or overflows f32 (then the block is
-//! redone by [`unit_and_length`]), and blocks whose vertices have different
-//! material snapshots (glMaterial inside glBegin/glEnd: then the materials
-//! are gathered lane by lane; a block of one snapshot is a broadcast).
+//! lanes: vectors whose |v|² under- or overflows f32 (then the block's
+//! lights are done again with every vector through [`unit_and_length`]),
+//! and blocks whose vertices have different material snapshots (glMaterial
+//! inside glBegin/glEnd: then the materials are gathered lane by lane; a
+//! block of one snapshot is a broadcast). Colour material reads the
+//! current colours' lanes in place of the tracked properties.
 //!
-//! tori_8lights (62 400 vertices, 8 lights, two-sided, local viewer, colour
-//! material; callgrind, 1 thread): `shade_vertices` took 256.5 M
-//! instructions a frame vertex by vertex with libm's powf (frame 843.1 M),
-//! and takes 97.4 M in blocks (frame 685.3 M); sphere_1light 3.6 → 1.9 M.
+//! tori_8lights (62 400 vertices a frame, 8 lights, two-sided, local
+//! viewer, colour material; callgrind, 1 thread, `HARNESS_BENCH_FRAMES=1`,
+//! which runs 2 frames): `shade_vertices` took 256.5 M instructions a frame
+//! vertex by vertex with libm's powf, 97.4 M in blocks of separate passes
+//! (program 555.7 M), and takes 52.3 M with one loop per light, the setup
+//! kept between draws and the gathers without bounds checks (program
+//! 510.2 M); sphere_1light 3.6 → 1.9 → 1.65 M.
 
 use glam::{Mat3, Vec3, Vec4};
 
@@ -96,20 +106,36 @@ impl MaterialLanes {
         self.shininess[i] = m.shininess;
     }
 
-    /// Colour material: the property `mode` tracks becomes `color`.
-    fn track(&mut self, mode: ColorMaterialMode, color: &[Lanes; 4]) {
-        let rgb = [color[0], color[1], color[2]];
+    /// These lanes, but `color` for the property colour material tracks
+    /// (`mode`, if any): read in place, not copied (copying the tracked
+    /// arrays into the broadcast was 0.4 M instructions of tori_8lights'
+    /// 2 frames).
+    fn tracking<'a>(&'a self, mode: Option<ColorMaterialMode>, color: &'a [Lanes; 4]) -> FaceMaterial<'a> {
+        let rgb = color.first_chunk::<3>().expect("four channels");
+        let mut m = FaceMaterial { emission: &self.emission, ambient: &self.ambient, diffuse: &self.diffuse, specular: &self.specular };
         match mode {
-            ColorMaterialMode::Emission => self.emission = rgb,
-            ColorMaterialMode::Ambient => self.ambient = rgb,
-            ColorMaterialMode::Diffuse => self.diffuse = *color,
-            ColorMaterialMode::Specular => self.specular = rgb,
-            ColorMaterialMode::AmbientAndDiffuse => {
-                self.ambient = rgb;
-                self.diffuse = *color;
+            None => {}
+            Some(ColorMaterialMode::Emission) => m.emission = rgb,
+            Some(ColorMaterialMode::Ambient) => m.ambient = rgb,
+            Some(ColorMaterialMode::Diffuse) => m.diffuse = color,
+            Some(ColorMaterialMode::Specular) => m.specular = rgb,
+            Some(ColorMaterialMode::AmbientAndDiffuse) => {
+                m.ambient = rgb;
+                m.diffuse = color;
             }
         }
+        m
     }
+}
+
+/// The colours of one face's material for each lane as [`combine`] reads
+/// them (see [`MaterialLanes::tracking`]).
+#[derive(Copy, Clone)]
+pub struct FaceMaterial<'a> {
+    emission: &'a [Lanes; 3],
+    ambient: &'a [Lanes; 3],
+    diffuse: &'a [Lanes; 4],
+    specular: &'a [Lanes; 3],
 }
 
 /// The lit colours of a block, clamped: primary RGBA and secondary RGB
@@ -133,26 +159,27 @@ pub struct Temps {
     distance: Lanes,
 }
 
-/// Colour material as the setup holds it: which faces, which property.
-type ColorMaterialFaces = Option<([bool; 2], ColorMaterialMode)>;
-
 /// Every array of a block, made once per thread and kept between batches
-/// (with the material broadcast, remade only when the materials or colour
-/// material change): zeroing and filling the 64-lane arrays for each batch
+/// (with the material broadcast, remade only when the materials change): zeroing and filling the 64-lane arrays for each batch
 /// made sphere_1light's lighting (short strips, one light) cost 4.0 M
 /// instructions instead of 3.6 M vertex by vertex; kept, it costs 1.9 M.
 /// Each lane a block uses is written before it is read.
 pub struct Scratch {
     g: Geometry,
     raw: [Lanes; 3],
+    /// Eye w.
+    w: Lanes,
+    /// The current colours (colour material).
     color: [Lanes; 4],
+    /// What colour material makes each face's material track, if anything.
+    tracks: [Option<ColorMaterialMode>; 2],
     shaded: ShadedLanes,
     sums: Sums,
     temps: Temps,
     view: [Lanes; 3],
     m: [MaterialLanes; 2],
-    /// What `m` is a broadcast of (materials and colour material), if anything.
-    m_of: Option<([Material; 2], ColorMaterialFaces)>,
+    /// What `m` is a broadcast of, if anything.
+    m_of: Option<[Material; 2]>,
 }
 
 impl Scratch {
@@ -161,7 +188,9 @@ impl Scratch {
         Box::new(Self {
             g: Geometry { eye: [ZERO; 3], normal: [ZERO; 3] },
             raw: [ZERO; 3],
+            w: ZERO,
             color: [ZERO; 4],
+            tracks: [None; 2],
             shaded: ShadedLanes { color: [[ZERO; 4]; 2], specular: [[ZERO; 3]; 2] },
             sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2] },
             temps: Temps { d: [ZERO; 3], distance: ZERO },
@@ -178,6 +207,7 @@ impl Scratch {
         self.g = Geometry { eye: eye.to_array().map(|x| [x; BLOCK]), normal: normal.to_array().map(|x| [x; BLOCK]) };
         self.m = [MaterialLanes::splat(&m[0]), MaterialLanes::splat(&m[1])];
         self.m_of = None;
+        self.tracks = [None; 2];
     }
 
     /// Lane 0 of `shaded`: primary and secondary colour of front and back.
@@ -466,7 +496,7 @@ fn cap(x: f32) -> f32 {
 
 /// Material × sums of face `f`, clamped (the scalar `combine`).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn combine(setup: &LightingSetup, m: &MaterialLanes, s: &Sums, f: usize, len: usize, out: &mut ShadedLanes) {
+fn combine(setup: &LightingSetup, m: &FaceMaterial, s: &Sums, f: usize, len: usize, out: &mut ShadedLanes) {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
     let model = setup.model_ambient;
     for c in 0..3 {
@@ -492,11 +522,11 @@ fn combine(setup: &LightingSetup, m: &MaterialLanes, s: &Sums, f: usize, len: us
 /// Without `TWO` only the front colours are made (the back ones are them).
 #[inline(always)]
 pub fn shade_block<const LOCAL: bool, const SPEC: bool, const TWO: bool>(setup: &LightingSetup, scratch: &mut Scratch, len: usize) {
-    let Scratch { g, m, sums, temps, view, shaded, .. } = scratch;
+    let Scratch { g, m, sums, temps, view, shaded, color, tracks, .. } = scratch;
     light_sums::<LOCAL, SPEC, TWO>(setup, g, [&m[0].shininess, &m[1].shininess], len, sums, view, temps);
-    combine(setup, &m[0], sums, 0, len, shaded);
+    combine(setup, &m[0].tracking(tracks[0], color), sums, 0, len, shaded);
     if TWO {
-        combine(setup, &m[1], sums, 1, len, shaded);
+        combine(setup, &m[1].tracking(tracks[1], color), sums, 1, len, shaded);
     }
 }
 
@@ -533,17 +563,43 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
     for start in (0..n).step_by(BLOCK) {
         let vs = &vertices[start..n.min(start + BLOCK)];
         let os = &mut out[start..n.min(start + BLOCK)];
-        // Short blocks repeat their last vertex up to a multiple of WIDTH,
-        // so no lane meets an odd case.
-        let len = (vs.len().div_ceil(WIDTH) * WIDTH).min(BLOCK);
-        let lane = |i: usize| i.min(vs.len() - 1);
-        let Scratch { g, raw, color, temps, m, m_of, .. } = &mut *scratch;
-        for i in 0..len {
-            let e = super::eye_point(&os[lane(i)]);
-            let normal = vs[lane(i)].attribs.normal;
+        let live = vs.len();
+        let len = (live.div_ceil(WIDTH) * WIDTH).min(BLOCK);
+        let Scratch { g, raw, w, color, tracks, temps, m, m_of, .. } = &mut *scratch;
+        // (Zipped with 0..BLOCK: no bounds checks.)
+        for ((v, o), i) in vs.iter().zip(os.iter()).zip(0..BLOCK) {
+            let (e, normal) = (o.eye, v.attribs.normal);
             for c in 0..3 {
                 g.eye[c][i] = e[c];
                 raw[c][i] = normal[c];
+            }
+            w[i] = e.w;
+            if CM {
+                let c = v.attribs.color;
+                for ch in 0..4 {
+                    color[ch][i] = c[ch];
+                }
+            }
+        }
+        // Short blocks repeat their last vertex up to a multiple of WIDTH,
+        // so no lane meets an odd case.
+        for i in live..len {
+            for c in 0..3 {
+                g.eye[c][i] = g.eye[c][live - 1];
+                raw[c][i] = raw[c][live - 1];
+            }
+            w[i] = w[live - 1];
+            if CM {
+                for ch in 0..4 {
+                    color[ch][i] = color[ch][live - 1];
+                }
+            }
+        }
+        // w divided out as `eye_point` does it (w = 0 or 1 by dividing by 1, which is exact).
+        for i in 0..len {
+            let d = if w[i] != 0.0 && w[i] != 1.0 { w[i] } else { 1.0 };
+            for c in 0..3 {
+                g.eye[c][i] /= d;
             }
         }
         // The normal matrix as glam's Mat3 * Vec3 computes it.
@@ -568,7 +624,7 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
         let first = vs[0].attribs.material;
         if vs.iter().any(|v| v.attribs.material != first) {
             for i in 0..len {
-                let snapshot = state.materials_at(vs[lane(i)].attribs.material);
+                let snapshot = state.materials_at(vs[i.min(live - 1)].attribs.material);
                 for f in 0..2 {
                     m[f].set_lane(i, &snapshot[f]);
                 }
@@ -576,28 +632,19 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
             *m_of = None;
         } else {
             let materials = state.materials_at(first);
-            if *m_of != Some((*materials, cm)) {
+            if *m_of != Some(*materials) {
                 *m = [MaterialLanes::splat(&materials[0]), MaterialLanes::splat(&materials[1])];
-                *m_of = Some((*materials, cm));
+                *m_of = Some(*materials);
             }
         }
-        if let Some((faces, cm_mode)) = cm {
-            for i in 0..len {
-                let c = vs[lane(i)].attribs.color;
-                for ch in 0..4 {
-                    color[ch][i] = c[ch];
-                }
-            }
-            for f in 0..2 {
-                if faces[f] {
-                    m[f].track(cm_mode, color);
-                }
-            }
-        }
+        *tracks = match cm {
+            Some((faces, mode)) => faces.map(|on| on.then_some(mode)),
+            None => [None; 2],
+        };
         shade_block::<LOCAL, SPEC, TWO>(setup, scratch, len);
         let s = &scratch.shaded;
         let back = if TWO { 1 } else { 0 };
-        for (i, o) in os.iter_mut().enumerate() {
+        for (o, i) in os.iter_mut().zip(0..BLOCK) {
             for (at, f) in [(attr::COLOR, 0), (attr::BACK_COLOR, back)] {
                 for ch in 0..4 {
                     o.attrs[at + ch] = s.color[f][ch][i];

@@ -19,13 +19,14 @@
 //! glMaterial between glBegin and glEnd then cost nothing in the light loop.
 //!
 //! What each light needs is decided once per lighting state
-//! ([`LightingSetup::new`], kept by [`LightingSetup::with_cached`] while
-//! the values it is made of stay the same): lights are sorted into six kinds (directional or positional, with or
-//! without attenuation, with or without a spot), each kind evaluated by its
-//! own monomorphised loop, and the viewer model, the presence of any
-//! specular term and two-sidedness are const parameters of the vertex
-//! loop chosen by one `match` per batch. The infinite-viewer half vector of a
-//! directional light is computed once per draw.
+//! ([`LightingSetup::new`], kept by [`LightingSetup::with_cached`] while the
+//! values it is made of stay the same): lights are sorted into six kinds
+//! (directional or positional, with or without attenuation, with or
+//! without a spot), each kind evaluated by its own monomorphised loop, and
+//! the viewer model, the presence of any specular term and two-sidedness
+//! are const parameters of the vertex loop chosen by one `match` per batch.
+//! The infinite-viewer half vector of a directional light is computed once
+//! per setup.
 //!
 //! Files: `block.rs` lights the vertices of a batch in blocks of up to 64
 //! lanes (structure of arrays, vectorized; [`LightingSetup::shade`] goes
