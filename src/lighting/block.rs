@@ -42,9 +42,10 @@
 //! viewer, colour material; callgrind, 1 thread, `HARNESS_BENCH_FRAMES=1`,
 //! which runs 2 frames): `shade_vertices` took 256.5 M instructions a frame
 //! vertex by vertex with libm's powf, 97.4 M in blocks of separate passes
-//! (program 555.7 M), and takes 52.3 M with one loop per light, the setup
-//! kept between draws and the gathers without bounds checks (program
-//! 510.2 M); sphere_1light 3.6 → 1.9 → 1.65 M.
+//! (program 555.7 M), and takes 50.8 M with one loop per light, the setup
+//! kept between draws, gathers without bounds checks and four-float
+//! stores of the results (program 508.8 M); sphere_1light 3.6 → 1.9 →
+//! 1.45 M.
 
 use glam::{Mat3, Vec3, Vec4};
 
@@ -644,18 +645,14 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
         shade_block::<LOCAL, SPEC, TWO>(setup, scratch, len);
         let s = &scratch.shaded;
         let back = if TWO { 1 } else { 0 };
+        // Lanes to vertices as four-float vectors (a store each, not four).
         for (o, i) in os.iter_mut().zip(0..BLOCK) {
-            for (at, f) in [(attr::COLOR, 0), (attr::BACK_COLOR, back)] {
-                for ch in 0..4 {
-                    o.attrs[at + ch] = s.color[f][ch][i];
-                }
-            }
-            for (at, f) in [(attr::SPECULAR, 0), (attr::BACK_SPECULAR, back)] {
-                for ch in 0..3 {
-                    o.attrs[at + ch] = s.specular[f][ch][i];
-                }
-                o.attrs[at + 3] = 0.0;
-            }
+            let rgba = |c: &[Lanes; 4]| Vec4::new(c[0][i], c[1][i], c[2][i], c[3][i]);
+            let rgb = |c: &[Lanes; 3]| Vec4::new(c[0][i], c[1][i], c[2][i], 0.0);
+            o.set_vec4(attr::COLOR, rgba(&s.color[0]));
+            o.set_vec4(attr::BACK_COLOR, rgba(&s.color[back]));
+            o.set_vec4(attr::SPECULAR, rgb(&s.specular[0]));
+            o.set_vec4(attr::BACK_SPECULAR, rgb(&s.specular[back]));
         }
     }
 }
