@@ -108,9 +108,8 @@ impl MaterialLanes {
     }
 
     /// These lanes, but `color` for the property colour material tracks
-    /// (`mode`, if any): read in place, not copied (copying the tracked
-    /// arrays into the broadcast was 0.4 M instructions of tori_8lights'
-    /// 2 frames).
+    /// (`mode`, if any): read in place, not copied into the broadcast (two
+    /// memcpy calls of up to 1 KiB per face and block).
     fn tracking<'a>(&'a self, mode: Option<ColorMaterialMode>, color: &'a [Lanes; 4]) -> FaceMaterial<'a> {
         let rgb = color.first_chunk::<3>().expect("four channels");
         let mut m = FaceMaterial { emission: &self.emission, ambient: &self.ambient, diffuse: &self.diffuse, specular: &self.specular };
@@ -720,6 +719,42 @@ mod tests {
         shade_batch::<true, true, true, true>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
         check(&setup, &state, &vertices, &out);
         assert_ne!(out[0].attrs[attr::SPECULAR..attr::SPECULAR + 3], [0.0; 3]);
+    }
+
+    /// A vertex exactly at a positional light (VP = 0, |VP|² not a normal
+    /// f32) sends its block through `unit_and_length`: every other vertex
+    /// of the block still gets exactly what it gets on its own.
+    #[test]
+    fn a_block_with_an_odd_vector_equals_vertices_lit_one_by_one() {
+        let mut state = LightingState::default();
+        let mut light = Light::initial(1);
+        light.position = Vec4::new(0.5, 0.25, -2.0, 1.0);
+        light.attenuation = [0.5, 0.2, 0.1];
+        light.specular = Vec4::new(0.9, 0.8, 0.7, 1.0);
+        state.lights[0] = Light::initial(0);
+        state.lights[1] = light;
+        state.model.local_viewer = true;
+        state.model.two_side = true;
+        let material = Material { specular: Vec4::new(0.6, 0.5, 0.4, 1.0), shininess: 20.0, ..Material::default() };
+        state.materials = [material; 2];
+        let mut enabled = [false; 8];
+        enabled[0] = true;
+        enabled[1] = true;
+        let setup = LightingSetup::new(&state, enabled, None);
+        let mut vertices = Vec::new();
+        let mut out = Vec::new();
+        for i in 0..20 {
+            let t = i as f32 * 0.41;
+            let mut v = SubmittedVertex { position: Vec4::ZERO, attribs: Default::default() };
+            v.attribs.normal = Vec3::new(t.sin(), t.cos(), 0.5);
+            vertices.push(v);
+            let mut o = ClipVertex::ZERO;
+            o.eye = if i == 5 { light.position } else { Vec4::new(t.cos(), 0.5 * t.sin(), -3.0 - t * 0.1, 1.0) };
+            out.push(o);
+        }
+        shade_batch::<true, true, true, false>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
+        check(&setup, &state, &vertices, &out);
+        assert!(out.iter().all(|o| o.attrs[..16].iter().all(|x| x.is_finite())));
     }
 
     fn check(setup: &LightingSetup, state: &LightingState, vertices: &[SubmittedVertex], out: &[ClipVertex]) {
