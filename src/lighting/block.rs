@@ -40,8 +40,8 @@
 //!
 //! tori_8lights (62 400 vertices a frame, 8 lights, two-sided, local
 //! viewer, colour material; callgrind, 1 thread, `HARNESS_BENCH_FRAMES=1`,
-//! which runs 2 frames): `shade_vertices` took 256.5 M instructions a frame
-//! vertex by vertex with libm's powf, 97.4 M in blocks of separate passes
+//! which runs 2 frames): `shade_vertices` took 256.5 M instructions vertex
+//! by vertex with libm's powf, 97.4 M in blocks of separate passes
 //! (program 555.7 M), and takes 50.8 M with one loop per light, the setup
 //! kept between draws, gathers without bounds checks and four-float
 //! stores of the results (program 508.8 M); sphere_1light 3.6 → 1.9 →
