@@ -7,16 +7,21 @@
 //!
 //! Vertices are taken in blocks of up to [`BLOCK`] as structure of arrays
 //! (one `[f32; 64]` per component, the count rounded up to a multiple of 8
-//! by repeating the last vertex); every step of the equation is a loop over
-//! the lanes with selects instead of branches, which LLVM's loop vectorizer
-//! turns into SSE (4 wide) or, in the AVX2+FMA builds `multiversion` makes,
-//! 8-wide code. The powers use [`super::pow`] instead of libm's `powf`.
+//! by repeating the last vertex). Each light is one loop over the lanes
+//! ([`light_lanes`]: VP, attenuation, spot, h, both faces' terms) with
+//! selects instead of branches and no calls, which LLVM's loop vectorizer
+//! turns into SSE (4 wide) or, in the AVX2+FMA build `multiversion` makes,
+//! 8-wide code; the powers use [`super::pow`] instead of libm's `powf`.
 //! Measured on the way (callgrind, tori_8lights): blocks of exactly 8 lanes
 //! were vectorized only in part (LLVM unrolls such loops completely first,
-//! and the SLP vectorizer matched few of the unrolled bodies); and with the
+//! and the SLP vectorizer matched few of the unrolled bodies); with the
 //! per-light loops inlined into the batch loop no loop of theirs was
 //! vectorized at all, so [`light_lanes`] and [`combine`] are multiversioned
-//! functions of their own (one dispatch per light and block).
+//! functions of their own (one dispatch per light and block); and a light
+//! done in several passes through temporary arrays, whose last loop chose
+//! between the faces' shininess arrays per lane (LLVM made that a gather
+//! and the loop 4 wide), cost ~64 instructions per light and vertex where
+//! the one 8-wide loop costs ~30.
 //!
 //! Everything per draw stays decided once per batch, as in the scalar
 //! equation: the light kinds (no attenuation for directional lights, no spot
@@ -26,15 +31,21 @@
 //! is the setup's. The operations and their order are those of the scalar
 //! equation in `lighting/mod.rs` (which Phong shading still uses), so
 //! results differ from it only by the powers. Two rare cases leave the
-//! lanes: vectors whose |v|² under- or overflows f32 (then the block is
-//! redone by [`unit_and_length`]), and blocks whose vertices have different
-//! material snapshots (glMaterial inside glBegin/glEnd: then the materials
-//! are gathered lane by lane; a block of one snapshot is a broadcast).
+//! lanes: vectors whose |v|² under- or overflows f32 (then the block's
+//! lights are done again with every vector through [`unit_and_length`]),
+//! and blocks whose vertices have different material snapshots (glMaterial
+//! inside glBegin/glEnd: then the materials are gathered lane by lane; a
+//! block of one snapshot is a broadcast). Colour material reads the
+//! current colours' lanes in place of the tracked properties.
 //!
-//! tori_8lights (62 400 vertices, 8 lights, two-sided, local viewer, colour
-//! material; callgrind, 1 thread): `shade_vertices` took 256.5 M
-//! instructions a frame vertex by vertex with libm's powf (frame 843.1 M),
-//! and takes 97.4 M in blocks (frame 685.3 M); sphere_1light 3.6 → 1.9 M.
+//! tori_8lights (62 400 vertices a frame, 8 lights, two-sided, local
+//! viewer, colour material; callgrind, 1 thread, `HARNESS_BENCH_FRAMES=1`,
+//! which runs 2 frames): `shade_vertices` took 256.5 M instructions vertex
+//! by vertex with libm's powf, 97.4 M in blocks of separate passes
+//! (program 555.7 M), and takes 50.8 M with one loop per light, the setup
+//! kept between draws, gathers without bounds checks and four-float
+//! stores of the results (program 508.8 M); sphere_1light 3.6 → 1.9 →
+//! 1.45 M.
 
 use glam::{Mat3, Vec3, Vec4};
 
@@ -96,20 +107,35 @@ impl MaterialLanes {
         self.shininess[i] = m.shininess;
     }
 
-    /// Colour material: the property `mode` tracks becomes `color`.
-    fn track(&mut self, mode: ColorMaterialMode, color: &[Lanes; 4]) {
-        let rgb = [color[0], color[1], color[2]];
+    /// These lanes, but `color` for the property colour material tracks
+    /// (`mode`, if any): read in place, not copied into the broadcast (two
+    /// memcpy calls of up to 1 KiB per face and block).
+    fn tracking<'a>(&'a self, mode: Option<ColorMaterialMode>, color: &'a [Lanes; 4]) -> FaceMaterial<'a> {
+        let rgb = color.first_chunk::<3>().expect("four channels");
+        let mut m = FaceMaterial { emission: &self.emission, ambient: &self.ambient, diffuse: &self.diffuse, specular: &self.specular };
         match mode {
-            ColorMaterialMode::Emission => self.emission = rgb,
-            ColorMaterialMode::Ambient => self.ambient = rgb,
-            ColorMaterialMode::Diffuse => self.diffuse = *color,
-            ColorMaterialMode::Specular => self.specular = rgb,
-            ColorMaterialMode::AmbientAndDiffuse => {
-                self.ambient = rgb;
-                self.diffuse = *color;
+            None => {}
+            Some(ColorMaterialMode::Emission) => m.emission = rgb,
+            Some(ColorMaterialMode::Ambient) => m.ambient = rgb,
+            Some(ColorMaterialMode::Diffuse) => m.diffuse = color,
+            Some(ColorMaterialMode::Specular) => m.specular = rgb,
+            Some(ColorMaterialMode::AmbientAndDiffuse) => {
+                m.ambient = rgb;
+                m.diffuse = color;
             }
         }
+        m
     }
+}
+
+/// The colours of one face's material for each lane as [`combine`] reads
+/// them (see [`MaterialLanes::tracking`]).
+#[derive(Copy, Clone)]
+pub struct FaceMaterial<'a> {
+    emission: &'a [Lanes; 3],
+    ambient: &'a [Lanes; 3],
+    diffuse: &'a [Lanes; 4],
+    specular: &'a [Lanes; 3],
 }
 
 /// The lit colours of a block, clamped: primary RGBA and secondary RGB
@@ -127,36 +153,33 @@ pub struct Sums {
     specular: [[Lanes; 3]; 2],
 }
 
-/// The arrays one light of a block works in.
+/// Arrays the normals and the view vectors of a block are made in.
 pub struct Temps {
     d: [Lanes; 3],
-    vp: [Lanes; 3],
     distance: Lanes,
-    factor: Lanes,
-    h: [Lanes; 3],
-    half: [Lanes; 3],
 }
 
-/// Colour material as the setup holds it: which faces, which property.
-type ColorMaterialFaces = Option<([bool; 2], ColorMaterialMode)>;
-
 /// Every array of a block, made once per thread and kept between batches
-/// (with the material broadcast, remade only when the materials or colour
-/// material change): zeroing and filling the 64-lane arrays for each batch
+/// (with the material broadcast, remade only when the materials change): zeroing and filling the 64-lane arrays for each batch
 /// made sphere_1light's lighting (short strips, one light) cost 4.0 M
 /// instructions instead of 3.6 M vertex by vertex; kept, it costs 1.9 M.
 /// Each lane a block uses is written before it is read.
 pub struct Scratch {
     g: Geometry,
     raw: [Lanes; 3],
+    /// Eye w.
+    w: Lanes,
+    /// The current colours (colour material).
     color: [Lanes; 4],
+    /// What colour material makes each face's material track, if anything.
+    tracks: [Option<ColorMaterialMode>; 2],
     shaded: ShadedLanes,
     sums: Sums,
     temps: Temps,
     view: [Lanes; 3],
     m: [MaterialLanes; 2],
-    /// What `m` is a broadcast of (materials and colour material), if anything.
-    m_of: Option<([Material; 2], ColorMaterialFaces)>,
+    /// What `m` is a broadcast of, if anything.
+    m_of: Option<[Material; 2]>,
 }
 
 impl Scratch {
@@ -165,10 +188,12 @@ impl Scratch {
         Box::new(Self {
             g: Geometry { eye: [ZERO; 3], normal: [ZERO; 3] },
             raw: [ZERO; 3],
+            w: ZERO,
             color: [ZERO; 4],
+            tracks: [None; 2],
             shaded: ShadedLanes { color: [[ZERO; 4]; 2], specular: [[ZERO; 3]; 2] },
             sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2] },
-            temps: Temps { d: [ZERO; 3], vp: [ZERO; 3], distance: ZERO, factor: ZERO, h: [ZERO; 3], half: [ZERO; 3] },
+            temps: Temps { d: [ZERO; 3], distance: ZERO },
             view: [ZERO; 3],
             m: [m, m],
             m_of: None,
@@ -182,6 +207,7 @@ impl Scratch {
         self.g = Geometry { eye: eye.to_array().map(|x| [x; BLOCK]), normal: normal.to_array().map(|x| [x; BLOCK]) };
         self.m = [MaterialLanes::splat(&m[0]), MaterialLanes::splat(&m[1])];
         self.m_of = None;
+        self.tracks = [None; 2];
     }
 
     /// Lane 0 of `shaded`: primary and secondary colour of front and back.
@@ -247,6 +273,34 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     view: &mut [Lanes; 3],
     temps: &mut Temps,
 ) {
+    if LOCAL {
+        unit_lanes(&g.eye, len, view, &mut temps.distance);
+        let len = len.min(BLOCK); // (no bounds checks in the loops)
+        for c in 0..3 {
+            for i in 0..len {
+                view[c][i] = -view[c][i];
+            }
+        }
+    }
+    if !all_lights::<LOCAL, SPEC, TWO, false>(setup, g, view, shininess, len, sums) {
+        // Some vector's |v|² under- or overflowed f32: the block again, every
+        // vector through `unit_and_length` (the same values where it did not).
+        all_lights::<LOCAL, SPEC, TWO, true>(setup, g, view, shininess, len, sums);
+    }
+}
+
+/// Zeroes `sums` and adds every light's terms; false if some lane met a
+/// vector whose |v|² is not a normal finite f32 (only without `EXACT`:
+/// then the sums are not to be used).
+#[inline(always)]
+fn all_lights<const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT: bool>(
+    setup: &LightingSetup,
+    g: &Geometry,
+    view: &[Lanes; 3],
+    shininess: [&Lanes; 2],
+    len: usize,
+    sums: &mut Sums,
+) -> bool {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
     for i in 0..len {
         for c in 0..3 {
@@ -257,20 +311,17 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
             }
         }
     }
-    if LOCAL {
-        unit_lanes(&g.eye, len, view, &mut temps.distance);
-        for c in 0..3 {
-            for i in 0..len {
-                view[c][i] = -view[c][i];
-            }
-        }
-    }
     let k = &setup.kinds;
     let l = &setup.lights;
+    let mut ok = true;
     macro_rules! kind {
         ($kind:expr, $pos:literal, $att:literal, $spot:literal) => {
             for light in &l[k[$kind].0 as usize..k[$kind].1 as usize] {
-                light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums, temps);
+                ok &= if EXACT {
+                    light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums)
+                } else {
+                    light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums)
+                };
             }
         };
     }
@@ -280,12 +331,30 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     kind!(POSITIONAL_ATT, true, true, false);
     kind!(POSITIONAL_SPOT, true, false, true);
     kind!(POSITIONAL_ATT_SPOT, true, true, true);
+    ok
+}
+
+/// `(v / |v|, |v|)` of one lane as [`unit_and_length`] computes it where
+/// |v|² is a normal finite f32, and |v|² (for the caller's check); with
+/// `EXACT`, [`unit_and_length`] itself.
+#[inline(always)]
+fn unit_lane<const EXACT: bool>(v: [f32; 3]) -> ([f32; 3], f32, f32) {
+    if EXACT {
+        let (u, l) = unit_and_length(Vec3::from_array(v));
+        return (u.to_array(), l, 1.0);
+    }
+    let len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    let l = len2.sqrt();
+    let r = 1.0 / l;
+    ([v[0] * r, v[1] * r, v[2] * r], l, len2)
 }
 
 /// Adds light `l`'s terms at each lane to `sums` (front, and back with −n
-/// when `TWO`): the scalar `accumulate`, with selects for its branches.
-/// A function of its own, compiled for AVX2 too: inlined into the whole
-/// batch loop, LLVM vectorized none of its loops.
+/// when `TWO`): the scalar `accumulate`, with selects for its branches, in
+/// one loop over the lanes, which LLVM vectorizes (eight lanes wide in the
+/// AVX2 build). A function of its own: inlined into the whole batch loop,
+/// LLVM vectorized none of its loops. False if some lane's |v|² under- or
+/// overflowed (see [`all_lights`]).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     l: &PreparedLight,
@@ -294,54 +363,67 @@ fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: 
     shininess: [&Lanes; 2],
     len: usize,
     sums: &mut Sums,
-    temps: &mut Temps,
-) {
+) -> bool {
+    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, false>(l, g, view, shininess, len, sums)
+}
+
+/// [`light_lanes`] with every vector through [`unit_and_length`] (not
+/// vectorized; blocks with an odd vector only).
+#[cold]
+#[inline(never)]
+fn light_lanes_exact<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+    l: &PreparedLight,
+    g: &Geometry,
+    view: &[Lanes; 3],
+    shininess: [&Lanes; 2],
+    len: usize,
+    sums: &mut Sums,
+) -> bool {
+    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, true>(l, g, view, shininess, len, sums)
+}
+
+#[inline(always)]
+fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT: bool>(
+    l: &PreparedLight,
+    g: &Geometry,
+    view: &[Lanes; 3],
+    shininess: [&Lanes; 2],
+    len: usize,
+    sums: &mut Sums,
+) -> bool {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
-    let Temps { d, vp, distance, factor, h, half } = temps;
-    if POS {
-        for c in 0..3 {
-            for i in 0..len {
-                d[c][i] = l.position[c] - g.eye[c][i];
-            }
-        }
-        unit_lanes(d, len, vp, distance);
-    }
-    let vp_at = |c: usize, i: usize| if POS { vp[c][i] } else { l.position[c] };
-    let view_at = |c: usize, i: usize| if LOCAL { view[c][i] } else { [0.0, 0.0, 1.0][c] };
-    if ATT || SPOT {
-        let [k0, k1, k2] = l.attenuation;
-        let s = l.spot_direction;
-        for i in 0..len {
-            let mut f = 1.0;
-            if ATT {
-                let d = distance[i];
-                let denominator = k0 + k1 * d + k2 * d * d;
-                f = 1.0 / denominator.max(MIN_ATTENUATION_DENOMINATOR);
-            }
-            if SPOT {
-                let cos = ((-vp_at(0, i)) * s.x + (-vp_at(1, i)) * s.y + (-vp_at(2, i)) * s.z).max(0.0);
-                let p = pow(cos, l.spot_exponent);
-                f *= if cos >= l.spot_cos_cutoff { p } else { 0.0 };
-            }
-            factor[i] = f;
-        }
-    }
-    if SPEC && (POS || LOCAL) {
-        for c in 0..3 {
-            for i in 0..len {
-                h[c][i] = vp_at(c, i) + view_at(c, i);
-            }
-        }
-        unit_lanes(h, len, half, distance);
-    }
-    let half_at = |c: usize, i: usize| if POS || LOCAL { half[c][i] } else { l.half[c] };
+    let p = l.position.to_array();
+    let [k0, k1, k2] = l.attenuation;
+    let s = l.spot_direction.to_array();
+    let (ambient, diffuse, specular) = (l.ambient.to_array(), l.diffuse.to_array(), l.specular.to_array());
     let n = &g.normal;
+    // Whether every |v|² was ≥ the least normal f32 (false for NaN), and
+    // below ∞: two accumulations of one comparison each, which stay two
+    // vector compares (together LLVM makes them an integer class test).
+    let (mut not_small, mut not_large) = (true, true);
     for i in 0..len {
-        let f = if ATT || SPOT { factor[i] } else { 1.0 };
-        for c in 0..3 {
-            sums.ambient[c][i] += f * l.ambient[c];
+        let (vp, distance) = if POS {
+            let (vp, distance, len2) = unit_lane::<EXACT>([p[0] - g.eye[0][i], p[1] - g.eye[1][i], p[2] - g.eye[2][i]]);
+            not_small &= len2 >= f32::MIN_POSITIVE;
+            not_large &= len2 < f32::INFINITY;
+            (vp, distance)
+        } else {
+            (p, 0.0)
+        };
+        let mut f = 1.0;
+        if ATT {
+            let denominator = k0 + k1 * distance + k2 * distance * distance;
+            f = 1.0 / denominator.max(MIN_ATTENUATION_DENOMINATOR);
         }
-        let n_dot_l = n[0][i] * vp_at(0, i) + n[1][i] * vp_at(1, i) + n[2][i] * vp_at(2, i);
+        if SPOT {
+            let cos = ((-vp[0]) * s[0] + (-vp[1]) * s[1] + (-vp[2]) * s[2]).max(0.0);
+            let p = pow(cos, l.spot_exponent);
+            f *= if cos >= l.spot_cos_cutoff { p } else { 0.0 };
+        }
+        for c in 0..3 {
+            sums.ambient[c][i] += f * ambient[c];
+        }
+        let n_dot_l = n[0][i] * vp[0] + n[1][i] * vp[1] + n[2][i] * vp[2];
         let front = n_dot_l > 0.0;
         let back = TWO && n_dot_l < 0.0;
         // Selects, not products with a 0/1 mask: an infinite light colour
@@ -349,32 +431,50 @@ fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: 
         let w_front = (f * n_dot_l).min(MAX_WEIGHT);
         for c in 0..3 {
             let s = sums.diffuse[0][c][i];
-            sums.diffuse[0][c][i] = if front { s + w_front * l.diffuse[c] } else { s };
+            sums.diffuse[0][c][i] = if front { s + w_front * diffuse[c] } else { s };
         }
         if TWO {
             let w_back = (f * -n_dot_l).min(MAX_WEIGHT);
             for c in 0..3 {
                 let s = sums.diffuse[1][c][i];
-                sums.diffuse[1][c][i] = if back { s + w_back * l.diffuse[c] } else { s };
+                sums.diffuse[1][c][i] = if back { s + w_back * diffuse[c] } else { s };
             }
         }
         if SPEC {
+            let half = if POS || LOCAL {
+                let v = if LOCAL { [view[0][i], view[1][i], view[2][i]] } else { [0.0, 0.0, 1.0] };
+                let (half, _, len2) = unit_lane::<EXACT>([vp[0] + v[0], vp[1] + v[1], vp[2] + v[2]]);
+                // VP and the view vector are unit or caught above: |h|² ≤ 4.
+                not_small &= len2 >= f32::MIN_POSITIVE;
+                half
+            } else {
+                l.half.to_array()
+            };
             // The faces are lit by turns (n·VP > 0 or < 0): one power a lane.
-            let n_dot_h = n[0][i] * half_at(0, i) + n[1][i] * half_at(1, i) + n[2][i] * half_at(2, i);
-            let (x, y) = if back { ((-n_dot_h).max(0.0), shininess[1][i]) } else { (n_dot_h.max(0.0), shininess[0][i]) };
+            let n_dot_h = n[0][i] * half[0] + n[1][i] * half[1] + n[2][i] * half[2];
+            let (x, y) = if TWO {
+                // The exponent by products, exact for finite shininess: a
+                // select of the two loads would become a gather.
+                let b = if back { 1.0 } else { 0.0 };
+                let x = if back { (-n_dot_h).max(0.0) } else { n_dot_h.max(0.0) };
+                (x, shininess[0][i] * (1.0 - b) + shininess[1][i] * b)
+            } else {
+                (n_dot_h.max(0.0), shininess[0][i])
+            };
             let w = (f * pow(x, y)).min(MAX_WEIGHT);
             for c in 0..3 {
                 let s = sums.specular[0][c][i];
-                sums.specular[0][c][i] = if front { s + w * l.specular[c] } else { s };
+                sums.specular[0][c][i] = if front { s + w * specular[c] } else { s };
             }
             if TWO {
                 for c in 0..3 {
                     let s = sums.specular[1][c][i];
-                    sums.specular[1][c][i] = if back { s + w * l.specular[c] } else { s };
+                    sums.specular[1][c][i] = if back { s + w * specular[c] } else { s };
                 }
             }
         }
     }
+    not_small && not_large
 }
 
 /// Clamps to [0, 1]; NaN becomes 0 (as the scalar `clamp01`).
@@ -396,7 +496,7 @@ fn cap(x: f32) -> f32 {
 
 /// Material × sums of face `f`, clamped (the scalar `combine`).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn combine(setup: &LightingSetup, m: &MaterialLanes, s: &Sums, f: usize, len: usize, out: &mut ShadedLanes) {
+fn combine(setup: &LightingSetup, m: &FaceMaterial, s: &Sums, f: usize, len: usize, out: &mut ShadedLanes) {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
     let model = setup.model_ambient;
     for c in 0..3 {
@@ -422,11 +522,11 @@ fn combine(setup: &LightingSetup, m: &MaterialLanes, s: &Sums, f: usize, len: us
 /// Without `TWO` only the front colours are made (the back ones are them).
 #[inline(always)]
 pub fn shade_block<const LOCAL: bool, const SPEC: bool, const TWO: bool>(setup: &LightingSetup, scratch: &mut Scratch, len: usize) {
-    let Scratch { g, m, sums, temps, view, shaded, .. } = scratch;
+    let Scratch { g, m, sums, temps, view, shaded, color, tracks, .. } = scratch;
     light_sums::<LOCAL, SPEC, TWO>(setup, g, [&m[0].shininess, &m[1].shininess], len, sums, view, temps);
-    combine(setup, &m[0], sums, 0, len, shaded);
+    combine(setup, &m[0].tracking(tracks[0], color), sums, 0, len, shaded);
     if TWO {
-        combine(setup, &m[1], sums, 1, len, shaded);
+        combine(setup, &m[1].tracking(tracks[1], color), sums, 1, len, shaded);
     }
 }
 
@@ -463,17 +563,43 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
     for start in (0..n).step_by(BLOCK) {
         let vs = &vertices[start..n.min(start + BLOCK)];
         let os = &mut out[start..n.min(start + BLOCK)];
-        // Short blocks repeat their last vertex up to a multiple of WIDTH,
-        // so no lane meets an odd case.
-        let len = (vs.len().div_ceil(WIDTH) * WIDTH).min(BLOCK);
-        let lane = |i: usize| i.min(vs.len() - 1);
-        let Scratch { g, raw, color, temps, m, m_of, .. } = &mut *scratch;
-        for i in 0..len {
-            let e = super::eye_point(&os[lane(i)]);
-            let normal = vs[lane(i)].attribs.normal;
+        let live = vs.len();
+        let len = (live.div_ceil(WIDTH) * WIDTH).min(BLOCK);
+        let Scratch { g, raw, w, color, tracks, temps, m, m_of, .. } = &mut *scratch;
+        // (Zipped with 0..BLOCK: no bounds checks.)
+        for ((v, o), i) in vs.iter().zip(os.iter()).zip(0..BLOCK) {
+            let (e, normal) = (o.eye, v.attribs.normal);
             for c in 0..3 {
                 g.eye[c][i] = e[c];
                 raw[c][i] = normal[c];
+            }
+            w[i] = e.w;
+            if CM {
+                let c = v.attribs.color;
+                for ch in 0..4 {
+                    color[ch][i] = c[ch];
+                }
+            }
+        }
+        // Short blocks repeat their last vertex up to a multiple of WIDTH,
+        // so no lane meets an odd case.
+        for i in live..len {
+            for c in 0..3 {
+                g.eye[c][i] = g.eye[c][live - 1];
+                raw[c][i] = raw[c][live - 1];
+            }
+            w[i] = w[live - 1];
+            if CM {
+                for ch in 0..4 {
+                    color[ch][i] = color[ch][live - 1];
+                }
+            }
+        }
+        // w divided out as `eye_point` does it (w = 0 or 1 by dividing by 1, which is exact).
+        for i in 0..len {
+            let d = if w[i] != 0.0 && w[i] != 1.0 { w[i] } else { 1.0 };
+            for c in 0..3 {
+                g.eye[c][i] /= d;
             }
         }
         // The normal matrix as glam's Mat3 * Vec3 computes it.
@@ -498,7 +624,7 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
         let first = vs[0].attribs.material;
         if vs.iter().any(|v| v.attribs.material != first) {
             for i in 0..len {
-                let snapshot = state.materials_at(vs[lane(i)].attribs.material);
+                let snapshot = state.materials_at(vs[i.min(live - 1)].attribs.material);
                 for f in 0..2 {
                     m[f].set_lane(i, &snapshot[f]);
                 }
@@ -506,39 +632,26 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
             *m_of = None;
         } else {
             let materials = state.materials_at(first);
-            if *m_of != Some((*materials, cm)) {
+            if *m_of != Some(*materials) {
                 *m = [MaterialLanes::splat(&materials[0]), MaterialLanes::splat(&materials[1])];
-                *m_of = Some((*materials, cm));
+                *m_of = Some(*materials);
             }
         }
-        if let Some((faces, cm_mode)) = cm {
-            for i in 0..len {
-                let c = vs[lane(i)].attribs.color;
-                for ch in 0..4 {
-                    color[ch][i] = c[ch];
-                }
-            }
-            for f in 0..2 {
-                if faces[f] {
-                    m[f].track(cm_mode, color);
-                }
-            }
-        }
+        *tracks = match cm {
+            Some((faces, mode)) => faces.map(|on| on.then_some(mode)),
+            None => [None; 2],
+        };
         shade_block::<LOCAL, SPEC, TWO>(setup, scratch, len);
         let s = &scratch.shaded;
         let back = if TWO { 1 } else { 0 };
-        for (i, o) in os.iter_mut().enumerate() {
-            for (at, f) in [(attr::COLOR, 0), (attr::BACK_COLOR, back)] {
-                for ch in 0..4 {
-                    o.attrs[at + ch] = s.color[f][ch][i];
-                }
-            }
-            for (at, f) in [(attr::SPECULAR, 0), (attr::BACK_SPECULAR, back)] {
-                for ch in 0..3 {
-                    o.attrs[at + ch] = s.specular[f][ch][i];
-                }
-                o.attrs[at + 3] = 0.0;
-            }
+        // Lanes to vertices as four-float vectors (a store each, not four).
+        for (o, i) in os.iter_mut().zip(0..BLOCK) {
+            let rgba = |c: &[Lanes; 4]| Vec4::new(c[0][i], c[1][i], c[2][i], c[3][i]);
+            let rgb = |c: &[Lanes; 3]| Vec4::new(c[0][i], c[1][i], c[2][i], 0.0);
+            o.set_vec4(attr::COLOR, rgba(&s.color[0]));
+            o.set_vec4(attr::BACK_COLOR, rgba(&s.color[back]));
+            o.set_vec4(attr::SPECULAR, rgb(&s.specular[0]));
+            o.set_vec4(attr::BACK_SPECULAR, rgb(&s.specular[back]));
         }
     }
 }
@@ -606,6 +719,42 @@ mod tests {
         shade_batch::<true, true, true, true>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
         check(&setup, &state, &vertices, &out);
         assert_ne!(out[0].attrs[attr::SPECULAR..attr::SPECULAR + 3], [0.0; 3]);
+    }
+
+    /// A vertex exactly at a positional light (VP = 0, |VP|² not a normal
+    /// f32) sends its block through `unit_and_length`: every other vertex
+    /// of the block still gets exactly what it gets on its own.
+    #[test]
+    fn a_block_with_an_odd_vector_equals_vertices_lit_one_by_one() {
+        let mut state = LightingState::default();
+        let mut light = Light::initial(1);
+        light.position = Vec4::new(0.5, 0.25, -2.0, 1.0);
+        light.attenuation = [0.5, 0.2, 0.1];
+        light.specular = Vec4::new(0.9, 0.8, 0.7, 1.0);
+        state.lights[0] = Light::initial(0);
+        state.lights[1] = light;
+        state.model.local_viewer = true;
+        state.model.two_side = true;
+        let material = Material { specular: Vec4::new(0.6, 0.5, 0.4, 1.0), shininess: 20.0, ..Material::default() };
+        state.materials = [material; 2];
+        let mut enabled = [false; 8];
+        enabled[0] = true;
+        enabled[1] = true;
+        let setup = LightingSetup::new(&state, enabled, None);
+        let mut vertices = Vec::new();
+        let mut out = Vec::new();
+        for i in 0..20 {
+            let t = i as f32 * 0.41;
+            let mut v = SubmittedVertex { position: Vec4::ZERO, attribs: Default::default() };
+            v.attribs.normal = Vec3::new(t.sin(), t.cos(), 0.5);
+            vertices.push(v);
+            let mut o = ClipVertex::ZERO;
+            o.eye = if i == 5 { light.position } else { Vec4::new(t.cos(), 0.5 * t.sin(), -3.0 - t * 0.1, 1.0) };
+            out.push(o);
+        }
+        shade_batch::<true, true, true, false>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
+        check(&setup, &state, &vertices, &out);
+        assert!(out.iter().all(|o| o.attrs[..16].iter().all(|x| x.is_finite())));
     }
 
     fn check(setup: &LightingSetup, state: &LightingState, vertices: &[SubmittedVertex], out: &[ClipVertex]) {
