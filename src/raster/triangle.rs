@@ -53,6 +53,70 @@ impl Plane {
     }
 }
 
+/// The planes of a triangle's interpolated attributes (each attribute's
+/// value divided by w), one array per coefficient: set up and evaluated at a
+/// span's start for all attributes at once, in vector lanes, where one
+/// [`Plane`] at a time cost ~28 instructions an attribute a triangle and as
+/// many a span (tori_8lights: 8 attributes, spans of ~2 fragments). Entries
+/// from `n` on are zero planes that nothing reads.
+struct AttrPlanes<const N: usize> {
+    c: [f64; N],
+    dx: [f64; N],
+    dy: [f64; N],
+    /// `dx` in f32: the step from fragment to fragment along a row.
+    dx32: [f32; N],
+    /// The attribute (`vertex::attr`) entry j interpolates.
+    slot: [usize; N],
+    n: usize,
+}
+
+impl<const N: usize> AttrPlanes<N> {
+    /// The planes through the three vertices' `attrs[k]·(1/w)`, k in
+    /// `interpolated` (at most N): per entry the same arithmetic as
+    /// [`Plane::through`], so the same bits.
+    #[inline(always)]
+    fn through(interpolated: &[usize], w: [&WindowVertex; 3], p: [(f64, f64); 3], iw: [f64; 3], inv_area2: f64) -> Self {
+        // Entries past n repeat attribute 0 (read, never written): the
+        // gather below then has a fixed trip count and no branch.
+        let n = interpolated.len().min(N);
+        let mut slot = [0usize; N];
+        for (s, &k) in slot.iter_mut().zip(interpolated) {
+            *s = k;
+        }
+        let mut a = [[0.0f32; N]; 3];
+        for j in 0..N {
+            let k = slot[j].min(attr::COUNT - 1);
+            a[0][j] = w[0].attrs[k];
+            a[1][j] = w[1].attrs[k];
+            a[2][j] = w[2].attrs[k];
+        }
+        let (e1x, e1y) = (p[1].0 - p[0].0, p[1].1 - p[0].1);
+        let (e2x, e2y) = (p[2].0 - p[0].0, p[2].1 - p[0].1);
+        let mut planes = AttrPlanes { c: [0.0; N], dx: [0.0; N], dy: [0.0; N], dx32: [0.0; N], slot, n };
+        for j in 0..N {
+            let v0 = a[0][j] as f64 * iw[0];
+            let (d1, d2) = (a[1][j] as f64 * iw[1] - v0, a[2][j] as f64 * iw[2] - v0);
+            let dx = (d1 * e2y - d2 * e1y) * inv_area2;
+            let dy = (d2 * e1x - d1 * e2x) * inv_area2;
+            planes.c[j] = v0 - dx * p[0].0 - dy * p[0].1;
+            planes.dx[j] = dx;
+            planes.dy[j] = dy;
+            planes.dx32[j] = dx as f32;
+        }
+        planes
+    }
+
+    /// Every plane at (x, y), rounded to f32 (as [`Plane::at`]).
+    #[inline(always)]
+    fn at(&self, x: f64, y: f64) -> [f32; N] {
+        let mut out = [0.0f32; N];
+        for j in 0..N {
+            out[j] = (self.c[j] + self.dx[j] * x + self.dy[j] * y) as f32;
+        }
+        out
+    }
+}
+
 /// An edge function in fixed point, for pixel index x on a given row:
 /// inside when `step·x + offset ≥ 0`.
 #[derive(Copy, Clone, Debug)]
@@ -341,7 +405,10 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     // The planes of the interpolated attributes, packed: the usual draws
     // (smooth colour, a texture unit) need at most 8, and a triangle then
     // clears 8 planes, not one per attribute slot.
-    if target.interpolated.len() <= FEW_PLANES {
+    let n = target.interpolated.len();
+    if n <= 4 {
+        scan::<4>(target, v)
+    } else if n <= FEW_PLANES {
         scan::<FEW_PLANES>(target, v)
     } else {
         scan::<{ attr::COUNT }>(target, v)
@@ -396,16 +463,11 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     let inv_w = Plane::through(pos, iw, inv_area2);
     // w = 1 at all three vertices (orthographic views): no divide per fragment.
     let perspective = !(iw[0] == 1.0 && iw[1] == 1.0 && iw[2] == 1.0);
-    // planes[j] belongs to attribute target.interpolated[j].
-    let mut planes = [Plane::ZERO; N];
-    for (plane, &k) in planes.iter_mut().zip(&target.interpolated) {
-        let a = [w[0].attrs[k] as f64 * iw[0], w[1].attrs[k] as f64 * iw[1], w[2].attrs[k] as f64 * iw[2]];
-        *plane = Plane::through(pos, a, inv_area2);
-    }
+    let planes = AttrPlanes::<N>::through(&target.interpolated, w, pos, iw, inv_area2);
     if target.varyings.tex_lod {
         let mut by_attr = [Plane::ZERO; attr::COUNT];
-        for (plane, &k) in planes.iter().zip(&target.interpolated) {
-            by_attr[k] = *plane;
+        for j in 0..planes.n {
+            by_attr[planes.slot[j]] = Plane { c: planes.c[j], dx: planes.dx[j], dy: planes.dy[j] };
         }
         target.span.tex_planes.set(&inv_w, &by_attr);
     }
@@ -497,12 +559,12 @@ const STEPS_F64: [f64; SPAN_MAX] = {
 /// what the row loop spends its time on.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn fill_span(
+fn fill_span<const N: usize>(
     target: &mut RasterTarget,
     first: &WindowVertex,
     depth: &Plane,
     inv_w: &Plane,
-    planes: &[Plane],
+    planes: &AttrPlanes<N>,
     px: f64,
     py: f64,
     len: usize,
@@ -533,21 +595,32 @@ fn fill_span(
     // 1/w at each fragment, then each attribute as (a/w)·w, one array at a
     // time, in f32 (as llvmpipe) from the f64 value at the span's start, so
     // the loops run four fragments an instruction.
+    let a0 = planes.at(px, py);
+    let attrs = a0.iter().zip(&planes.dx32).zip(&planes.slot).take(planes.n);
+    // A span of at most LANES fragments (nearly all of them in scenes of
+    // small triangles) fills one group per attribute without the group loop.
+    let one_group = groups == 1;
     if perspective {
         let mut w = [0.0f32; SPAN_MAX];
         let (iw0, diw) = (inv_w.at(px, py) as f32, std::hint::black_box(inv_w.dx as f32));
         lanes(&mut w, groups, |i| 1.0 / (iw0 + STEPS_F32[i] * diw));
-        for (plane, &k) in planes.iter().zip(&target.interpolated) {
-            let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
-            lanes(&mut span.attrs[k], groups, |i| (a0 + STEPS_F32[i] * da) * w[i]);
+        for ((&a, &da), &k) in attrs {
+            if one_group {
+                first_lanes(&mut span.attrs[k], |i| (a + STEPS_F32[i] * da) * w[i]);
+            } else {
+                lanes(&mut span.attrs[k], groups, |i| (a + STEPS_F32[i] * da) * w[i]);
+            }
         }
     } else {
         // All three 1/w are 1: the 1/w plane is exactly 1 everywhere (its
         // slopes are ±0 and its constant 1), every w is 1.0 and the product
         // by w changes no bit, so it is left out.
-        for (plane, &k) in planes.iter().zip(&target.interpolated) {
-            let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
-            lanes(&mut span.attrs[k], groups, |i| a0 + STEPS_F32[i] * da);
+        for ((&a, &da), &k) in attrs {
+            if one_group {
+                first_lanes(&mut span.attrs[k], |i| a + STEPS_F32[i] * da);
+            } else {
+                lanes(&mut span.attrs[k], groups, |i| a + STEPS_F32[i] * da);
+            }
         }
     }
     for &k in &target.constant {
@@ -555,6 +628,15 @@ fn fill_span(
         lanes(&mut span.attrs[k], groups, |_| value);
     }
     true
+}
+
+/// `out[i] = f(i)` for the first [`LANES`] entries: [`lanes`] for one group.
+#[inline(always)]
+fn first_lanes(out: &mut [f32; SPAN_MAX], f: impl Fn(usize) -> f32) {
+    let group: &mut [f32; LANES] = out.first_chunk_mut().expect("SPAN_MAX ≥ LANES");
+    for (i, o) in group.iter_mut().enumerate() {
+        *o = f(i);
+    }
 }
 
 /// Sub-samples per pixel side for polygon smoothing (8 × 8 = 64 samples).
