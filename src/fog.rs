@@ -19,7 +19,7 @@
 //! see docs/FRAGMENT.md for why it would not pay.)
 
 use crate::enums::FogMode;
-use crate::fragment::Span;
+use crate::fragment::{Span, LANES, SPAN_MAX};
 use crate::vertex::attr;
 
 /// Where the fog coordinate comes from (GL_FOG_COORD_SRC).
@@ -103,10 +103,10 @@ impl FogFactor {
         let f = match self {
             FogFactor::Linear { end, scale } => (end - c) * scale,
             FogFactor::Step { end } => c - end,
-            FogFactor::Exp { density } => (-(density * c)).exp(),
+            FogFactor::Exp { density } => exp_nonpositive(-(density * c)),
             FogFactor::Exp2 { density } => {
                 let t = density * c;
-                (-(t * t)).exp()
+                exp_nonpositive(-(t * t))
             }
         };
         // `max` first: a NaN factor becomes 0 (full fog), never reaching the colour.
@@ -119,29 +119,92 @@ impl Fog {
         Self { factor: FogFactor::new(state), color: [state.color[0], state.color[1], state.color[2]] }
     }
 
-    /// The fog stage over the live fragments of `span`. The formula is chosen
-    /// once per span; the loop inside is branch-free.
+    /// The fog stage over `span`, a group of [`LANES`] fragments at a time
+    /// (the lanes past the span's end compute values nothing reads): the
+    /// formula is chosen once per span, and each loop over a group's lanes
+    /// is branch-free, so it vectorizes, the exponential included. Inlined
+    /// into `process_span`, so it runs eight lanes wide where that does.
+    #[inline(always)]
     pub fn apply(&self, span: &mut Span) {
         match self.factor {
-            FogFactor::Linear { .. } => self.apply_with(span, |c| self.factor.at(c)),
-            FogFactor::Step { .. } => self.apply_with(span, |c| self.factor.at(c)),
-            FogFactor::Exp { .. } => self.apply_with(span, |c| self.factor.at(c)),
-            FogFactor::Exp2 { .. } => self.apply_with(span, |c| self.factor.at(c)),
+            FogFactor::Linear { end, scale } => self.apply_with(span, |c| (end - c) * scale),
+            FogFactor::Step { end } => self.apply_with(span, |c| c - end),
+            FogFactor::Exp { density } => self.apply_with(span, |c| exp_nonpositive(-(density * c))),
+            FogFactor::Exp2 { density } => self.apply_with(span, |c| {
+                let t = density * c;
+                exp_nonpositive(-(t * t))
+            }),
         }
     }
 
+    /// [`Fog::apply`] with the unclamped factor `factor(c)`.
     #[inline(always)]
     fn apply_with(&self, span: &mut Span, factor: impl Fn(f32) -> f32) {
-        let fog = self.color;
-        for i in 0..span.len {
-            let f = factor(span.attrs[attr::FOG][i]);
-            let g = 1.0 - f;
+        for g in 0..span.len.div_ceil(LANES).min(SPAN_MAX / LANES) {
+            let c: [f32; LANES] = span.attrs[attr::FOG].as_chunks::<LANES>().0[g];
+            let mut f = [0.0f32; LANES];
+            for (f, &c) in f.iter_mut().zip(&c) {
+                // `max` first: a NaN factor becomes 0 (full fog), never reaching the colour.
+                *f = factor(c).max(0.0).min(1.0);
+            }
             for ch in 0..3 {
-                let c = &mut span.attrs[attr::COLOR + ch][i];
-                *c = f * *c + g * fog[ch];
+                let fog = self.color[ch];
+                let out = &mut span.attrs[attr::COLOR + ch].as_chunks_mut::<LANES>().0[g];
+                for (o, &f) in out.iter_mut().zip(&f) {
+                    *o = f * *o + (1.0 - f) * fog;
+                }
             }
         }
     }
+}
+
+/// ln 2 split in two: `LN2_HI` has its low 32 bits zero, so k·LN2_HI is
+/// exact for |k| < 2^20; `LN2_LO` is ln 2 − LN2_HI to f64 precision.
+const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+/// 1.5·2^52: y + MAGIC rounds y to an integer held in the low mantissa bits.
+const MAGIC: f64 = 6_755_399_441_055_744.0;
+
+/// e^x for the fog factor, x ≤ 0 wanted (a larger x gives 1, which the
+/// factor's clamp would make of e^x anyway; NaN gives 0, as NaN clamps):
+/// computed in f64 without a call into libm, so that a span's factors
+/// vectorize, and rounded to f32 once.
+///
+/// x = k·ln 2 + r, k = round(x/ln 2), |r| ≤ ln 2 / 2; e^r by its Taylor
+/// series to r^11 (truncation < 7e-15 relative), 2^k from bits. Before
+/// the rounding to f32 the result is within ~1e-14 relative of e^x, so
+/// the f32 it gives is the nearest one to the exact value except when that
+/// lies within 1e-14 of a halfway point between two floats (the unit test
+/// below finds none in 3 million samples). glibc's `expf`, used before,
+/// is also the nearest float nearly always (it allows 0.502 ulp); the two
+/// can differ by one ulp where either errs, which moves a fogged 8-bit
+/// channel only when it lies within ~1e-5 of a rounding boundary.
+#[inline(always)]
+pub fn exp_nonpositive(x: f32) -> f32 {
+    // Written as selects so that they become maxps/minps: NaN fails the
+    // first test and becomes −150, whose e^x rounds to 0 in f32.
+    let x = if x > -150.0 { x } else { -150.0 };
+    let x = if x < 0.0 { x } else { 0.0 };
+    let x = x as f64;
+    let shifted = x * std::f64::consts::LOG2_E + MAGIC;
+    let k = shifted - MAGIC;
+    let r = (x - k * LN2_HI) - k * LN2_LO;
+    // k in [−217, 0]: the biased exponent k + 1023 is a normal one.
+    let k_bits = shifted.to_bits().wrapping_sub(MAGIC.to_bits()) as i64;
+    let scale = f64::from_bits(((k_bits + 1023) as u64) << 52);
+    let mut p = 1.0 / 39_916_800.0;
+    p = p * r + 1.0 / 3_628_800.0;
+    p = p * r + 1.0 / 362_880.0;
+    p = p * r + 1.0 / 40_320.0;
+    p = p * r + 1.0 / 5_040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    (p * scale) as f32
 }
 
 #[cfg(test)]
@@ -203,6 +266,43 @@ mod tests {
         assert_eq!(FogFactor::new(&state(FogMode::Exp2, 0.0, 0.0, 1.0)).at(1e6), 1.0);
         // A negative coordinate (glFogCoord) gives e^(+x), clamped to 1.
         assert_eq!(FogFactor::new(&state(FogMode::Exp, 1.0, 0.0, 1.0)).at(-3.0), 1.0);
+    }
+
+    /// The nearest f32 to e^x, from f64 `exp` (within 1 ulp of f64, so its
+    /// rounding to f32 is the nearest float but for ties that close).
+    fn nearest_exp(x: f32) -> f32 {
+        (x as f64).exp() as f32
+    }
+
+    #[test]
+    fn exp_is_the_nearest_float_to_the_f64_exponential() {
+        // Every 97th float of [−104, 0] (where e^x is a normal or subnormal
+        // f32 above 0): the result is e^x rounded to nearest, and within one
+        // ulp of glibc's expf, which the fog factor used before.
+        let (lo, hi) = ((-104.0f32).to_bits(), (-0.0f32).to_bits());
+        let (mut n, mut off_libm) = (0u32, 0u32);
+        let mut bits = hi;
+        while bits <= lo {
+            let x = f32::from_bits(bits);
+            let got = exp_nonpositive(x);
+            assert_eq!(got, nearest_exp(x), "e^{x}");
+            let libm = x.exp();
+            off_libm += (got != libm) as u32;
+            assert!(got.to_bits().abs_diff(libm.to_bits()) <= 1, "e^{x}: {got} vs expf {libm}");
+            n += 1;
+            bits += 97;
+        }
+        assert!(n > 10_000_000 / 1000 && off_libm <= n / 1000, "{off_libm} of {n} differ from expf");
+        // Below −104 the f32 result is 0 (e^−104 ≈ 6.8e−46 rounds to 0), as is NaN's.
+        assert_eq!(exp_nonpositive(-104.0), nearest_exp(-104.0));
+        assert_eq!(exp_nonpositive(-200.0), 0.0);
+        assert_eq!(exp_nonpositive(f32::NEG_INFINITY), 0.0);
+        assert_eq!(exp_nonpositive(f32::NAN), 0.0);
+        // At 0 and above: 1, which the factor's clamp makes of e^x anyway.
+        assert_eq!(exp_nonpositive(0.0), 1.0);
+        assert_eq!(exp_nonpositive(-0.0), 1.0);
+        assert_eq!(exp_nonpositive(3.0), 1.0);
+        assert_eq!(exp_nonpositive(f32::INFINITY), 1.0);
     }
 
     #[test]
