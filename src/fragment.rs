@@ -290,7 +290,9 @@ impl FragmentOps {
     /// colour sum, fog, alpha or stencil test, blending or logic op, all
     /// four channels written, an RGBA buffer. [`write_plain_rgba`] then does
     /// all of [`FragmentOps::process`] (coverage and texturing aside: the
-    /// caller knows it has none).
+    /// caller knows it has none). Inlined: a triangle asks it once, and a
+    /// call there spills the setup's registers (~40 instructions).
+    #[inline(always)]
     pub fn only_writes_rgba(&self, fb: &FramebufferView) -> bool {
         self.phong.is_none()
             && !self.color_sum

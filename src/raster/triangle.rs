@@ -604,10 +604,12 @@ fn fill_span<const N: usize>(
         let mut w = [0.0f32; SPAN_MAX];
         let (iw0, diw) = (inv_w.at(px, py) as f32, std::hint::black_box(inv_w.dx as f32));
         lanes(&mut w, groups, |i| 1.0 / (iw0 + STEPS_F32[i] * diw));
-        for ((&a, &da), &k) in attrs {
-            if one_group {
+        if one_group {
+            for ((&a, &da), &k) in attrs {
                 first_lanes(&mut span.attrs[k], |i| (a + STEPS_F32[i] * da) * w[i]);
-            } else {
+            }
+        } else {
+            for ((&a, &da), &k) in attrs {
                 lanes(&mut span.attrs[k], groups, |i| (a + STEPS_F32[i] * da) * w[i]);
             }
         }
@@ -615,10 +617,12 @@ fn fill_span<const N: usize>(
         // All three 1/w are 1: the 1/w plane is exactly 1 everywhere (its
         // slopes are ±0 and its constant 1), every w is 1.0 and the product
         // by w changes no bit, so it is left out.
-        for ((&a, &da), &k) in attrs {
-            if one_group {
+        if one_group {
+            for ((&a, &da), &k) in attrs {
                 first_lanes(&mut span.attrs[k], |i| a + STEPS_F32[i] * da);
-            } else {
+            }
+        } else {
+            for ((&a, &da), &k) in attrs {
                 lanes(&mut span.attrs[k], groups, |i| a + STEPS_F32[i] * da);
             }
         }
