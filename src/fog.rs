@@ -15,8 +15,15 @@
 //! - GL_EXP: f = e^(−density·c); GL_EXP2: f = e^(−(density·c)²).
 //!
 //! The factor is evaluated per fragment (as Mesa's llvmpipe does, in f32) for
-//! every fog hint. (GL_FASTEST is allowed to evaluate it per vertex; not done:
-//! see docs/FRAGMENT.md for why it would not pay.)
+//! every fog hint, the exponential in f64 by [`exp_nonpositive`] (own series,
+//! in vector lanes, rounded once to f32: the float nearest to e^x). (GL_FASTEST
+//! is allowed to evaluate it per vertex; not done: see docs/FRAGMENT.md for
+//! why it would not pay.)
+//!
+//! Cost (callgrind, tori_8lights: EXP2 fog on spans of ~2 fragments): the
+//! stage went from ~150 instructions a span (glibc `expf` called per
+//! fragment, a scalar loop, a function of its own compiled for baseline
+//! x86-64 only) to a group of 8 lanes inlined into `process_span`.
 
 use crate::enums::FogMode;
 use crate::fragment::{Span, LANES, SPAN_MAX};

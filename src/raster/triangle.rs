@@ -402,9 +402,10 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     if target.polygon.smooth {
         return rasterize_smooth(target, v);
     }
-    // The planes of the interpolated attributes, packed: the usual draws
-    // (smooth colour, a texture unit) need at most 8, and a triangle then
-    // clears 8 planes, not one per attribute slot.
+    // The planes of the interpolated attributes, packed, in arrays of a
+    // size fixed per draw (their loops run over all of it, branch-free):
+    // smooth colour alone needs 4, colour, separate specular and fog or a
+    // texture unit at most 8 (tori_8lights: 8), Phong shading more.
     let n = target.interpolated.len();
     if n <= 4 {
         scan::<4>(target, v)
