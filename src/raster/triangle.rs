@@ -24,6 +24,7 @@ use crate::fragment::{lanes, DepthTest, LANES, SPAN_MAX};
 use crate::state::PixelStoreModes;
 use crate::framebuffer::quantize_depth;
 use crate::vertex::attr;
+use glam::Vec4;
 
 /// A linear function of window position: `value(x, y) = c + dx·x + dy·y`.
 #[derive(Copy, Clone, Debug)]
@@ -485,6 +486,22 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         && target.ops.only_writes_rgba(&target.fb);
 
     target.rows_visited += (row_hi - row_lo + 1) as u64;
+    let spans = SpanSource { first, depth: &depth, inv_w: &inv_w, planes: &planes, depth_bits, early_depth, perspective, direct_write };
+    // A triangle at most 8 columns wide (and not tall) has its rows'
+    // coverage computed in lanes, with no division; others walk their edges.
+    // (Two loops: one loop choosing per row made the walk's rows spill.)
+    if col_hi - col_lo < 8 && max_x - min_x <= SMALL_EXTENT && max_y - min_y <= SMALL_EXTENT {
+        let mut rows = SmallRows::new(&edges, row_lo, col_lo, col_hi);
+        for y in row_lo..=row_hi {
+            let mask = rows.next_row();
+            if mask == 0 || !target.fb.owns_row(y as usize) {
+                continue;
+            }
+            let (lo, hi) = (col_lo + mask.trailing_zeros() as i64, col_lo + 31 - mask.leading_zeros() as i64);
+            spans.row(target, y, lo, hi);
+        }
+        return;
+    }
     let (mut row_lo, mut row_hi) = (row_lo, row_hi);
     for e in &edges {
         if e.dy == 0 {
@@ -507,18 +524,42 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         if !target.fb.owns_row(y as usize) {
             continue;
         }
+        spans.row(target, y, lo, hi);
+    }
+}
+
+/// What a triangle's spans are made from, fixed once its setup is done
+/// (references: a copy of the planes per triangle costs ~30 moves).
+struct SpanSource<'a, const N: usize> {
+    /// The provoking vertex, for the constant attributes.
+    first: &'a WindowVertex,
+    depth: &'a Plane,
+    inv_w: &'a Plane,
+    planes: &'a AttrPlanes<N>,
+    depth_bits: u32,
+    early_depth: Option<DepthTest>,
+    perspective: bool,
+    /// The spans need only their colour stored (`FragmentOps::only_writes_rgba`).
+    direct_write: bool,
+}
+
+impl<const N: usize> SpanSource<'_, N> {
+    /// The spans of columns lo ..= hi of row y, filled and handed on.
+    #[inline(always)]
+    fn row(&self, target: &mut RasterTarget, y: i64, lo: i64, hi: i64) {
         let py = y as f64 + 0.5;
         let mut x = lo;
         while x <= hi {
             let len = ((hi - x + 1) as usize).min(SPAN_MAX);
             target.span.reset(x as usize, y as usize, len);
-            let any_alive = fill_span(target, first, &depth, &inv_w, &planes, x as f64 + 0.5, py, len, depth_bits, early_depth, perspective);
+            let (px, bits, early, persp) = (x as f64 + 0.5, self.depth_bits, self.early_depth, self.perspective);
+            let any_alive = fill_span(target, self.first, self.depth, self.inv_w, self.planes, px, py, len, bits, early, persp);
             if !any_alive {
                 target.span.len = 0;
                 x += len as i64;
                 continue;
             }
-            if direct_write {
+            if self.direct_write {
                 crate::fragment::write_plain_rgba(&mut target.fb, &target.span);
                 target.span.len = 0;
                 x += len as i64;
@@ -531,6 +572,64 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
             target.flush_span();
             x += len as i64;
         }
+    }
+}
+
+/// The largest extent (fixed point, either axis) of a triangle whose rows
+/// [`SmallRows`] may scan: 8 pixels keeps every edge function value it
+/// computes below 2^24 in magnitude (|dx·(py − ay)| ≤ 2^22, |dy·(px − ax)|
+/// ≤ 2^11·(2^11 + 7·2^8)), so f32 lanes hold them, and their sums, exactly.
+const SMALL_EXTENT: i64 = 8 << crate::state::SUBPIXEL_BITS;
+
+/// Coverage of a small triangle (at most 8 columns wide, extent at most
+/// [`SMALL_EXTENT`]) row by row, by evaluating the three edge functions at
+/// all its columns at once, in two groups of four f32 lanes (glam's SIMD
+/// `Vec4`, whose comparison gives a bit mask): a row is ~20 instructions
+/// and the setup has no division, where three [`EdgeWalk`]s cost six
+/// 64-bit divisions a triangle and ~50 instructions a row. The values are
+/// the integers [`Edge::value`] gives, so the pixels are the same (unit
+/// test below).
+struct SmallRows {
+    /// Edge k's function at columns col_lo + 0..4 and col_lo + 4..8 of the
+    /// current row.
+    e: [[Vec4; 2]; 3],
+    /// dx·ONE of each edge, in every lane: the change from row to row.
+    step: [Vec4; 3],
+    /// Bit j set for the columns col_lo + j ≤ col_hi.
+    columns: u32,
+}
+
+impl SmallRows {
+    /// The rows of `edges` from `row` on, columns col_lo ..= col_hi (at most 8).
+    #[inline(always)]
+    fn new(edges: &[Edge; 3], row: i64, col_lo: i64, col_hi: i64) -> Self {
+        const ONE: i64 = 1 << crate::state::SUBPIXEL_BITS;
+        let columns = (1u32 << (col_hi - col_lo + 1)) - 1;
+        let mut rows = SmallRows { e: [[Vec4::ZERO; 2]; 3], step: [Vec4::ZERO; 3], columns };
+        for (k, edge) in edges.iter().enumerate() {
+            let base = (edge.dx * (row * ONE - edge.ay) - edge.dy * (col_lo * ONE - edge.ax) + edge.bias) as f32;
+            let dy = (edge.dy * ONE) as f32;
+            rows.e[k] = [
+                Vec4::splat(base) - Vec4::new(0.0, 1.0, 2.0, 3.0) * dy,
+                Vec4::splat(base) - Vec4::new(4.0, 5.0, 6.0, 7.0) * dy,
+            ];
+            rows.step[k] = Vec4::splat((edge.dx * ONE) as f32);
+        }
+        rows
+    }
+
+    /// The columns (bit j: col_lo + j) of the current row inside all three
+    /// edges; then steps to the next row.
+    #[inline(always)]
+    fn next_row(&mut self) -> u32 {
+        let e = &mut self.e;
+        let low = e[0][0].min(e[1][0]).min(e[2][0]).cmpge(Vec4::ZERO).bitmask();
+        let high = e[0][1].min(e[1][1]).min(e[2][1]).cmpge(Vec4::ZERO).bitmask();
+        for (e, &step) in e.iter_mut().zip(&self.step) {
+            e[0] += step;
+            e[1] += step;
+        }
+        (low | high << 4) & self.columns
     }
 }
 
@@ -865,6 +964,69 @@ mod tests {
         rasterize(&mut t, [&tri[0], &tri[1], &tri[2]]);
         drop(t);
         assert_eq!(fb.read_rgba(0, 0), [255, 0, 0, 255]);
+    }
+
+    #[test]
+    fn small_rows_give_the_edge_functions_coverage() {
+        // Random counter-clockwise triangles up to SMALL_EXTENT on a side
+        // (the limit included), anywhere in a 16k-pixel window, scanned from
+        // the top of their bounding box over 8 columns: each row's mask is
+        // exactly the columns where all three edge functions are ≥ 0.
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = |range: i64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * range as u64 + 1)) as i64 - range
+        };
+        let unit = 1i64 << crate::state::SUBPIXEL_BITS;
+        let mut covered = 0;
+        for case in 0..20_000 {
+            let origin = (next(4000 * unit), next(4000 * unit));
+            let mut p: Vec<(i64, i64)> = (0..3)
+                .map(|_| {
+                    let d = |r: i64| (r + SMALL_EXTENT) / 2;
+                    (origin.0 + d(next(SMALL_EXTENT)), origin.1 + d(next(SMALL_EXTENT)))
+                })
+                .collect();
+            if case % 5 == 0 {
+                // Extreme corners: extents of exactly SMALL_EXTENT.
+                p = vec![origin, (origin.0 + SMALL_EXTENT, origin.1 + next(SMALL_EXTENT).abs()), (origin.0, origin.1 + SMALL_EXTENT)];
+            }
+            if case % 7 == 0 {
+                p[1].1 = p[0].1; // a horizontal edge
+            }
+            let area2 = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+            if area2 == 0 {
+                continue;
+            }
+            if area2 < 0 {
+                p.swap(1, 2);
+            }
+            let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
+            let min_x = p.iter().map(|v| v.0).min().unwrap();
+            let (min_y, max_y) = (p.iter().map(|v| v.1).min().unwrap(), p.iter().map(|v| v.1).max().unwrap());
+            let max_x = p.iter().map(|v| v.0).max().unwrap();
+            assert!(max_x - min_x <= SMALL_EXTENT && max_y - min_y <= SMALL_EXTENT);
+            let col_lo = div_ceil(min_x, unit);
+            let col_hi = (col_lo + 7).min(div_floor(max_x, unit));
+            if col_hi < col_lo {
+                continue;
+            }
+            let (row_lo, row_hi) = (div_ceil(min_y, unit), div_floor(max_y, unit));
+            let mut rows = SmallRows::new(&edges, row_lo, col_lo, col_hi);
+            for y in row_lo..=row_hi {
+                let mask = rows.next_row();
+                for j in 0..=(col_hi - col_lo) {
+                    let x = col_lo + j;
+                    let inside = edges.iter().all(|e| e.value(x * unit, y * unit) >= 0);
+                    assert_eq!(mask >> j & 1 == 1, inside, "triangle {p:?}, pixel ({x}, {y})");
+                    covered += inside as u32;
+                }
+                assert_eq!(mask >> (col_hi - col_lo + 1), 0);
+            }
+        }
+        assert!(covered > 100_000, "{covered}");
     }
 
     #[test]
