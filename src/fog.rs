@@ -23,7 +23,9 @@
 //! Cost (callgrind, tori_8lights: EXP2 fog on spans of ~2 fragments): the
 //! stage went from ~150 instructions a span (glibc `expf` called per
 //! fragment, a scalar loop, a function of its own compiled for baseline
-//! x86-64 only) to a group of 8 lanes inlined into `process_span`.
+//! x86-64 only) to ~128 (a group of 8 lanes inlined into `process_span`;
+//! most of it the exponential's two vectors of four f64, so longer spans
+//! gain more: 8 fragments cost what 1 does).
 
 use crate::enums::FogMode;
 use crate::fragment::{Span, LANES, SPAN_MAX};
@@ -181,11 +183,13 @@ const MAGIC: f64 = 6_755_399_441_055_744.0;
 /// series to r^11 (truncation < 7e-15 relative), 2^k from bits. Before
 /// the rounding to f32 the result is within ~1e-14 relative of e^x, so
 /// the f32 it gives is the nearest one to the exact value except when that
-/// lies within 1e-14 of a halfway point between two floats (the unit test
-/// below finds none in 3 million samples). glibc's `expf`, used before,
-/// is also the nearest float nearly always (it allows 0.502 ulp); the two
-/// can differ by one ulp where either errs, which moves a fogged 8-bit
-/// channel only when it lies within ~1e-5 of a rounding boundary.
+/// lies within 1e-14 of a halfway point between two floats. Measured over
+/// every float of [−104, 0] (1 120 927 745 values) against f64 `exp`
+/// rounded to f32: 1 differs (the unit test below checks every 97th
+/// float). glibc's `expf`, used before, allows 0.502 ulp and misses the
+/// nearest float for 97 052 of them; where the two differ (by one ulp) a
+/// fogged 8-bit channel moves only if it lies within ~1e-5 of a rounding
+/// boundary (none does in the c-tests and bench scenes: same bytes).
 #[inline(always)]
 pub fn exp_nonpositive(x: f32) -> f32 {
     // Written as selects so that they become maxps/minps: NaN fails the
