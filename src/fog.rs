@@ -180,7 +180,7 @@ const MAGIC: f64 = 6_755_399_441_055_744.0;
 /// vectorize, and rounded to f32 once.
 ///
 /// x = k·ln 2 + r, k = round(x/ln 2), |r| ≤ ln 2 / 2; e^r by its Taylor
-/// series to r^11 (truncation < 7e-15 relative), 2^k from bits. Before
+/// series to r^11 (truncation < 7e-15 relative; Estrin's scheme), 2^k from bits. Before
 /// the rounding to f32 the result is within ~1e-14 relative of e^x, so
 /// the f32 it gives is the nearest one to the exact value except when that
 /// lies within 1e-14 of a halfway point between two floats. Measured over
@@ -203,18 +203,20 @@ pub fn exp_nonpositive(x: f32) -> f32 {
     // k in [−217, 0]: the biased exponent k + 1023 is a normal one.
     let k_bits = shifted.to_bits().wrapping_sub(MAGIC.to_bits()) as i64;
     let scale = f64::from_bits(((k_bits + 1023) as u64) << 52);
-    let mut p = 1.0 / 39_916_800.0;
-    p = p * r + 1.0 / 3_628_800.0;
-    p = p * r + 1.0 / 362_880.0;
-    p = p * r + 1.0 / 40_320.0;
-    p = p * r + 1.0 / 5_040.0;
-    p = p * r + 1.0 / 720.0;
-    p = p * r + 1.0 / 120.0;
-    p = p * r + 1.0 / 24.0;
-    p = p * r + 1.0 / 6.0;
-    p = p * r + 0.5;
-    p = p * r + 1.0;
-    p = p * r + 1.0;
+    // Σ r^j / j! for j ≤ 11 by Estrin's scheme (pairs, then pairs of
+    // pairs): a dependency chain of ~8 operations, where Horner's is 22
+    // and a span's few fragments would wait on its latency.
+    let (r2, r4) = (r * r, (r * r) * (r * r));
+    let p01 = 1.0 + r;
+    let p23 = 0.5 + r * (1.0 / 6.0);
+    let p45 = 1.0 / 24.0 + r * (1.0 / 120.0);
+    let p67 = 1.0 / 720.0 + r * (1.0 / 5_040.0);
+    let p89 = 1.0 / 40_320.0 + r * (1.0 / 362_880.0);
+    let p1011 = 1.0 / 3_628_800.0 + r * (1.0 / 39_916_800.0);
+    let q0 = p01 + r2 * p23;
+    let q1 = p45 + r2 * p67;
+    let q2 = p89 + r2 * p1011;
+    let p = q0 + r4 * (q1 + r4 * q2);
     (p * scale) as f32
 }
 
