@@ -12,7 +12,9 @@
 //! never both draw, nor both miss, a pixel on it. Each row's span is found by
 //! solving the three edge inequalities for x (each solution stepped from row
 //! to row as a quotient and remainder, [`EdgeWalk`]), so cost follows the
-//! covered area, not the bounding box. Attributes are planes through the unsnapped
+//! covered area, not the bounding box; a triangle at most 8 columns wide and
+//! 8 pixels in extent instead evaluates the edge functions at all its
+//! columns at once, in f32 lanes that hold them exactly ([`SmallRows`]). Attributes are planes through the unsnapped
 //! positions, evaluated at pixel centres; colours are interpolated
 //! perspective-correctly (both as llvmpipe).
 
