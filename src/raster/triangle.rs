@@ -12,7 +12,9 @@
 //! never both draw, nor both miss, a pixel on it. Each row's span is found by
 //! solving the three edge inequalities for x (each solution stepped from row
 //! to row as a quotient and remainder, [`EdgeWalk`]), so cost follows the
-//! covered area, not the bounding box. Attributes are planes through the unsnapped
+//! covered area, not the bounding box; a triangle at most 8 columns wide and
+//! 8 pixels in extent instead evaluates the edge functions at all its
+//! columns at once, in f32 lanes that hold them exactly ([`SmallRows`]). Attributes are planes through the unsnapped
 //! positions, evaluated at pixel centres; colours are interpolated
 //! perspective-correctly (both as llvmpipe).
 
@@ -24,6 +26,7 @@ use crate::fragment::{lanes, DepthTest, LANES, SPAN_MAX};
 use crate::state::PixelStoreModes;
 use crate::framebuffer::quantize_depth;
 use crate::vertex::attr;
+use glam::Vec4;
 
 /// A linear function of window position: `value(x, y) = c + dx·x + dy·y`.
 #[derive(Copy, Clone, Debug)]
@@ -50,6 +53,70 @@ impl Plane {
     #[inline(always)]
     pub fn at(&self, x: f64, y: f64) -> f64 {
         self.c + self.dx * x + self.dy * y
+    }
+}
+
+/// The planes of a triangle's interpolated attributes (each attribute's
+/// value divided by w), one array per coefficient: set up and evaluated at a
+/// span's start for all attributes at once, in vector lanes, where one
+/// [`Plane`] at a time cost ~28 instructions an attribute a triangle and as
+/// many a span (tori_8lights: 8 attributes, spans of ~2 fragments). Entries
+/// from `n` on are zero planes that nothing reads.
+struct AttrPlanes<const N: usize> {
+    c: [f64; N],
+    dx: [f64; N],
+    dy: [f64; N],
+    /// `dx` in f32: the step from fragment to fragment along a row.
+    dx32: [f32; N],
+    /// The attribute (`vertex::attr`) entry j interpolates.
+    slot: [usize; N],
+    n: usize,
+}
+
+impl<const N: usize> AttrPlanes<N> {
+    /// The planes through the three vertices' `attrs[k]·(1/w)`, k in
+    /// `interpolated` (at most N): per entry the same arithmetic as
+    /// [`Plane::through`], so the same bits.
+    #[inline(always)]
+    fn through(interpolated: &[usize], w: [&WindowVertex; 3], p: [(f64, f64); 3], iw: [f64; 3], inv_area2: f64) -> Self {
+        // Entries past n repeat attribute 0 (read, never written): the
+        // gather below then has a fixed trip count and no branch.
+        let n = interpolated.len().min(N);
+        let mut slot = [0usize; N];
+        for (s, &k) in slot.iter_mut().zip(interpolated) {
+            *s = k;
+        }
+        let mut a = [[0.0f32; N]; 3];
+        for j in 0..N {
+            let k = slot[j].min(attr::COUNT - 1);
+            a[0][j] = w[0].attrs[k];
+            a[1][j] = w[1].attrs[k];
+            a[2][j] = w[2].attrs[k];
+        }
+        let (e1x, e1y) = (p[1].0 - p[0].0, p[1].1 - p[0].1);
+        let (e2x, e2y) = (p[2].0 - p[0].0, p[2].1 - p[0].1);
+        let mut planes = AttrPlanes { c: [0.0; N], dx: [0.0; N], dy: [0.0; N], dx32: [0.0; N], slot, n };
+        for j in 0..N {
+            let v0 = a[0][j] as f64 * iw[0];
+            let (d1, d2) = (a[1][j] as f64 * iw[1] - v0, a[2][j] as f64 * iw[2] - v0);
+            let dx = (d1 * e2y - d2 * e1y) * inv_area2;
+            let dy = (d2 * e1x - d1 * e2x) * inv_area2;
+            planes.c[j] = v0 - dx * p[0].0 - dy * p[0].1;
+            planes.dx[j] = dx;
+            planes.dy[j] = dy;
+            planes.dx32[j] = dx as f32;
+        }
+        planes
+    }
+
+    /// Every plane at (x, y), rounded to f32 (as [`Plane::at`]).
+    #[inline(always)]
+    fn at(&self, x: f64, y: f64) -> [f32; N] {
+        let mut out = [0.0f32; N];
+        for j in 0..N {
+            out[j] = (self.c[j] + self.dx[j] * x + self.dy[j] * y) as f32;
+        }
+        out
     }
 }
 
@@ -338,10 +405,14 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     if target.polygon.smooth {
         return rasterize_smooth(target, v);
     }
-    // The planes of the interpolated attributes, packed: the usual draws
-    // (smooth colour, a texture unit) need at most 8, and a triangle then
-    // clears 8 planes, not one per attribute slot.
-    if target.interpolated.len() <= FEW_PLANES {
+    // The planes of the interpolated attributes, packed, in arrays of a
+    // size fixed per draw (their loops run over all of it, branch-free):
+    // smooth colour alone needs 4, colour, separate specular and fog or a
+    // texture unit at most 8 (tori_8lights: 8), Phong shading more.
+    let n = target.interpolated.len();
+    if n <= 4 {
+        scan::<4>(target, v)
+    } else if n <= FEW_PLANES {
         scan::<FEW_PLANES>(target, v)
     } else {
         scan::<{ attr::COUNT }>(target, v)
@@ -396,16 +467,11 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     let inv_w = Plane::through(pos, iw, inv_area2);
     // w = 1 at all three vertices (orthographic views): no divide per fragment.
     let perspective = !(iw[0] == 1.0 && iw[1] == 1.0 && iw[2] == 1.0);
-    // planes[j] belongs to attribute target.interpolated[j].
-    let mut planes = [Plane::ZERO; N];
-    for (plane, &k) in planes.iter_mut().zip(&target.interpolated) {
-        let a = [w[0].attrs[k] as f64 * iw[0], w[1].attrs[k] as f64 * iw[1], w[2].attrs[k] as f64 * iw[2]];
-        *plane = Plane::through(pos, a, inv_area2);
-    }
+    let planes = AttrPlanes::<N>::through(&target.interpolated, w, pos, iw, inv_area2);
     if target.varyings.tex_lod {
         let mut by_attr = [Plane::ZERO; attr::COUNT];
-        for (plane, &k) in planes.iter().zip(&target.interpolated) {
-            by_attr[k] = *plane;
+        for j in 0..planes.n {
+            by_attr[planes.slot[j]] = Plane { c: planes.c[j], dx: planes.dx[j], dy: planes.dy[j] };
         }
         target.span.tex_planes.set(&inv_w, &by_attr);
     }
@@ -422,6 +488,22 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         && target.ops.only_writes_rgba(&target.fb);
 
     target.rows_visited += (row_hi - row_lo + 1) as u64;
+    let spans = SpanSource { first, depth: &depth, inv_w: &inv_w, planes: &planes, depth_bits, early_depth, perspective, direct_write };
+    // A triangle at most 8 columns wide (and not tall) has its rows'
+    // coverage computed in lanes, with no division; others walk their edges.
+    // (Two loops: one loop choosing per row made the walk's rows spill.)
+    if col_hi - col_lo < 8 && max_x - min_x <= SMALL_EXTENT && max_y - min_y <= SMALL_EXTENT {
+        let mut rows = SmallRows::new(&edges, row_lo, col_lo, col_hi);
+        for y in row_lo..=row_hi {
+            let mask = rows.next_row();
+            if mask == 0 || !target.fb.owns_row(y as usize) {
+                continue;
+            }
+            let (lo, hi) = (col_lo + mask.trailing_zeros() as i64, col_lo + 31 - mask.leading_zeros() as i64);
+            spans.row(target, y, lo, hi);
+        }
+        return;
+    }
     let (mut row_lo, mut row_hi) = (row_lo, row_hi);
     for e in &edges {
         if e.dy == 0 {
@@ -444,18 +526,42 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         if !target.fb.owns_row(y as usize) {
             continue;
         }
+        spans.row(target, y, lo, hi);
+    }
+}
+
+/// What a triangle's spans are made from, fixed once its setup is done
+/// (references: a copy of the planes per triangle costs ~30 moves).
+struct SpanSource<'a, const N: usize> {
+    /// The provoking vertex, for the constant attributes.
+    first: &'a WindowVertex,
+    depth: &'a Plane,
+    inv_w: &'a Plane,
+    planes: &'a AttrPlanes<N>,
+    depth_bits: u32,
+    early_depth: Option<DepthTest>,
+    perspective: bool,
+    /// The spans need only their colour stored (`FragmentOps::only_writes_rgba`).
+    direct_write: bool,
+}
+
+impl<const N: usize> SpanSource<'_, N> {
+    /// The spans of columns lo ..= hi of row y, filled and handed on.
+    #[inline(always)]
+    fn row(&self, target: &mut RasterTarget, y: i64, lo: i64, hi: i64) {
         let py = y as f64 + 0.5;
         let mut x = lo;
         while x <= hi {
             let len = ((hi - x + 1) as usize).min(SPAN_MAX);
             target.span.reset(x as usize, y as usize, len);
-            let any_alive = fill_span(target, first, &depth, &inv_w, &planes, x as f64 + 0.5, py, len, depth_bits, early_depth, perspective);
+            let (px, bits, early, persp) = (x as f64 + 0.5, self.depth_bits, self.early_depth, self.perspective);
+            let any_alive = fill_span(target, self.first, self.depth, self.inv_w, self.planes, px, py, len, bits, early, persp);
             if !any_alive {
                 target.span.len = 0;
                 x += len as i64;
                 continue;
             }
-            if direct_write {
+            if self.direct_write {
                 crate::fragment::write_plain_rgba(&mut target.fb, &target.span);
                 target.span.len = 0;
                 x += len as i64;
@@ -468,6 +574,64 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
             target.flush_span();
             x += len as i64;
         }
+    }
+}
+
+/// The largest extent (fixed point, either axis) of a triangle whose rows
+/// [`SmallRows`] may scan: 8 pixels keeps every edge function value it
+/// computes below 2^24 in magnitude (|dx·(py − ay)| ≤ 2^22, |dy·(px − ax)|
+/// ≤ 2^11·(2^11 + 7·2^8)), so f32 lanes hold them, and their sums, exactly.
+const SMALL_EXTENT: i64 = 8 << crate::state::SUBPIXEL_BITS;
+
+/// Coverage of a small triangle (at most 8 columns wide, extent at most
+/// [`SMALL_EXTENT`]) row by row, by evaluating the three edge functions at
+/// all its columns at once, in two groups of four f32 lanes (glam's SIMD
+/// `Vec4`, whose comparison gives a bit mask): a row is ~20 instructions
+/// and the setup has no division, where three [`EdgeWalk`]s cost six
+/// 64-bit divisions a triangle and ~50 instructions a row. The values are
+/// the integers [`Edge::value`] gives, so the pixels are the same (unit
+/// test below).
+struct SmallRows {
+    /// Edge k's function at columns col_lo + 0..4 and col_lo + 4..8 of the
+    /// current row.
+    e: [[Vec4; 2]; 3],
+    /// dx·ONE of each edge, in every lane: the change from row to row.
+    step: [Vec4; 3],
+    /// Bit j set for the columns col_lo + j ≤ col_hi.
+    columns: u32,
+}
+
+impl SmallRows {
+    /// The rows of `edges` from `row` on, columns col_lo ..= col_hi (at most 8).
+    #[inline(always)]
+    fn new(edges: &[Edge; 3], row: i64, col_lo: i64, col_hi: i64) -> Self {
+        const ONE: i64 = 1 << crate::state::SUBPIXEL_BITS;
+        let columns = (1u32 << (col_hi - col_lo + 1)) - 1;
+        let mut rows = SmallRows { e: [[Vec4::ZERO; 2]; 3], step: [Vec4::ZERO; 3], columns };
+        for (k, edge) in edges.iter().enumerate() {
+            let base = (edge.dx * (row * ONE - edge.ay) - edge.dy * (col_lo * ONE - edge.ax) + edge.bias) as f32;
+            let dy = (edge.dy * ONE) as f32;
+            rows.e[k] = [
+                Vec4::splat(base) - Vec4::new(0.0, 1.0, 2.0, 3.0) * dy,
+                Vec4::splat(base) - Vec4::new(4.0, 5.0, 6.0, 7.0) * dy,
+            ];
+            rows.step[k] = Vec4::splat((edge.dx * ONE) as f32);
+        }
+        rows
+    }
+
+    /// The columns (bit j: col_lo + j) of the current row inside all three
+    /// edges; then steps to the next row.
+    #[inline(always)]
+    fn next_row(&mut self) -> u32 {
+        let e = &mut self.e;
+        let low = e[0][0].min(e[1][0]).min(e[2][0]).cmpge(Vec4::ZERO).bitmask();
+        let high = e[0][1].min(e[1][1]).min(e[2][1]).cmpge(Vec4::ZERO).bitmask();
+        for (e, &step) in e.iter_mut().zip(&self.step) {
+            e[0] += step;
+            e[1] += step;
+        }
+        (low | high << 4) & self.columns
     }
 }
 
@@ -497,12 +661,12 @@ const STEPS_F64: [f64; SPAN_MAX] = {
 /// what the row loop spends its time on.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn fill_span(
+fn fill_span<const N: usize>(
     target: &mut RasterTarget,
     first: &WindowVertex,
     depth: &Plane,
     inv_w: &Plane,
-    planes: &[Plane],
+    planes: &AttrPlanes<N>,
     px: f64,
     py: f64,
     len: usize,
@@ -533,21 +697,36 @@ fn fill_span(
     // 1/w at each fragment, then each attribute as (a/w)·w, one array at a
     // time, in f32 (as llvmpipe) from the f64 value at the span's start, so
     // the loops run four fragments an instruction.
+    let a0 = planes.at(px, py);
+    let attrs = a0.iter().zip(&planes.dx32).zip(&planes.slot).take(planes.n);
+    // A span of at most LANES fragments (nearly all of them in scenes of
+    // small triangles) fills one group per attribute without the group loop.
+    let one_group = groups == 1;
     if perspective {
         let mut w = [0.0f32; SPAN_MAX];
         let (iw0, diw) = (inv_w.at(px, py) as f32, std::hint::black_box(inv_w.dx as f32));
         lanes(&mut w, groups, |i| 1.0 / (iw0 + STEPS_F32[i] * diw));
-        for (plane, &k) in planes.iter().zip(&target.interpolated) {
-            let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
-            lanes(&mut span.attrs[k], groups, |i| (a0 + STEPS_F32[i] * da) * w[i]);
+        if one_group {
+            for ((&a, &da), &k) in attrs {
+                first_lanes(&mut span.attrs[k], |i| (a + STEPS_F32[i] * da) * w[i]);
+            }
+        } else {
+            for ((&a, &da), &k) in attrs {
+                lanes(&mut span.attrs[k], groups, |i| (a + STEPS_F32[i] * da) * w[i]);
+            }
         }
     } else {
         // All three 1/w are 1: the 1/w plane is exactly 1 everywhere (its
         // slopes are ±0 and its constant 1), every w is 1.0 and the product
         // by w changes no bit, so it is left out.
-        for (plane, &k) in planes.iter().zip(&target.interpolated) {
-            let (a0, da) = (plane.at(px, py) as f32, plane.dx as f32);
-            lanes(&mut span.attrs[k], groups, |i| a0 + STEPS_F32[i] * da);
+        if one_group {
+            for ((&a, &da), &k) in attrs {
+                first_lanes(&mut span.attrs[k], |i| a + STEPS_F32[i] * da);
+            }
+        } else {
+            for ((&a, &da), &k) in attrs {
+                lanes(&mut span.attrs[k], groups, |i| a + STEPS_F32[i] * da);
+            }
         }
     }
     for &k in &target.constant {
@@ -555,6 +734,15 @@ fn fill_span(
         lanes(&mut span.attrs[k], groups, |_| value);
     }
     true
+}
+
+/// `out[i] = f(i)` for the first [`LANES`] entries: [`lanes`] for one group.
+#[inline(always)]
+fn first_lanes(out: &mut [f32; SPAN_MAX], f: impl Fn(usize) -> f32) {
+    let group: &mut [f32; LANES] = out.first_chunk_mut().expect("SPAN_MAX ≥ LANES");
+    for (i, o) in group.iter_mut().enumerate() {
+        *o = f(i);
+    }
 }
 
 /// Sub-samples per pixel side for polygon smoothing (8 × 8 = 64 samples).
@@ -778,6 +966,69 @@ mod tests {
         rasterize(&mut t, [&tri[0], &tri[1], &tri[2]]);
         drop(t);
         assert_eq!(fb.read_rgba(0, 0), [255, 0, 0, 255]);
+    }
+
+    #[test]
+    fn small_rows_give_the_edge_functions_coverage() {
+        // Random counter-clockwise triangles up to SMALL_EXTENT on a side
+        // (the limit included), anywhere in a 16k-pixel window, scanned from
+        // the top of their bounding box over 8 columns: each row's mask is
+        // exactly the columns where all three edge functions are ≥ 0.
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = |range: i64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * range as u64 + 1)) as i64 - range
+        };
+        let unit = 1i64 << crate::state::SUBPIXEL_BITS;
+        let mut covered = 0;
+        for case in 0..20_000 {
+            let origin = (next(4000 * unit), next(4000 * unit));
+            let mut p: Vec<(i64, i64)> = (0..3)
+                .map(|_| {
+                    let d = |r: i64| (r + SMALL_EXTENT) / 2;
+                    (origin.0 + d(next(SMALL_EXTENT)), origin.1 + d(next(SMALL_EXTENT)))
+                })
+                .collect();
+            if case % 5 == 0 {
+                // Extreme corners: extents of exactly SMALL_EXTENT.
+                p = vec![origin, (origin.0 + SMALL_EXTENT, origin.1 + next(SMALL_EXTENT).abs()), (origin.0, origin.1 + SMALL_EXTENT)];
+            }
+            if case % 7 == 0 {
+                p[1].1 = p[0].1; // a horizontal edge
+            }
+            let area2 = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+            if area2 == 0 {
+                continue;
+            }
+            if area2 < 0 {
+                p.swap(1, 2);
+            }
+            let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
+            let min_x = p.iter().map(|v| v.0).min().unwrap();
+            let (min_y, max_y) = (p.iter().map(|v| v.1).min().unwrap(), p.iter().map(|v| v.1).max().unwrap());
+            let max_x = p.iter().map(|v| v.0).max().unwrap();
+            assert!(max_x - min_x <= SMALL_EXTENT && max_y - min_y <= SMALL_EXTENT);
+            let col_lo = div_ceil(min_x, unit);
+            let col_hi = (col_lo + 7).min(div_floor(max_x, unit));
+            if col_hi < col_lo {
+                continue;
+            }
+            let (row_lo, row_hi) = (div_ceil(min_y, unit), div_floor(max_y, unit));
+            let mut rows = SmallRows::new(&edges, row_lo, col_lo, col_hi);
+            for y in row_lo..=row_hi {
+                let mask = rows.next_row();
+                for j in 0..=(col_hi - col_lo) {
+                    let x = col_lo + j;
+                    let inside = edges.iter().all(|e| e.value(x * unit, y * unit) >= 0);
+                    assert_eq!(mask >> j & 1 == 1, inside, "triangle {p:?}, pixel ({x}, {y})");
+                    covered += inside as u32;
+                }
+                assert_eq!(mask >> (col_hi - col_lo + 1), 0);
+            }
+        }
+        assert!(covered > 100_000, "{covered}");
     }
 
     #[test]
