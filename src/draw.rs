@@ -394,11 +394,15 @@ impl Context {
 /// diagonal (`primitive::QuadDiagonal`) is then chosen per run.
 const RUN_VERTICES: usize = 1020;
 
-/// Set-up vertices that wait for an idle raster worker: small enough that
-/// the worker starts soon after the first draws of a frame and the lists
-/// it reads are still in the cache, large enough that handing them over
-/// (a channel message and a thread wake-up) is a small part of their cost.
-const DISPATCH_VERTICES: usize = 4096;
+/// Set-up vertices that wait for an idle raster worker: about one run, so
+/// the worker starts soon after the first draws of a frame and reads lists
+/// still in the cache; while it is busy, batches keep growing, so handing
+/// them over (a channel message, a thread wake-up) costs little. Measured
+/// against 2048, 4096 and 16 384 (minimum of 5 × 10 frames, noisy machine):
+/// sphere_1light 2.41 against 2.57–3.08 ms, tori_8lights 14.4 against
+/// 15.0–20.3, textured_lit_mipmap 13.2 against 13.6–17.7, tiny_triangles and
+/// overdraw_smooth within the noise.
+const DISPATCH_VERTICES: usize = 1024;
 
 /// Triangle lists kept for reuse: enough for the largest pending batch
 /// (`bands::MAX_PENDING_VERTICES` / `RUN_VERTICES` = 128 runs).
