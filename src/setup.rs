@@ -59,7 +59,48 @@ pub struct SetupState {
     /// projected ahead (`Setup::new`); the draw clears it when its mode
     /// makes no triangles (points and lines project their own).
     pub copy_free_fill: bool,
+    /// The part of the attribute array the rasterizers read, for the copies
+    /// into projected vertices (the draw narrows it from `All`).
+    pub live_attrs: LiveAttrs,
 }
+
+/// How much of a vertex's attribute array (`vertex::attr`) a draw's
+/// rasterizers read: the front and back colours and fog; those and the
+/// texture coordinates; or everything (per-fragment lighting). Copying
+/// only that into the projected vertices saves a 156-byte memcpy call a
+/// vertex in the common draws; the slots left out are never read.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum LiveAttrs {
+    Colours,
+    Textures,
+    All,
+}
+
+impl LiveAttrs {
+    /// What the rasterizers of a draw with `varyings` read (the back
+    /// colours, which setup moves to the front slots, included).
+    pub fn for_varyings(varyings: &crate::raster::Varyings) -> LiveAttrs {
+        if varyings.phong {
+            LiveAttrs::All
+        } else if varyings.tex.iter().any(|&n| n > 0) {
+            LiveAttrs::Textures
+        } else {
+            LiveAttrs::Colours
+        }
+    }
+}
+
+/// The first `N` attributes of `src` into `dst`. A function of its own for
+/// each length: inlined, the compiler merged the lengths of the
+/// `LiveAttrs` cases into one memcpy call of variable size.
+#[inline(never)]
+fn copy_prefix<const N: usize>(dst: &mut [f32; attr::COUNT], src: &[f32; attr::COUNT]) {
+    dst[..N].copy_from_slice(&src[..N]);
+}
+
+/// Ends of the [`LiveAttrs`] prefixes.
+const COLOURS_END: usize = attr::FOG + 1;
+const TEXTURES_END: usize = attr::NORMAL;
 
 impl SetupState {
     pub fn new(ctx: &Context) -> Self {
@@ -97,6 +138,7 @@ impl SetupState {
             line_smooth: ctx.enabled.contains(Capability::LineSmooth),
             point_mode: r.polygon_mode_front == PolygonMode::Point || r.polygon_mode_back == PolygonMode::Point,
             copy_free_fill: false,
+            live_attrs: LiveAttrs::All,
         };
         state.copy_free_fill = fill_only && !state.offset.fill;
         state
@@ -354,7 +396,11 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             (None, _) => *slot = None,
             (Some((x, y, z, inv_w)), Some(w)) => {
                 (w.x, w.y, w.z, w.inv_w) = (x, y, z, inv_w);
-                w.attrs = v.attrs;
+                match self.state.live_attrs {
+                    LiveAttrs::Colours => copy_prefix::<COLOURS_END>(&mut w.attrs, &v.attrs),
+                    LiveAttrs::Textures => copy_prefix::<TEXTURES_END>(&mut w.attrs, &v.attrs),
+                    LiveAttrs::All => w.attrs = v.attrs,
+                }
                 w.edge_flag = v.edge_flag;
             }
             (Some((x, y, z, inv_w)), None) => *slot = Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag }),
