@@ -281,8 +281,7 @@ impl Context {
         if let Err(batches) = self.framebuffer.send(batches, bands::max_threads()) {
             self.rasterize_here(batches);
         }
-        let returned = std::mem::take(&mut self.framebuffer.returned);
-        self.recycle_lists(returned);
+        self.reuse_returned_lists();
     }
 
     /// Rasterizes all pending triangles, waiting for the raster worker to
@@ -291,6 +290,11 @@ impl Context {
     pub fn rasterize_pending(&mut self) {
         let batches = std::mem::take(&mut self.pending_raster);
         self.rasterize_here(batches);
+        self.reuse_returned_lists();
+    }
+
+    /// Keeps the lists the raster worker gave back.
+    fn reuse_returned_lists(&mut self) {
         let returned = std::mem::take(&mut self.framebuffer.returned);
         self.recycle_lists(returned);
     }

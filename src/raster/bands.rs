@@ -113,8 +113,9 @@ pub struct PendingTriangles {
     vertices: usize,
 }
 
-/// A batch is rasterized once it holds this many set-up vertices (about
-/// 17 MB), so deferred memory stays bounded.
+/// Pending batches go to the raster worker, waiting for it if it is busy,
+/// once they hold this many set-up vertices (about 17 MB), so deferred
+/// memory stays bounded.
 pub const MAX_PENDING_VERTICES: usize = 1 << 17;
 
 impl PendingTriangles {
@@ -127,10 +128,6 @@ impl PendingTriangles {
         self.triangles += list.tris.len();
         self.vertices += vertices;
         self.lists.push(list);
-    }
-
-    pub fn is_full(&self) -> bool {
-        self.vertices >= MAX_PENDING_VERTICES
     }
 
     /// The set-up vertices the batch holds.
