@@ -38,7 +38,7 @@
 
 use crate::enums::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilOp};
 use crate::fog::Fog;
-use crate::framebuffer::{quantize_channel, FramebufferView};
+use crate::framebuffer::{quantize_channel, FramebufferRow, FramebufferView};
 use crate::vertex::attr;
 
 /// Most fragments in one span.
@@ -282,7 +282,7 @@ impl FragmentOps {
     /// FMA happens without an explicit `mul_add`).
     #[inline]
     pub fn process(&self, fb: &mut FramebufferView, span: &mut Span) {
-        process_span(self, fb, span, None);
+        self.process_textured(fb, span, None);
     }
 
     /// Whether a span these operations get, once its depth test (if any)
@@ -306,16 +306,25 @@ impl FragmentOps {
     }
 
     /// [`FragmentOps::process`] with the draw's texturing (after lighting,
-    /// before the colour sum and fog).
+    /// before the colour sum and fog). Fragments of a row `fb` does not
+    /// own are dropped.
     #[inline]
     pub fn process_textured(&self, fb: &mut FramebufferView, span: &mut Span, texturing: Option<&crate::texture::Texturing>) {
-        process_span(self, fb, span, texturing);
+        if let Some(mut row) = fb.row(span.y) {
+            process_span(self, &mut row, span, texturing);
+        }
+    }
+
+    /// [`FragmentOps::process_textured`] on a row already looked up.
+    #[inline]
+    pub fn process_row(&self, row: &mut FramebufferRow, span: &mut Span, texturing: Option<&crate::texture::Texturing>) {
+        process_span(self, row, span, texturing);
     }
 }
 
 /// The body of [`FragmentOps::process`] (a free function: `multiversion` takes no methods).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn process_span(ops: &FragmentOps, fb: &mut FramebufferView, span: &mut Span, texturing: Option<&crate::texture::Texturing>) {
+fn process_span(ops: &FragmentOps, fb: &mut FramebufferRow, span: &mut Span, texturing: Option<&crate::texture::Texturing>) {
     if let Some(phong) = &ops.phong {
         phong.shade_span(span);
     }
@@ -337,7 +346,7 @@ fn process_span(ops: &FragmentOps, fb: &mut FramebufferView, span: &mut Span, te
     match (ops.stencil, ops.depth) {
         (Some(stencil), depth) => stencil_and_depth(fb, span, stencil, depth),
         (None, Some(_)) if span.depth_tested => {}
-        (None, Some(depth)) => depth_test(fb, span, depth),
+        (None, Some(depth)) => depth_test(fb.depth_span(span.x, span.len), span, depth),
         (None, None) => {}
     }
     // A span whose depth test ran early was only handed on with survivors.
@@ -348,7 +357,7 @@ fn process_span(ops: &FragmentOps, fb: &mut FramebufferView, span: &mut Span, te
     let plain_rgba = ops.logic_op.is_none()
         && ops.blend.is_none()
         && ops.color_mask == [true; 4]
-        && fb.layout.format == crate::framebuffer::ColorFormat::Rgba;
+        && fb.format == crate::framebuffer::ColorFormat::Rgba;
     if plain_rgba {
         write_rgba_direct(fb, span);
         return;
@@ -415,8 +424,9 @@ fn color_sum(span: &mut Span) {
 }
 
 #[inline(always)]
-pub(crate) fn depth_test(fb: &mut FramebufferView, span: &mut Span, test: DepthTest) {
-    let stored = fb.depth_span(span.x, span.y, span.len);
+pub(crate) fn depth_test(stored: &mut [u32], span: &mut Span, test: DepthTest) {
+    // (The caller slices exactly the span's pixels.)
+    let stored = &mut stored[..span.len];
     // Branch-free bodies (select, not jump), one loop per function and mask.
     with_compare!(test.func, cmp => {
         if test.write && span.len <= LANES {
@@ -470,12 +480,12 @@ fn stencil_value(op: StencilOp, old: u8, reference: u8) -> u8 {
 /// Stencil test, then the depth test for the fragments that pass it, then
 /// the stencil operation each fragment's outcome selects.
 #[inline(always)]
-fn stencil_and_depth(fb: &mut FramebufferView, span: &mut Span, st: StencilTest, depth: Option<DepthTest>) {
+fn stencil_and_depth(fb: &mut FramebufferRow, span: &mut Span, st: StencilTest, depth: Option<DepthTest>) {
     let len = span.len;
     // 0: stencil failed, 1: depth failed, 2: both passed; 3: dead already.
     let mut outcome = [3u8; SPAN_MAX];
     {
-        let stencil = fb.stencil_span(span.x, span.y, len);
+        let stencil = fb.stencil_span(span.x, len);
         let masked_ref = (st.reference & st.value_mask) as u32;
         let mask = st.value_mask;
         with_compare!(st.func, cmp => {
@@ -489,7 +499,7 @@ fn stencil_and_depth(fb: &mut FramebufferView, span: &mut Span, st: StencilTest,
         });
     }
     if let Some(depth) = depth {
-        depth_test(fb, span, depth);
+        depth_test(fb.depth_span(span.x, len), span, depth);
         for i in 0..len {
             if outcome[i] == 2 && !span.alive[i] {
                 outcome[i] = 1;
@@ -500,7 +510,7 @@ fn stencil_and_depth(fb: &mut FramebufferView, span: &mut Span, st: StencilTest,
     if ops.iter().all(|&op| op == StencilOp::Keep) || st.write_mask == 0 {
         return;
     }
-    let stencil = fb.stencil_span(span.x, span.y, len);
+    let stencil = fb.stencil_span(span.x, len);
     let wm = st.write_mask;
     for i in 0..len {
         if let Some(&op) = ops.get(outcome[i] as usize) {
@@ -516,14 +526,14 @@ fn stencil_and_depth(fb: &mut FramebufferView, span: &mut Span, st: StencilTest,
 /// the four channel arrays and is selected against the stored pixel, all in
 /// vector lanes; the separate byte-per-channel conversion does not vectorize.
 #[inline(always)]
-pub fn write_plain_rgba(fb: &mut FramebufferView, span: &Span) {
+pub fn write_plain_rgba(fb: &mut FramebufferRow, span: &Span) {
     write_rgba_direct(fb, span);
 }
 
 #[inline(always)]
-fn write_rgba_direct(fb: &mut FramebufferView, span: &Span) {
+fn write_rgba_direct(fb: &mut FramebufferRow, span: &Span) {
     let len = span.len;
-    let row = fb.color_span(span.x, span.y, len);
+    let row = fb.color_span(span.x, len);
     let c = attr::COLOR;
     let (r, g, b, a) = (&span.attrs[c], &span.attrs[c + 1], &span.attrs[c + 2], &span.attrs[c + 3]);
     // One channel at a time (see `lanes_update`).
@@ -551,11 +561,11 @@ fn to_bytes(span: &mut Span) {
 
 /// The destination pixels under `span` as RGBA (alpha 255 without an alpha channel).
 #[inline(always)]
-fn read_destination(fb: &mut FramebufferView, span: &Span, out: &mut [[u8; 4]; SPAN_MAX]) {
-    let layout = fb.layout;
-    let (rgb, alpha) = layout.format.offsets();
-    let bpp = layout.format.bytes_per_pixel();
-    let row = fb.color_span(span.x, span.y, span.len);
+fn read_destination(fb: &mut FramebufferRow, span: &Span, out: &mut [[u8; 4]; SPAN_MAX]) {
+    let format = fb.format;
+    let (rgb, alpha) = format.offsets();
+    let bpp = format.bytes_per_pixel();
+    let row = fb.color_span(span.x, span.len);
     for (px, o) in row.chunks_exact(bpp).zip(out.iter_mut()) {
         *o = [px[rgb[0]], px[rgb[1]], px[rgb[2]], alpha.map_or(255, |a| px[a])];
     }
@@ -613,7 +623,7 @@ fn fill(out: &mut [[u8; 4]; SPAN_MAX], len: usize, c0: usize, c1: usize, g: impl
 }
 
 #[inline(always)]
-fn blend_span(fb: &mut FramebufferView, span: &mut Span, blend: &Blend) {
+fn blend_span(fb: &mut FramebufferRow, span: &mut Span, blend: &Blend) {
     let len = span.len;
     let mut dst = [[0u8; 4]; SPAN_MAX];
     read_destination(fb, span, &mut dst);
@@ -641,7 +651,7 @@ fn blend_span(fb: &mut FramebufferView, span: &mut Span, blend: &Blend) {
 }
 
 #[inline(always)]
-fn logic_op(fb: &mut FramebufferView, span: &mut Span, op: LogicOp) {
+fn logic_op(fb: &mut FramebufferRow, span: &mut Span, op: LogicOp) {
     let len = span.len;
     let mut dst = [[0u8; 4]; SPAN_MAX];
     read_destination(fb, span, &mut dst);
@@ -673,13 +683,13 @@ fn logic_op(fb: &mut FramebufferView, span: &mut Span, op: LogicOp) {
 }
 
 #[inline(always)]
-fn write_color(fb: &mut FramebufferView, span: &Span, mask: [bool; 4]) {
-    let layout = fb.layout;
-    let (rgb, alpha) = layout.format.offsets();
-    let bpp = layout.format.bytes_per_pixel();
-    let row = fb.color_span(span.x, span.y, span.len);
+fn write_color(fb: &mut FramebufferRow, span: &Span, mask: [bool; 4]) {
+    let format = fb.format;
+    let (rgb, alpha) = format.offsets();
+    let bpp = format.bytes_per_pixel();
+    let row = fb.color_span(span.x, span.len);
     let all = mask == [true; 4];
-    if all && layout.format == crate::framebuffer::ColorFormat::Rgba {
+    if all && format == crate::framebuffer::ColorFormat::Rgba {
         // The usual case: whole RGBA pixels, stored in the order they are kept.
         // As one u32 per pixel, selected without a branch: this vectorizes,
         // a per-byte copy does not.

@@ -260,12 +260,17 @@ pub struct FramebufferView<'a> {
 /// `FramebufferView::slot` of a band another view owns.
 const NOT_OWNED: u32 = u32::MAX;
 
-/// One band's memory: colour bytes from `color_start` of the whole colour
-/// memory, depth and stencil values from row `first_row`.
+/// One band's memory: the colour bytes of its rows, depth and stencil
+/// values from row `first_row`.
 struct Band<'a> {
     color: &'a mut [u8],
-    color_start: usize,
+    /// Where row `first_row` starts in `color`, and the step from a row to
+    /// the next one up (negative for top-down memory).
+    color_row0: usize,
+    color_pitch: isize,
     first_row: usize,
+    /// Rows in the band (the last band may be short).
+    rows: usize,
     depth: &'a mut [u32],
     stencil: &'a mut [u8],
 }
@@ -286,6 +291,8 @@ impl Framebuffer {
         let band_rows = 1usize << band_shift;
         let band_count = height.div_ceil(band_rows).max(1);
         let bpp = layout.format.bytes_per_pixel();
+        let pitch = (layout.row_length * bpp) as isize;
+        let color_pitch = if layout.y_up { pitch } else { -pitch };
         let (depth_bits, stencil_bits) = (self.depth_bits, self.stencil_bits);
         let view = |t: usize| FramebufferView {
             width,
@@ -334,7 +341,8 @@ impl Framebuffer {
                 color = rest;
                 p.split_at_mut(hi - lo).0
             };
-            let band_memory = Band { color: piece, color_start: lo, first_row: y0, depth: d, stencil: st };
+            let color_row0 = if height == 0 { 0 } else { layout.offset(0, y0) - lo };
+            let band_memory = Band { color: piece, color_row0, color_pitch, first_row: y0, rows, depth: d, stencil: st };
             match band % threads {
                 0 => first.bands.push(band_memory),
                 t => others[t - 1].bands.push(band_memory),
@@ -361,43 +369,58 @@ impl<'a> FramebufferView<'a> {
         (first_band..=last_band).any(|b| self.slot.get(b).is_some_and(|&s| s != NOT_OWNED))
     }
 
+    /// Row `y`'s depth, stencil and colour memory, or `None` when another
+    /// view owns the row (or it is past the top). Looked up once per row:
+    /// a span then slices what it touches with one bounds check (the band
+    /// lookup, orientation branch and offset arithmetic for each buffer a
+    /// span touched were ~35 instructions a span in sphere_1light).
     #[inline]
-    fn band(&mut self, y: usize) -> &mut Band<'a> {
-        debug_assert!(self.owns_row(y));
-        let index = self.slot[y >> self.band_shift] as usize;
-        &mut self.bands[index]
+    pub fn row(&mut self, y: usize) -> Option<FramebufferRow<'_, 'a>> {
+        let &slot = self.slot.get(y >> self.band_shift)?;
+        // NOT_OWNED is never an index of `bands`.
+        let band = self.bands.get_mut(slot as usize)?;
+        // y ≥ first_row: the slot of y's band led here.
+        let in_band = y.wrapping_sub(band.first_row);
+        if in_band >= band.rows {
+            return None;
+        }
+        let color_start = band.color_row0.wrapping_add_signed(in_band as isize * band.color_pitch);
+        Some(FramebufferRow { band, start: in_band * self.width, color_start, format: self.layout.format })
+    }
+}
+
+/// One row of a framebuffer view: all the memory a span's fragment
+/// operations touch (`FramebufferView::row`).
+pub struct FramebufferRow<'r, 'a> {
+    band: &'r mut Band<'a>,
+    /// Index of the row's column 0 in the band's depth and stencil values.
+    start: usize,
+    /// Offset of the row's column 0 in the band's colour bytes.
+    color_start: usize,
+    pub format: ColorFormat,
+}
+
+impl FramebufferRow<'_, '_> {
+    /// Depth values of `len` pixels from column x.
+    #[inline(always)]
+    pub fn depth_span(&mut self, x: usize, len: usize) -> &mut [u32] {
+        let start = self.start + x;
+        &mut self.band.depth[start..start + len]
     }
 
-    /// The band of row y and the index of pixel (x, y) in its depth and stencil slices.
-    #[inline]
-    fn band_index(&mut self, x: usize, y: usize) -> (&mut Band<'a>, usize) {
-        let width = self.width;
-        let band = self.band(y);
-        let start = (y - band.first_row) * width + x;
-        (band, start)
+    /// Stencil values of `len` pixels from column x.
+    #[inline(always)]
+    pub fn stencil_span(&mut self, x: usize, len: usize) -> &mut [u8] {
+        let start = self.start + x;
+        &mut self.band.stencil[start..start + len]
     }
 
-    /// Depth values of `len` pixels from (x, y).
-    #[inline]
-    pub fn depth_span(&mut self, x: usize, y: usize, len: usize) -> &mut [u32] {
-        let (band, start) = self.band_index(x, y);
-        &mut band.depth[start..start + len]
-    }
-
-    /// Stencil values of `len` pixels from (x, y).
-    #[inline]
-    pub fn stencil_span(&mut self, x: usize, y: usize, len: usize) -> &mut [u8] {
-        let (band, start) = self.band_index(x, y);
-        &mut band.stencil[start..start + len]
-    }
-
-    /// Colour bytes of `len` pixels from (x, y), in the layout's format.
-    #[inline]
-    pub fn color_span(&mut self, x: usize, y: usize, len: usize) -> &mut [u8] {
-        let layout = self.layout;
-        let band = self.band(y);
-        let start = layout.offset(x, y) - band.color_start;
-        &mut band.color[start..start + len * layout.format.bytes_per_pixel()]
+    /// Colour bytes of `len` pixels from column x, in the row's format.
+    #[inline(always)]
+    pub fn color_span(&mut self, x: usize, len: usize) -> &mut [u8] {
+        let bpp = self.format.bytes_per_pixel();
+        let start = self.color_start + x * bpp;
+        &mut self.band.color[start..start + len * bpp]
     }
 }
 
@@ -510,16 +533,21 @@ mod tests {
             let (first, others) = fb.band_views(1, 3);
             for mut view in std::iter::once(first).chain(others) {
                 for y in 0..11 {
-                    if !view.owns_row(y) {
+                    let owned = view.owns_row(y);
+                    let Some(mut row) = view.row(y) else {
+                        assert!(!owned, "row {y} owned but not reachable");
                         continue;
-                    }
+                    };
+                    assert!(owned, "row {y} reachable but not owned");
                     for x in 0..5 {
                         let tag = (y * 5 + x) as u8;
-                        view.color_span(x, y, 1).copy_from_slice(&[tag, 0, 0, 1]);
-                        view.depth_span(x, y, 1)[0] += 1;
-                        view.stencil_span(x, y, 1)[0] += 1;
+                        row.color_span(x, 1).copy_from_slice(&[tag, 0, 0, 1]);
+                        row.depth_span(x, 1)[0] += 1;
+                        row.stencil_span(x, 1)[0] += 1;
                     }
                 }
+                // Rows past the top are nobody's.
+                assert!(view.row(11).is_none() && view.row(12).is_none());
             }
             for y in 0..11 {
                 for x in 0..5 {

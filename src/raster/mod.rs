@@ -165,9 +165,9 @@ impl<'a> RasterTarget<'a> {
 
     #[inline]
     pub fn flush_span(&mut self) {
-        // Rows of other threads' bands are dropped here (lines and points
-        // compute them; triangles skip them before any work).
-        if self.span.len > 0 && self.fb.owns_row(self.span.y) {
+        // Rows of other threads' bands are dropped by `process_textured`
+        // (lines and points compute them; triangles skip them before any work).
+        if self.span.len > 0 {
             self.ops.process_textured(&mut self.fb, &mut self.span, self.texturing.as_ref());
         }
         self.span.len = 0;

@@ -22,7 +22,8 @@ use super::{snap, RasterTarget, WindowVertex};
 use crate::context::Context;
 use crate::enums::Capability;
 use crate::error::GlResult;
-use crate::fragment::{lanes, DepthTest, LANES, SPAN_MAX};
+use crate::fragment::{lanes, DepthTest, FragmentOps, Span, LANES, SPAN_MAX};
+use crate::framebuffer::FramebufferRow;
 use crate::state::PixelStoreModes;
 use crate::framebuffer::quantize_depth;
 use crate::vertex::attr;
@@ -288,8 +289,7 @@ impl PolygonFill {
 
 /// Kills the fragments of the span that the stipple pattern masks.
 #[inline]
-fn stipple_span(target: &mut RasterTarget, rows: &[u32; 32]) {
-    let span = &mut target.span;
+fn stipple_span(span: &mut Span, rows: &[u32; 32]) {
     let row = rows[span.y % 32];
     for i in 0..span.len {
         span.alive[i] &= (row >> ((span.x + i) % 32)) & 1 != 0;
@@ -488,7 +488,24 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         && target.ops.only_writes_rgba(&target.fb);
 
     target.rows_visited += (row_hi - row_lo + 1) as u64;
-    let spans = SpanSource { first, depth: &depth, inv_w: &inv_w, planes: &planes, depth_bits, early_depth, perspective, direct_write };
+    let spans = SpanSource {
+        first,
+        depth: &depth,
+        inv_w: &inv_w,
+        planes: &planes,
+        depth_bits,
+        early_depth,
+        perspective,
+        direct_write,
+        constant: &target.constant,
+        ops: &target.ops,
+        texturing: target.texturing.as_ref(),
+        stipple: target.polygon.stipple.as_ref(),
+    };
+    // The span and the framebuffer borrowed once: through `target` the
+    // span's box pointer was reloaded, and its attribute rows' addresses
+    // recomputed, on every row.
+    let (span, fb) = (&mut *target.span, &mut target.fb);
     // A triangle at most 8 columns wide (and not tall) has its rows'
     // coverage computed in lanes, with no division; others walk their edges.
     // (Two loops: one loop choosing per row made the walk's rows spill.)
@@ -496,11 +513,12 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         let mut rows = SmallRows::new(&edges, row_lo, col_lo, col_hi);
         for y in row_lo..=row_hi {
             let mask = rows.next_row();
-            if mask == 0 || !target.fb.owns_row(y as usize) {
+            if mask == 0 {
                 continue;
             }
+            let Some(mut row) = fb.row(y as usize) else { continue };
             let (lo, hi) = (col_lo + mask.trailing_zeros() as i64, col_lo + 31 - mask.leading_zeros() as i64);
-            spans.row(target, y, lo, hi);
+            spans.row(span, &mut row, y, lo, hi);
         }
         return;
     }
@@ -523,10 +541,8 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
             (lo, hi) = w.clip(lo, hi);
             w.next_row();
         }
-        if !target.fb.owns_row(y as usize) {
-            continue;
-        }
-        spans.row(target, y, lo, hi);
+        let Some(mut row) = fb.row(y as usize) else { continue };
+        spans.row(span, &mut row, y, lo, hi);
     }
 }
 
@@ -543,36 +559,38 @@ struct SpanSource<'a, const N: usize> {
     perspective: bool,
     /// The spans need only their colour stored (`FragmentOps::only_writes_rgba`).
     direct_write: bool,
+    /// The target's constant attributes, fragment operations, texturing
+    /// and stipple (borrowed apart from its span and framebuffer).
+    constant: &'a [usize],
+    ops: &'a FragmentOps,
+    texturing: Option<&'a crate::texture::Texturing>,
+    stipple: Option<&'a [u32; 32]>,
 }
 
 impl<const N: usize> SpanSource<'_, N> {
-    /// The spans of columns lo ..= hi of row y, filled and handed on.
+    /// The spans of columns lo ..= hi of row y (whose memory is `row`),
+    /// filled and handed on.
     #[inline(always)]
-    fn row(&self, target: &mut RasterTarget, y: i64, lo: i64, hi: i64) {
+    fn row(&self, span: &mut Span, row: &mut FramebufferRow, y: i64, lo: i64, hi: i64) {
         let py = y as f64 + 0.5;
         let mut x = lo;
         while x <= hi {
             let len = ((hi - x + 1) as usize).min(SPAN_MAX);
-            target.span.reset(x as usize, y as usize, len);
+            span.reset(x as usize, y as usize, len);
             let (px, bits, early, persp) = (x as f64 + 0.5, self.depth_bits, self.early_depth, self.perspective);
-            let any_alive = fill_span(target, self.first, self.depth, self.inv_w, self.planes, px, py, len, bits, early, persp);
-            if !any_alive {
-                target.span.len = 0;
-                x += len as i64;
-                continue;
-            }
-            if self.direct_write {
-                crate::fragment::write_plain_rgba(&mut target.fb, &target.span);
-                target.span.len = 0;
-                x += len as i64;
-                continue;
-            }
-            if let Some(rows) = &target.polygon.stipple {
-                let rows = *rows;
-                stipple_span(target, &rows);
-            }
-            target.flush_span();
+            let any_alive = fill_span(span, row, self.constant, self.first, self.depth, self.inv_w, self.planes, px, py, len, bits, early, persp);
             x += len as i64;
+            if any_alive {
+                if self.direct_write {
+                    crate::fragment::write_plain_rgba(row, span);
+                } else {
+                    if let Some(rows) = self.stipple {
+                        stipple_span(span, rows);
+                    }
+                    self.ops.process_row(row, span, self.texturing);
+                }
+            }
+            span.len = 0;
         }
     }
 }
@@ -662,7 +680,9 @@ const STEPS_F64: [f64; SPAN_MAX] = {
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn fill_span<const N: usize>(
-    target: &mut RasterTarget,
+    span: &mut Span,
+    row: &mut FramebufferRow,
+    constant: &[usize],
     first: &WindowVertex,
     depth: &Plane,
     inv_w: &Plane,
@@ -674,7 +694,6 @@ fn fill_span<const N: usize>(
     early_depth: Option<DepthTest>,
     perspective: bool,
 ) -> bool {
-    let span = &mut *target.span;
     let groups = len.div_ceil(LANES);
     // black_box: without it the compiler hoists `STEPS · slope` for all 64
     // lanes out of the row loop, ~70 instructions a triangle, which costs a
@@ -688,7 +707,7 @@ fn fill_span<const N: usize>(
         lanes(&mut span.depth, groups, |i| quantize_depth(z(i), depth_bits));
     }
     if let Some(test) = early_depth {
-        crate::fragment::depth_test(&mut target.fb, span, test);
+        crate::fragment::depth_test(row.depth_span(span.x, len), span, test);
         span.depth_tested = true;
         if !span.any_alive() {
             return false;
@@ -729,7 +748,7 @@ fn fill_span<const N: usize>(
             }
         }
     }
-    for &k in &target.constant {
+    for &k in constant {
         let value = first.attrs[k];
         lanes(&mut span.attrs[k], groups, |_| value);
     }
@@ -846,7 +865,7 @@ fn rasterize_smooth(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
             }
             if let Some(rows) = &target.polygon.stipple {
                 let rows = *rows;
-                stipple_span(target, &rows);
+                stipple_span(&mut target.span, &rows);
             }
             target.flush_span();
             x += len as i64;
