@@ -181,3 +181,62 @@ impl<'a> RasterTarget<'a> {
 pub fn snap(v: f32) -> i64 {
     crate::framebuffer::round_half_even(((v - 0.5) * (1u32 << crate::state::SUBPIXEL_BITS) as f32) as f64) as i64
 }
+
+/// [`snap`] of the three vertices' x and y at once, as (x, y) pairs: the
+/// same integers. The six values go through vector lanes: the product in
+/// f32, then round half to even by adding 1.5·2^52 in f64 and reading the
+/// integer out of the sum's bits (in [2^52, 2^53) an f64's bits grow by one
+/// per integer), where six scalar conversions, with `as i64`'s saturation
+/// checks, were ~60 instructions a triangle. Values beyond the range where
+/// that holds (|v| ≥ 2^51, infinities, NaN) take the scalar path.
+#[inline(always)]
+pub fn snap3(v: [&WindowVertex; 3]) -> [(i64, i64); 3] {
+    const MAGIC: f64 = 6755399441055744.0;
+    const LIMIT: f64 = 2251799813685248.0;
+    let scale = (1u32 << crate::state::SUBPIXEL_BITS) as f32;
+    // Eight lanes (two unused) so the loops map onto whole vectors.
+    let c = [v[0].x, v[0].y, v[1].x, v[1].y, v[2].x, v[2].y, 0.5, 0.5];
+    let mut f = [0.0f64; 8];
+    for (f, &c) in f.iter_mut().zip(&c) {
+        *f = ((c - 0.5) * scale) as f64;
+    }
+    let mut in_range = true;
+    for &f in &f {
+        in_range &= f.abs() < LIMIT;
+    }
+    if !in_range {
+        return [(snap(v[0].x), snap(v[0].y)), (snap(v[1].x), snap(v[1].y)), (snap(v[2].x), snap(v[2].y))];
+    }
+    let mut s = [0i64; 8];
+    for (s, &f) in s.iter_mut().zip(&f) {
+        *s = ((f + MAGIC).to_bits() as i64).wrapping_sub(MAGIC.to_bits() as i64);
+    }
+    [(s[0], s[1]), (s[2], s[3]), (s[4], s[5])]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `snap3` gives `snap`'s integers: ties (x.5/256 after the offset),
+    /// negatives, values past 2^51 / 256, infinities and NaN.
+    #[test]
+    fn snap3_matches_snap() {
+        let mut values = vec![0.5f32, 0.0, -0.0, 1.0, 0.5 + 1.5 / 256.0, 0.5 + 2.5 / 256.0, -3.75, 1e13, -1e13, 3e15, -3e15];
+        values.extend([f32::MAX, f32::MIN, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, 1234.5678, -0.001953125]);
+        let mut bits = 0x1234_5678u32;
+        for _ in 0..2000 {
+            bits ^= bits << 13;
+            bits ^= bits >> 17;
+            bits ^= bits << 5;
+            values.push(f32::from_bits(bits));
+            values.push((bits % 8_000_000) as f32 / 256.0 - 15_000.0);
+        }
+        let vertex = |x: f32, y: f32| WindowVertex { x, y, z: 0.0, inv_w: 1.0, attrs: [0.0; attr::COUNT], edge_flag: true };
+        for w in values.windows(6) {
+            let v = [vertex(w[0], w[1]), vertex(w[2], w[3]), vertex(w[4], w[5])];
+            let expected = v.map(|v| (snap(v.x), snap(v.y)));
+            assert_eq!(snap3([&v[0], &v[1], &v[2]]), expected, "{w:?}");
+        }
+    }
+}

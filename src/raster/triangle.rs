@@ -18,7 +18,7 @@
 //! positions, evaluated at pixel centres; colours are interpolated
 //! perspective-correctly (both as llvmpipe).
 
-use super::{snap, RasterTarget, WindowVertex};
+use super::{snap3, RasterTarget, WindowVertex};
 use crate::context::Context;
 use crate::enums::Capability;
 use crate::error::GlResult;
@@ -428,9 +428,7 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     // Setup is written out vertex by vertex, without `array::map` closures:
     // they are not inlined here and cost a call per vertex, which small
     // triangles feel (tiny_triangles: ~240 instructions a triangle).
-    let sa = (snap(v[0].x), snap(v[0].y));
-    let sb = (snap(v[1].x), snap(v[1].y));
-    let sc = (snap(v[2].x), snap(v[2].y));
+    let [sa, sb, sc] = snap3(v);
     let area2 = (sb.0 - sa.0) * (sc.1 - sa.1) - (sc.0 - sa.0) * (sb.1 - sa.1);
     if area2 == 0 {
         return;
