@@ -536,6 +536,29 @@ fn write_rgba_direct(fb: &mut FramebufferRow, span: &Span) {
     let row = fb.color_span(span.x, len);
     let c = attr::COLOR;
     let (r, g, b, a) = (&span.attrs[c], &span.attrs[c + 1], &span.attrs[c + 2], &span.attrs[c + 3]);
+    if len <= LANES {
+        // One group (nearly every span of small triangles): its words in an
+        // array of one group, where zeroing the whole span's array was 8
+        // vector stores a span.
+        let mut words = [0u32; LANES];
+        for (i, w) in words.iter_mut().enumerate() {
+            *w = quantize_channel(r[i]) as u32;
+        }
+        for (i, w) in words.iter_mut().enumerate() {
+            *w |= (quantize_channel(g[i]) as u32) << 8;
+        }
+        for (i, w) in words.iter_mut().enumerate() {
+            *w |= (quantize_channel(b[i]) as u32) << 16;
+        }
+        for (i, w) in words.iter_mut().enumerate() {
+            *w |= (quantize_channel(a[i]) as u32) << 24;
+        }
+        for ((px, &new), &alive) in row.chunks_exact_mut(4).zip(&words).zip(&span.alive) {
+            let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+            px.copy_from_slice(&(if alive { new } else { old }).to_le_bytes());
+        }
+        return;
+    }
     // One channel at a time (see `lanes_update`).
     let mut words = [0u32; SPAN_MAX];
     let groups = len.div_ceil(LANES);
