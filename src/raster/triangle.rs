@@ -985,19 +985,23 @@ mod tests {
         assert_eq!(fb.read_rgba(0, 0), [255, 0, 0, 255]);
     }
 
+    /// Pseudo-random integers in −range ..= range (xorshift from `seed`).
+    fn integers_from(mut seed: u64) -> impl FnMut(i64) -> i64 {
+        move |range: i64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * range as u64 + 1)) as i64 - range
+        }
+    }
+
     #[test]
     fn small_rows_give_the_edge_functions_coverage() {
         // Random counter-clockwise triangles up to SMALL_EXTENT on a side
         // (the limit included), anywhere in a 16k-pixel window, scanned from
         // the top of their bounding box over 8 columns: each row's mask is
         // exactly the columns where all three edge functions are ≥ 0.
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = |range: i64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % (2 * range as u64 + 1)) as i64 - range
-        };
+        let mut next = integers_from(0x9e37_79b9_7f4a_7c15);
         let unit = 1i64 << crate::state::SUBPIXEL_BITS;
         let mut covered = 0;
         for case in 0..20_000 {
@@ -1052,13 +1056,7 @@ mod tests {
     fn edge_walk_gives_the_divided_column_bounds() {
         // Random edges (horizontal and vertical ones too), walked over rows
         // from a random start, against x_range's division on every row.
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut next = |range: i64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % (2 * range as u64 + 1)) as i64 - range
-        };
+        let mut next = integers_from(0x2545_f491_4f6c_dd1d);
         let unit = 1i64 << crate::state::SUBPIXEL_BITS;
         for case in 0..4000 {
             let a = (next(4000), next(4000));
