@@ -325,12 +325,7 @@ fn all_lights<const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT:
             }
         };
     }
-    kind!(DIRECTIONAL, false, false, false);
-    kind!(DIRECTIONAL_SPOT, false, false, true);
-    kind!(POSITIONAL, true, false, false);
-    kind!(POSITIONAL_ATT, true, true, false);
-    kind!(POSITIONAL_SPOT, true, false, true);
-    kind!(POSITIONAL_ATT_SPOT, true, true, true);
+    for_each_light_kind!(kind);
     ok
 }
 

@@ -45,6 +45,19 @@ use crate::state::lighting::*;
 use crate::transform::VertexTransform;
 use crate::vertex::{attr, ClipVertex, SubmittedVertex};
 
+/// `$each!(KIND, positional, attenuated, spot)` for every light kind: the
+/// one table of which terms each kind's loop computes.
+macro_rules! for_each_light_kind {
+    ($each:ident) => {
+        $each!(DIRECTIONAL, false, false, false);
+        $each!(DIRECTIONAL_SPOT, false, false, true);
+        $each!(POSITIONAL, true, false, false);
+        $each!(POSITIONAL_ATT, true, true, false);
+        $each!(POSITIONAL_SPOT, true, false, true);
+        $each!(POSITIONAL_ATT_SPOT, true, true, true);
+    };
+}
+
 mod block;
 mod commands;
 mod pow;
@@ -389,12 +402,7 @@ impl LightingSetup {
                 }
             };
         }
-        kind!(DIRECTIONAL, false, false, false);
-        kind!(DIRECTIONAL_SPOT, false, false, true);
-        kind!(POSITIONAL, true, false, false);
-        kind!(POSITIONAL_ATT, true, true, false);
-        kind!(POSITIONAL_SPOT, true, false, true);
-        kind!(POSITIONAL_ATT_SPOT, true, true, true);
+        for_each_light_kind!(kind);
         let (front, front_specular) = self.combine(&m[0], &sums[0]);
         let (back, back_specular) = if TWO { self.combine(&m[1], &sums[1]) } else { (front, front_specular) };
         Shaded { front, front_specular, back, back_specular }
