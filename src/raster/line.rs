@@ -25,6 +25,8 @@
 //! and are evaluated as planes in f32 like llvmpipe's. The constant (flat)
 //! attributes come from the provoking vertex `b`.
 
+use super::triangle::Plane as WindowPlane;
+use crate::texture::TexPlanes;
 use super::{RasterTarget, WindowVertex};
 use crate::fragment::SPAN_MAX;
 use crate::framebuffer::quantize_depth;
@@ -265,12 +267,55 @@ impl Plane {
     }
 }
 
+/// The texture λ of segment a→b (GL 1.4 §3.8.8: for a line, ρ is the rate
+/// of change of the texel coordinates along it, per window unit of length).
+/// Each texture coordinate·(1/w) and 1/w become window planes that vary
+/// along the major axis only, through the endpoints' values, as the aliased
+/// segment interpolates them; the texturing stage differences them over a
+/// quad (per major-axis pixel), and ρ² is scaled by (Δmajor / length)² to
+/// make that the derivative along the line. Smooth and wide lines get the
+/// same λ: the spec's ρ does not depend on the width. (llvmpipe takes ρ per
+/// major-axis pixel, up to ½ in λ more on diagonals: docs/MESA-DIFFERENCES.md.)
+fn set_lod_planes(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex) {
+    // A triangle's planes must never leak into this primitive.
+    target.span.tex_planes.valid = false;
+    if target.varyings.tex_lod {
+        lod_planes(a, b, &mut target.span.tex_planes);
+    }
+}
+
+/// [`set_lod_planes`]' planes of segment a→b into `planes`; left invalid
+/// (ρ = 1) for a segment of no length or beyond f64.
+pub(crate) fn lod_planes(a: &WindowVertex, b: &WindowVertex, planes: &mut TexPlanes) {
+    let (dx, dy) = (b.x as f64 - a.x as f64, b.y as f64 - a.y as f64);
+    let x_major = dx.abs() >= dy.abs();
+    let (major, from) = if x_major { (dx, a.x as f64) } else { (dy, a.y as f64) };
+    let length2 = dx * dx + dy * dy;
+    if !(major != 0.0) || !length2.is_finite() {
+        return;
+    }
+    let inv_major = 1.0 / major;
+    // The plane through value `va` at a and `vb` at b, along the major axis.
+    let along = |va: f64, vb: f64| {
+        let d = (vb - va) * inv_major;
+        let c = va - d * from;
+        if x_major {
+            WindowPlane { c, dx: d, dy: 0.0 }
+        } else {
+            WindowPlane { c, dx: 0.0, dy: d }
+        }
+    };
+    let (wa, wb) = (a.inv_w as f64, b.inv_w as f64);
+    let inv_w = along(wa, wb);
+    let tex = |i: usize| along(a.attrs[attr::TEX + i] as f64 * wa, b.attrs[attr::TEX + i] as f64 * wb);
+    planes.set_line(inv_w, tex, (major * major / length2) as f32);
+}
+
 /// Rasterizes the segment a→b of width `width` into a framebuffer of
 /// `height` rows. The constant (flat) attributes come from `b`, the
 /// provoking vertex.
 pub fn rasterize(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32) {
-    // No λ planes: a triangle's must not leak into this primitive (texturing magnifies).
-    target.span.tex_planes.valid = false;
+    set_lod_planes(target, a, b);
     let height = target.fb.height as f32;
     let (ga, gb) = ((a.x, height - a.y), (b.x, height - b.y));
     let Some(quad) = setup(ga, gb, width) else { return };
@@ -368,8 +413,7 @@ struct AaCorner {
 /// corners and those of `b` at the end corners, interpolated over each
 /// triangle perspective-correctly; flat attributes come from `b`.
 pub fn rasterize_smooth(target: &mut RasterTarget, a: &WindowVertex, b: &WindowVertex, width: f32) {
-    // No λ planes: a triangle's must not leak into this primitive (texturing magnifies).
-    target.span.tex_planes.valid = false;
+    set_lod_planes(target, a, b);
     // Mesa builds the rectangle in gallium's window space (y down); which
     // diagonal splits it matters under perspective.
     let height = target.fb.height as f32;
@@ -477,6 +521,8 @@ fn smooth_triangle(
         while x <= hi {
             let len = ((hi - x + 1) as usize).min(SPAN_MAX);
             target.span.reset(x as usize, y as usize, len);
+            // Coverage multiplies alpha after texturing and fog (GL 1.4 §3.12).
+            target.span.has_coverage = true;
             for i in 0..len {
                 let fx = (x + i as i64) as f64 + 0.5;
                 let z = depth.at(fx, fy) as f32;
@@ -485,8 +531,7 @@ fn smooth_triangle(
                 target.set_fragment(i, provoking, |k| (planes[k].at(fx, fy) * ww) as f32);
                 let (cs, ct) = ((cov_s.at(fx, fy) * ww) as f32, (cov_t.at(fx, fy) * ww) as f32);
                 let coverage = (hw - cs.abs()).clamp(0.0, 1.0) * (hl - ct.abs()).clamp(0.0, 1.0);
-                let alpha = &mut target.span.attrs[attr::COLOR + 3][i];
-                *alpha = if coverage.is_nan() { 0.0 } else { *alpha * coverage };
+                target.span.coverage[i] = if coverage.is_nan() { 0.0 } else { coverage };
             }
             target.flush_span();
             x += len as i64;

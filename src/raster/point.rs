@@ -27,7 +27,7 @@ fn pixel_range(p: f32, n: i64) -> (i64, i64) {
 }
 
 pub fn rasterize(target: &mut RasterTarget, v: &WindowVertex, size: f32) {
-    // No λ planes: a triangle's must not leak into this primitive (texturing magnifies).
+    // No λ planes (ρ is 1): a triangle's must not leak into this primitive.
     target.span.tex_planes.valid = false;
     let n = whole_size(size);
     let bounds = target.bounds;
@@ -99,7 +99,7 @@ fn smooth_coverage(d: f32, k: f32) -> Option<f32> {
 /// ([`smooth_coverage`]). The footprint matches llvmpipe exactly
 /// (`scripts/probes/p15_smooth.c`).
 pub fn rasterize_smooth(target: &mut RasterTarget, v: &WindowVertex, size: f32) {
-    // No λ planes: a triangle's must not leak into this primitive (texturing magnifies).
+    // No λ planes (ρ is 1): a triangle's must not leak into this primitive.
     target.span.tex_planes.valid = false;
     let (r, k) = smooth_radius(size);
     let one = (1i64 << crate::state::SUBPIXEL_BITS) as f64;
@@ -119,7 +119,6 @@ pub fn rasterize_smooth(target: &mut RasterTarget, v: &WindowVertex, size: f32) 
     let y0 = y0.max(bounds.y as i64);
     let y1 = y1.min((bounds.y + bounds.height) as i64 - 1);
     let z = quantize_depth(v.z, target.fb.depth_bits);
-    let alpha = v.attrs[crate::vertex::attr::COLOR + 3];
     let inv_r = 1.0 / r;
     for y in y0..=y1 {
         let t = (y as f32 + 0.5 - v.y) * inv_r;
@@ -143,11 +142,12 @@ pub fn rasterize_smooth(target: &mut RasterTarget, v: &WindowVertex, size: f32) 
         while x <= last {
             let len = ((last - x + 1) as usize).min(SPAN_MAX);
             target.span.reset(x as usize, y as usize, len);
+            // Coverage multiplies alpha after texturing and fog (GL 1.4 §3.12).
+            target.span.has_coverage = true;
             for i in 0..len {
                 target.set_fragment(i, v, |k| v.attrs[k]);
                 let s = ((x + i as i64) as f32 + 0.5 - v.x) * inv_r;
-                let coverage = smooth_coverage(s * s + t * t, k).unwrap_or(0.0);
-                target.span.attrs[crate::vertex::attr::COLOR + 3][i] = alpha * coverage;
+                target.span.coverage[i] = smooth_coverage(s * s + t * t, k).unwrap_or(0.0);
             }
             target.span.depth[..len].fill(z);
             target.flush_span();

@@ -34,22 +34,27 @@ use crate::texture::texgen::TexGenDraw;
 use crate::transform::VertexTransform;
 use crate::vertex::{attr, ClipVertex, SubmittedVertex};
 
-/// The planes a triangle's attributes were interpolated from: value·(1/w)
+/// The planes a primitive's attributes were interpolated from: value·(1/w)
 /// of each texture coordinate and 1/w, so the texturing stage can evaluate
 /// coordinates at the other pixels of a fragment's 2×2 quad. Set by the
-/// triangle rasterizer once per triangle when the draw needs λ; `valid` is
-/// false for points, lines and pixel rectangles (their λ is −∞: magnification).
+/// triangle and line rasterizers once per primitive when the draw needs λ;
+/// `valid` is false for points and pixel rectangles, whose ρ is 1 (GL 1.4
+/// §3.8.8), so their λ is 0 before bias and clamps.
 #[derive(Copy, Clone, Debug)]
 pub struct TexPlanes {
     pub valid: bool,
     pub inv_w: Plane,
     pub coords: [Plane; 4 * MAX_TEXTURE_UNITS],
+    /// Multiplies the quad's ρ²: 1 for triangles; for a segment, whose planes
+    /// vary along the major axis only, (Δmajor / length)², which turns the
+    /// difference per major-axis pixel into the spec's derivative along the line.
+    pub rho2_scale: f32,
 }
 
 impl Default for TexPlanes {
     fn default() -> Self {
         let zero = Plane { c: 0.0, dx: 0.0, dy: 0.0 };
-        Self { valid: false, inv_w: zero, coords: [zero; 4 * MAX_TEXTURE_UNITS] }
+        Self { valid: false, inv_w: zero, coords: [zero; 4 * MAX_TEXTURE_UNITS], rho2_scale: 1.0 }
     }
 }
 
@@ -60,7 +65,21 @@ impl TexPlanes {
         self.valid = true;
         self.inv_w = *inv_w;
         self.coords.copy_from_slice(&planes[attr::TEX..attr::TEX + 4 * MAX_TEXTURE_UNITS]);
+        self.rho2_scale = 1.0;
     }
+
+    /// A segment's planes: `coords(i)` is texture component `i`'s, and ρ² is
+    /// scaled by `rho2_scale` (see the field).
+    #[inline]
+    pub fn set_line(&mut self, inv_w: Plane, coords: impl Fn(usize) -> Plane, rho2_scale: f32) {
+        self.valid = true;
+        self.inv_w = inv_w;
+        self.coords = std::array::from_fn(coords);
+        self.rho2_scale = rho2_scale;
+    }
+
+    /// λ before bias and clamps when there are no planes: ρ = 1.
+    const NO_PLANES_LOD: f32 = 0.0;
 }
 
 /// The texture object a unit samples in the next draw: the highest-priority
@@ -228,7 +247,7 @@ impl Texturing {
     }
 
     /// The texturing of pixel rectangles and bitmaps: every fragment has the
-    /// raster position's coordinates (so λ is −∞: magnification).
+    /// raster position's coordinates (ρ is 1, so λ is 0 before bias and clamps).
     pub fn for_raster_pos(state: &TextureState, rp: &crate::raster_pos::RasterPos) -> Option<Texturing> {
         let mut v = ClipVertex::ZERO;
         for (u, c) in rp.tex_coords.iter().enumerate() {
@@ -390,7 +409,7 @@ impl UnitStage {
     /// row: differences are right − left there and lower − upper on the left.
     fn quad_lod(&self, planes: &TexPlanes, x: usize, y: usize, exact: bool) -> f32 {
         if !planes.valid {
-            return f32::NEG_INFINITY;
+            return sample::adjust_lod(&self.sampler.params, TexPlanes::NO_PLANES_LOD);
         }
         let qx = (x & !1) as f64;
         let qy = (y & !1) as f64;
@@ -407,7 +426,7 @@ impl UnitStage {
         };
         let dx = [tr[0] - tl[0], tr[1] - tl[1], tr[2] - tl[2]];
         let dy = [bl[0] - tl[0], bl[1] - tl[1], bl[2] - tl[2]];
-        let rho2 = sample::rho2(dx, dy, s.base_size, s.dims);
+        let rho2 = sample::rho2(dx, dy, s.base_size, s.dims) * planes.rho2_scale;
         sample::adjust_lod(&s.params, sample::lod_from_rho2(rho2, exact))
     }
 
@@ -471,7 +490,7 @@ fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, q
     const Q: usize = SPAN_MAX / 2 + 1;
     let n = quads.min(Q).min(out.len());
     if !planes.valid {
-        out[..n].fill(f32::NEG_INFINITY);
+        out[..n].fill(sample::adjust_lod(&stage.sampler.params, TexPlanes::NO_PLANES_LOD));
         return;
     }
     let p = &planes.coords[4 * stage.unit..4 * stage.unit + 2];
@@ -491,7 +510,7 @@ fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, q
     for q in 0..n {
         let d = |a: usize, corner: usize| (st[corner][a][q] - st[0][a][q]) * size[a];
         let (sx, tx, sy, ty) = (d(0, 1), d(1, 1), d(0, 2), d(1, 2));
-        let rho2 = (sx * sx + tx * tx).max(sy * sy + ty * ty);
+        let rho2 = (sx * sx + tx * tx).max(sy * sy + ty * ty) * planes.rho2_scale;
         out[q] = sample::adjust_lod(&stage.sampler.params, sample::lod_from_rho2(rho2, exact));
     }
 }
@@ -539,10 +558,28 @@ mod tests {
                 }
             }
         }
+        // A segment: ρ is the texel rate along it (GL 1.4 §3.8.8), not per
+        // major-axis pixel. s runs over 48 texels (6 of the 8) along a line
+        // 30 to the right and 40 up (length 50): ρ = 48/50.
+        let vertex = |x: f32, y: f32, s: f32| {
+            let mut attrs = [0.0; attr::COUNT];
+            attrs[attr::TEX + 4] = s;
+            attrs[attr::TEX + 7] = 1.0;
+            crate::raster::WindowVertex { x, y, z: 0.5, inv_w: 1.0, attrs, edge_flag: true }
+        };
+        let mut line = TexPlanes::default();
+        crate::raster::line::lod_planes(&vertex(10.0, 20.0, 0.0), &vertex(40.0, 60.0, 6.0), &mut line);
+        let lambda = stage.quad_lod(&line, 20, 33, true);
+        assert!((lambda - (48.0f32 / 50.0).log2()).abs() < 1e-5, "{lambda}");
+        // A segment of no length has no planes.
+        let mut point_like = TexPlanes::default();
+        crate::raster::line::lod_planes(&vertex(10.0, 20.0, 0.0), &vertex(10.0, 20.0, 6.0), &mut point_like);
+        assert!(!point_like.valid);
+        // Without planes (points, pixel rectangles) ρ is 1: λ = 0.
         planes.valid = false;
-        assert_eq!(stage.quad_lod(&planes, 5, 7, true), f32::NEG_INFINITY);
-        let mut lambdas = [0.0f32; 2];
+        assert_eq!(stage.quad_lod(&planes, 5, 7, true), 0.0);
+        let mut lambdas = [1.0f32; 2];
         span_quad_lods_2d(&stage, &planes, 2, 2, 7, true, &mut lambdas);
-        assert_eq!(lambdas, [f32::NEG_INFINITY; 2]);
+        assert_eq!(lambdas, [0.0; 2]);
     }
 }
