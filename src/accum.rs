@@ -42,12 +42,9 @@ pub struct Accum {
 /// towards zero like Mesa's conversion, saturated where Mesa's wraps.
 #[inline]
 fn to_units(x: f32) -> i32 {
-    if x.is_nan() {
-        0
-    } else {
-        // Beyond ±2 the sum saturates anyway.
-        x.clamp(-2.0 * SCALE, 2.0 * SCALE) as i32
-    }
+    // Beyond ±2 the sum saturates anyway; NaN stays NaN through the clamp
+    // and converts to 0.
+    x.clamp(-2.0 * SCALE, 2.0 * SCALE) as i32
 }
 
 #[inline]
@@ -97,6 +94,79 @@ impl Accum {
     }
 }
 
+/// GL_ACCUM / GL_LOAD over one row: `pixels` are the colour bytes (`BPP` a
+/// pixel), `channels` the byte of R, G, B, A in a pixel (`usize::MAX`: no
+/// alpha, read as 255), `terms[b]` the stored term of the 8-bit value b.
+#[inline]
+fn accumulate<const BPP: usize, const LOAD: bool>(row: &mut [[i16; 4]], pixels: &[u8], channels: [usize; 4], terms: &[i32; 256]) {
+    for (acc, px) in row.iter_mut().zip(pixels.chunks_exact(BPP)) {
+        let px: &[u8; BPP] = px.try_into().expect("chunks of BPP");
+        for c in 0..4 {
+            let byte = if channels[c] < BPP { px[channels[c]] } else { 255 };
+            let base = if LOAD { 0 } else { acc[c] as i32 };
+            acc[c] = saturate(base + terms[byte as usize]);
+        }
+    }
+}
+
+/// GL_MULT over values: each × `value`, in accumulation units.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn multiply(values: &mut [i16], value: f32) {
+    if !value.is_finite() {
+        // 0 × ∞ is NaN: to_units' own path.
+        for v in values {
+            *v = saturate(to_units(*v as f32 * value));
+        }
+        return;
+    }
+    // to_units in vector lanes: the clamped product is finite, so truncating
+    // it and reading the integer from the bits of t + 1.5·2^23 (exact for
+    // |t| < 2^22) is the same number as the saturating conversion.
+    const MAGIC: f32 = 12_582_912.0;
+    for v in values {
+        let t = (*v as f32 * value).clamp(-2.0 * SCALE, 2.0 * SCALE).trunc();
+        let units = (t + MAGIC).to_bits() as i32 - MAGIC.to_bits() as i32;
+        *v = saturate(units);
+    }
+}
+
+/// [`accumulate`] of an RGBA buffer, whose bytes are in the order of the
+/// accumulation values.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn accumulate_in_order(values: &mut [i16], bytes: &[u8], terms: &[i32; 256], load: bool) {
+    if load {
+        for (v, &b) in values.iter_mut().zip(bytes) {
+            *v = saturate(terms[b as usize]);
+        }
+    } else {
+        for (v, &b) in values.iter_mut().zip(bytes) {
+            *v = saturate(*v as i32 + terms[b as usize]);
+        }
+    }
+}
+
+/// [`give_back`] of an RGBA buffer with every channel written.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn give_back_in_order(values: &[i16], bytes: &mut [u8], scale: f32) {
+    for (&v, b) in values.iter().zip(bytes) {
+        *b = quantize_channel(v as f32 * scale);
+    }
+}
+
+/// GL_RETURN over one row: each channel's value × `scale`, quantized, into
+/// its byte `write[c]` of the pixel (`usize::MAX`: not written).
+#[inline]
+fn give_back<const BPP: usize>(row: &[[i16; 4]], pixels: &mut [u8], write: [usize; 4], scale: f32) {
+    for (acc, px) in row.iter().zip(pixels.chunks_exact_mut(BPP)) {
+        let px: &mut [u8; BPP] = px.try_into().expect("chunks of BPP");
+        for c in 0..4 {
+            if write[c] < BPP {
+                px[write[c]] = quantize_channel(acc[c] as f32 * scale);
+            }
+        }
+    }
+}
+
 impl Context {
     /// glClearAccum.
     pub fn clear_accum(&mut self, rgba: [f32; 4]) -> GlResult {
@@ -121,18 +191,29 @@ impl Context {
         let value = if value.is_nan() { 0.0 } else { value };
         let Some(fb) = self.framebuffer.get() else { return Ok(()) };
         let x0 = rect.x as usize;
+        let layout = fb.layout;
+        let (rgb, alpha) = layout.format.offsets();
         match op {
             AccumOp::Accum | AccumOp::Load => {
-                let load = op == AccumOp::Load;
+                // A term depends on the 8-bit value alone: the same f32
+                // arithmetic, once for each of the 256 values.
                 let scale = value * SCALE;
+                let terms: [i32; 256] = std::array::from_fn(|b| to_units(b as f32 / 255.0 * scale));
+                let bytes = fb.color_bytes();
+                let channels = [rgb[0], rgb[1], rgb[2], alpha.unwrap_or(usize::MAX)];
                 for (y, row) in self.accum.rows(rect) {
-                    for (i, acc) in row.iter_mut().enumerate() {
-                        let colour = fb.read_rgba(x0 + i, y);
-                        for c in 0..4 {
-                            let term = to_units(colour[c] as f32 / 255.0 * scale);
-                            let base = if load { 0 } else { acc[c] as i32 };
-                            acc[c] = saturate(base + term);
-                        }
+                    let start = layout.offset(x0, y);
+                    let pixels = &bytes[start..start + row.len() * layout.format.bytes_per_pixel()];
+                    if channels == [0, 1, 2, 3] {
+                        // R, G, B, A in memory order: value for value.
+                        accumulate_in_order(row.as_flattened_mut(), pixels, &terms, op == AccumOp::Load);
+                        continue;
+                    }
+                    match (layout.format.bytes_per_pixel(), op == AccumOp::Load) {
+                        (4, false) => accumulate::<4, false>(row, pixels, channels, &terms),
+                        (4, true) => accumulate::<4, true>(row, pixels, channels, &terms),
+                        (_, false) => accumulate::<3, false>(row, pixels, channels, &terms),
+                        (_, true) => accumulate::<3, true>(row, pixels, channels, &terms),
                     }
                 }
             }
@@ -146,26 +227,33 @@ impl Context {
             }
             AccumOp::Mult => {
                 for (_, row) in self.accum.rows(rect) {
-                    for c in row.iter_mut().flatten() {
-                        *c = saturate(to_units(*c as f32 * value));
-                    }
+                    multiply(row.as_flattened_mut(), value);
                 }
             }
             AccumOp::Return => {
                 let mask = self.fragment.color_mask;
                 let scale = value / SCALE;
-                let layout = fb.layout;
-                let (rgb, alpha) = layout.format.offsets();
-                let offsets = [Some(rgb[0]), Some(rgb[1]), Some(rgb[2]), alpha];
+                let bpp = layout.format.bytes_per_pixel();
+                // The masked-off channels (and alpha of RGB buffers) keep their bytes.
+                let mut write = [usize::MAX; 4];
+                for c in 0..3 {
+                    if mask[c] {
+                        write[c] = rgb[c];
+                    }
+                }
+                if let (true, Some(a)) = (mask[3], alpha) {
+                    write[3] = a;
+                }
                 let bytes = fb.color_bytes_mut();
                 for (y, row) in self.accum.rows(rect) {
-                    for (i, acc) in row.iter().enumerate() {
-                        let base = layout.offset(x0 + i, y);
-                        for c in 0..4 {
-                            if let (true, Some(offset)) = (mask[c], offsets[c]) {
-                                bytes[base + offset] = quantize_channel(acc[c] as f32 * scale);
-                            }
-                        }
+                    let start = layout.offset(x0, y);
+                    let pixels = &mut bytes[start..start + row.len() * bpp];
+                    if write == [0, 1, 2, 3] {
+                        give_back_in_order(row.as_flattened(), pixels, scale);
+                    } else if bpp == 4 {
+                        give_back::<4>(row, pixels, write, scale);
+                    } else {
+                        give_back::<3>(row, pixels, write, scale);
                     }
                 }
             }
@@ -188,6 +276,40 @@ impl Context {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_lane_paths_are_the_scalar_arithmetic() {
+        let all: Vec<i16> = (i16::MIN..=i16::MAX).collect();
+        for value in [0.6f32, -0.37, 1.0, 0.0, 1.9, -2.5, 1e-7, 3.0e9, f32::INFINITY, f32::NEG_INFINITY, f32::NAN] {
+            let mut lanes = all.clone();
+            multiply(&mut lanes, value);
+            for (&v, &m) in all.iter().zip(&lanes) {
+                assert_eq!(m, saturate(to_units(v as f32 * value)), "{v} × {value}");
+            }
+        }
+        let bytes: Vec<u8> = (0..=255u8).cycle().take(1024).collect();
+        for scale in [0.4f32 * SCALE, -1.3 * SCALE, 2.5 * SCALE] {
+            let terms: [i32; 256] = std::array::from_fn(|b| to_units(b as f32 / 255.0 * scale));
+            for load in [false, true] {
+                let start: Vec<i16> = (0..1024).map(|i| (i * 61 % 65536 - 32768) as i16).collect();
+                let mut in_order = start.clone();
+                accumulate_in_order(&mut in_order, &bytes, &terms, load);
+                let mut pixels: Vec<[i16; 4]> = start.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect();
+                if load {
+                    accumulate::<4, true>(&mut pixels, &bytes, [0, 1, 2, 3], &terms);
+                } else {
+                    accumulate::<4, false>(&mut pixels, &bytes, [0, 1, 2, 3], &terms);
+                }
+                assert_eq!(pixels.as_flattened(), &in_order[..]);
+            }
+        }
+        let mut a = vec![0u8; 1024];
+        let mut b = vec![0u8; 1024];
+        let values: Vec<[i16; 4]> = (0..256).map(|i| [i * 128, -i * 3, i * 127 + 1, 32767 - i]).collect();
+        give_back_in_order(values.as_flattened(), &mut a, 1.0 / SCALE);
+        give_back::<4>(&values, &mut b, [0, 1, 2, 3], 1.0 / SCALE);
+        assert_eq!(a, b);
+    }
 
     #[test]
     fn units_truncate_and_saturate() {
