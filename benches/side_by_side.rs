@@ -21,17 +21,19 @@
 //! (frame time, log scale, against RMS error vs the reference; red fixedgl,
 //! blue llvmpipe, green llvmpipe on one thread, black the reference at 0).
 //!
-//! That is the part `scenes`. Three more live in `side_by_side/`: `curve`
+//! That is the part `scenes`. Four more live in `side_by_side/`: `curve`
 //! (cost against vertex count and covered pixels, least-squares fits),
-//! `disabled` (a feature set up then disabled against the scene without it)
-//! and `shading` (flat / Gouraud / Phong × tessellation, time against the
-//! error from the exact sphere). docs/BENCHMARK.md says how to read each.
+//! `disabled` (a feature set up then disabled against the scene without it),
+//! `shading` (flat / Gouraud / Phong × tessellation, time against the
+//! error from the exact sphere) and `glut` (unmodified GLUT programs, the cost
+//! of a frame). docs/BENCHMARK.md says how to read each.
 //!
 //! Environment: `BENCH_PART` (comma-separated parts, default all),
 //! `BENCH_ROUNDS` (default 5), `BENCH_FRAMES` (default 10), `BENCH_FILTER`
 //! (substring of measurement names: `scenes/<scene>`, `curve/<family>`,
-//! `disabled/<base>/<feature>`, `shading/<mode>`; a scene also matches by its
-//! bare name), `BENCH_DISABLED_ROUNDS` (21), `BENCH_DISABLED_FRAMES` (5).
+//! `disabled/<base>/<feature>`, `shading/<mode>`, `glut/<program>`; a scene
+//! also matches by its bare name), `BENCH_DISABLED_ROUNDS` (21),
+//! `BENCH_DISABLED_FRAMES` (5), `BENCH_GLUT_FRAMES` (30).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -43,6 +45,8 @@ use image::{Rgba, RgbaImage};
 mod curve;
 #[path = "side_by_side/disabled.rs"]
 mod disabled;
+#[path = "side_by_side/glut.rs"]
+mod glut;
 #[path = "side_by_side/plot.rs"]
 mod plot;
 #[path = "side_by_side/shading.rs"]
@@ -333,7 +337,7 @@ fn selected(qualified: &str) -> bool {
 }
 
 /// The parts `BENCH_PART` asks for (comma-separated; default all).
-const PARTS: [&str; 4] = ["scenes", "curve", "disabled", "shading"];
+const PARTS: [&str; 5] = ["scenes", "curve", "disabled", "shading", "glut"];
 
 fn main() {
     if std::env::args().any(|a| a == "--list") {
@@ -365,6 +369,7 @@ fn main() {
         disabled::run(&l, env_usize("BENCH_DISABLED_ROUNDS", 21), env_usize("BENCH_DISABLED_FRAMES", 5))
     });
     timed("shading", &|| shading::run(&l, rounds, frames));
+    timed("glut", &|| glut::run(&l, rounds, env_usize("BENCH_GLUT_FRAMES", 30)));
     println!("\nbench: {:.0} s in all ({})", start.elapsed().as_secs_f64(), took.join(", "));
 }
 
