@@ -178,6 +178,12 @@ impl Context {
         Ok(())
     }
 
+    /// Waits until the raster worker has given the framebuffer back (before
+    /// fork(): the child has no worker to wait for). Draws nothing new.
+    pub fn settle_raster_work(&mut self) {
+        self.framebuffer.get();
+    }
+
     /// Binds the application's colour memory as this context's drawable.
     /// The first time, the viewport and scissor box take its size, as GL says.
     pub fn attach_drawable(&mut self, memory: Box<dyn PixelMemory>, layout: ColorLayout) -> bool {

@@ -122,3 +122,13 @@ fn two_threads_render_with_two_contexts() {
     let out = run(&build(&d, "tests/c/threads.c", false));
     assert!(out.contains("bad frames: 0 0"), "{out}");
 }
+
+/// fork() with a context: the child goes on rendering, whether the raster
+/// worker was idle or still had a batch when the process forked (the child
+/// has no worker thread of its own until it starts one).
+#[test]
+fn a_forked_child_goes_on_rendering() {
+    let d = dirs();
+    let out = run(&build(&d, "tests/c/fork.c", false));
+    assert!(out.contains("ok"), "{out}");
+}

@@ -79,6 +79,27 @@ pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) 
     OSMesaCreateContextExt(format, 24, 8, 0, sharelist)
 }
 
+/// Registers, once, what fork() needs: before it, the current context's
+/// raster worker finishes (so the child gets the framebuffer); in the child,
+/// the workers of the parent are forgotten (`raster::worker`).
+fn watch_forks() {
+    extern "C" fn before_fork() {
+        guard(|| {
+            crate::context::with_current(|ctx| ctx.settle_raster_work());
+        })
+    }
+    extern "C" fn in_child() {
+        guard(crate::raster::worker::note_fork_in_child)
+    }
+    static REGISTER: std::sync::Once = std::sync::Once::new();
+    REGISTER.call_once(|| {
+        // SAFETY: both handlers are plain functions that never unwind (guard).
+        unsafe {
+            libc::pthread_atfork(Some(before_fork), None, Some(in_child));
+        }
+    });
+}
+
 #[no_mangle]
 pub extern "C" fn OSMesaCreateContextExt(
     format: GLenum,
@@ -97,6 +118,7 @@ pub extern "C" fn OSMesaCreateContextExt(
             stencil_bits: if stencil > 0 { 8 } else { 0 },
             accum_bits: accum.max(0) as u32,
         };
+        watch_forks();
         Arc::into_raw(ContextCell::new(Context::new(visual)))
     })
 }

@@ -17,8 +17,16 @@
 //!
 //! Everything here is safe Rust: the framebuffer (and the application's
 //! colour memory it writes) changes hands by value through channels.
+//!
+//! After fork() the child has the context but not its worker thread. The C
+//! layer waits for the current context's worker before a fork and counts
+//! forks in the child ([`note_fork_in_child`]); a worker started before the
+//! last fork is then forgotten, never waited for, and a new one starts when
+//! needed. A framebuffer that was away at a worker at the fork (a context
+//! current on another thread) stays lost to the child.
 
 use std::panic::AssertUnwindSafe;
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::mpsc;
 use std::thread::JoinHandle;
 
@@ -47,6 +55,15 @@ impl Shape {
     }
 }
 
+/// How many times this process is a fork's child of a process that may
+/// have had workers.
+static FORKS: AtomicU32 = AtomicU32::new(0);
+
+/// Called in the child after fork() (pthread_atfork, from the C layer).
+pub fn note_fork_in_child() {
+    FORKS.fetch_add(1, Ordering::Relaxed);
+}
+
 /// Work for the worker: rasterize `batches` in order into `fb`, each on at
 /// most `threads` threads.
 struct Job {
@@ -66,6 +83,8 @@ struct Worker {
     jobs: mpsc::Sender<Job>,
     done: mpsc::Receiver<Done>,
     thread: JoinHandle<()>,
+    /// `FORKS` when it started: the thread exists only in that process.
+    generation: u32,
 }
 
 impl Worker {
@@ -86,7 +105,7 @@ impl Worker {
                 }
             })
             .ok()?;
-        Some(Worker { jobs, done, thread })
+        Some(Worker { jobs, done, thread, generation: FORKS.load(Ordering::Relaxed) })
     }
 }
 
@@ -129,8 +148,21 @@ impl Drawable {
         self.here.replace(fb)
     }
 
+    /// Forgets a worker of the parent process (after fork(): its thread is
+    /// not in this one). Its channels are not dropped, as their locks may be
+    /// held by a thread that is not here; a framebuffer it had is lost.
+    fn forget_parents_worker(&mut self) {
+        if self.worker.as_ref().is_some_and(|w| w.generation != FORKS.load(Ordering::Relaxed)) {
+            std::mem::forget(self.worker.take());
+            if self.away {
+                self.lose_worker();
+            }
+        }
+    }
+
     /// Whether the worker is still rasterizing a batch. Never waits.
     pub fn busy(&mut self) -> bool {
+        self.forget_parents_worker();
         if !self.away {
             return false;
         }
@@ -175,6 +207,7 @@ impl Drawable {
 
     /// Waits until the framebuffer is back from the worker.
     fn wait(&mut self) {
+        self.forget_parents_worker();
         if !self.away {
             return;
         }
@@ -208,7 +241,7 @@ impl Drop for Drawable {
     /// goes: its queue is closed and the thread joined.
     fn drop(&mut self) {
         self.wait();
-        if let Some(Worker { jobs, done, thread }) = self.worker.take() {
+        if let Some(Worker { jobs, done, thread, .. }) = self.worker.take() {
             drop(jobs);
             drop(done);
             let _ = thread.join();
