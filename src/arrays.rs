@@ -323,6 +323,9 @@ pub struct ArrayBatch {
     pub mode: PrimitiveMode,
     pub vertices: Vec<SubmittedVertex>,
     pub from_arrays: AttribMask,
+    /// Read through indices (glDrawElements and its kin): Mesa splits such
+    /// quads on v1–v3 (`primitive::QuadDiagonal`).
+    pub indexed: bool,
 }
 
 /// The index type of glDrawElements.
@@ -725,8 +728,9 @@ impl Context {
     /// Reads what a draw references, now. `Ok(None)`: nothing to draw (the
     /// vertex array is disabled).
     fn fetch_draw(&self, mode: PrimitiveMode, indices: Indices, memory: &dyn ClientMemory) -> GlResult<Option<ArrayBatch>> {
+        let indexed = matches!(indices, Indices::List(_));
         let indices = indices.into_vec()?;
-        Ok(self.fetch(&indices, memory, true)?.map(|(vertices, from_arrays)| ArrayBatch { mode, vertices, from_arrays }))
+        Ok(self.fetch(&indices, memory, true)?.map(|(vertices, from_arrays)| ArrayBatch { mode, vertices, from_arrays, indexed }))
     }
 
     /// glDrawArrays: checks its arguments and reads the vertices.
@@ -802,7 +806,11 @@ impl Context {
         if batch.mode == PrimitiveMode::Quads {
             vertices.truncate(vertices.len() / 4 * 4);
         }
-        self.draw(batch.mode, &vertices);
+        if batch.indexed {
+            self.draw_quads_on_v1v3(batch.mode, &vertices);
+        } else {
+            self.draw(batch.mode, &vertices);
+        }
         if vertices.capacity() > self.vertex_pool.capacity() {
             self.vertex_pool = vertices;
         }
@@ -846,7 +854,14 @@ impl Context {
         if batch.mode == PrimitiveMode::Quads {
             vertices.truncate(vertices.len() / 4 * 4);
         }
-        self.draw(batch.mode, &vertices);
+        // Run from a display list, quads split on v1–v3, indexed or not; the
+        // execution of GL_COMPILE_AND_EXECUTE splits them on v0–v2, indexed
+        // or not (both as Mesa: c-tests/arrays/quads_split.c).
+        if self.lists.is_executing() {
+            self.draw_quads_on_v1v3(batch.mode, &vertices);
+        } else {
+            self.draw(batch.mode, &vertices);
+        }
         self.vertex_pool = vertices;
         Ok(())
     }

@@ -58,6 +58,8 @@ pub struct Context {
     pub vertex_pool: Vec<SubmittedVertex>,
     /// Vertices of glBegin(GL_QUADS) blocks not drawn yet (see `draw`).
     pub deferred_quads: Vec<SubmittedVertex>,
+    /// The deferred quads came from a display list (they split on v1–v3).
+    pub deferred_quads_listed: bool,
     /// The transformed vertices of the last run drawn, kept for their memory.
     pub clip_pool: Vec<crate::vertex::ClipVertex>,
     pub setup_buffers: crate::setup::SetupBuffers,
@@ -109,6 +111,7 @@ impl Context {
             open_primitive: None,
             vertex_pool: Vec::new(),
             deferred_quads: Vec::new(),
+            deferred_quads_listed: false,
             clip_pool: Vec::new(),
             setup_buffers: Default::default(),
             spare_lists: Vec::new(),

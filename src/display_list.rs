@@ -56,6 +56,11 @@ pub struct DisplayLists {
 }
 
 impl DisplayLists {
+    /// Whether commands come from a display list being executed (glCallList).
+    pub fn is_executing(&self) -> bool {
+        self.nesting > 0
+    }
+
     pub fn is_compiling(&self) -> bool {
         self.compiling.is_some()
     }

@@ -12,7 +12,10 @@
 //! drawn when a state change (or a read, flush, or another primitive type)
 //! comes, as Mesa's vbo module merges them: whether a draw needs Mesa's draw
 //! pipeline decides which diagonal splits its quads, so the merged draw is
-//! what has to be judged (`primitive::QuadDiagonal`).
+//! what has to be judged (`primitive::QuadDiagonal`). Quads from a display
+//! list or an indexed array draw are split on v1–v3 whatever the draw needs
+//! (Mesa makes indexed triangles of them; `c-tests/arrays/quads_split.c`), so
+//! quads from a list and from outside one are never merged.
 
 use glam::{Vec3, Vec4};
 
@@ -26,6 +29,18 @@ use crate::setup::{Setup, SetupOutput, SetupState, TriangleList};
 use crate::state::Rect;
 use crate::transform::VertexTransform;
 use crate::vertex::{attr, ClipVertex, OpenPrimitive, SubmittedVertex};
+
+/// How a draw's vertices become primitives, beyond what their mode says.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+enum Assembly {
+    /// As the mode says; independent quads are split on v0–v2 unless the
+    /// draw needs Mesa's draw pipeline.
+    Mode,
+    /// A glEvalMesh2 row (`primitive::assemble_mesh_row`).
+    MeshRow,
+    /// Independent quads split on v1–v3 (display lists, indexed draws).
+    QuadsOnV1V3,
+}
 
 impl Context {
     /// glBegin.
@@ -50,9 +65,14 @@ impl Context {
     /// Draws vertices of the open primitive: at glEnd, or a run of them
     /// while a long primitive is still being specified.
     fn draw_open(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex]) {
+        let listed = self.lists.is_executing();
         // Quads that changed the material mid-primitive are drawn at once:
         // their vertices refer to this primitive's material snapshots.
         if mode == PrimitiveMode::Quads && self.lighting.material_log.is_empty() {
+            if listed != self.deferred_quads_listed {
+                self.flush_deferred_quads();
+                self.deferred_quads_listed = listed;
+            }
             let whole = vertices.len() / 4 * 4;
             self.deferred_quads.extend_from_slice(&vertices[..whole]);
             if self.deferred_quads.len() >= RUN_VERTICES {
@@ -60,7 +80,8 @@ impl Context {
             }
         } else {
             self.flush_deferred_quads();
-            self.draw(mode, vertices);
+            let assembly = if listed { Assembly::QuadsOnV1V3 } else { Assembly::Mode };
+            self.draw_assembled(mode, vertices, assembly);
         }
     }
 
@@ -93,7 +114,8 @@ impl Context {
             return;
         }
         let quads = std::mem::take(&mut self.deferred_quads);
-        self.draw(PrimitiveMode::Quads, &quads);
+        let assembly = if self.deferred_quads_listed { Assembly::QuadsOnV1V3 } else { Assembly::Mode };
+        self.draw_assembled(PrimitiveMode::Quads, &quads, assembly);
         self.deferred_quads = quads;
         self.deferred_quads.clear();
     }
@@ -164,26 +186,32 @@ impl Context {
 
     /// Runs `vertices` of `mode` through the pipeline.
     pub fn draw(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex]) {
-        self.draw_assembled(mode, vertices, false)
+        self.draw_assembled(mode, vertices, Assembly::Mode)
+    }
+
+    /// [`Context::draw`] of an indexed array draw or a display list's:
+    /// independent quads are split on v1–v3.
+    pub fn draw_quads_on_v1v3(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex]) {
+        self.draw_assembled(mode, vertices, Assembly::QuadsOnV1V3)
     }
 
     /// Draws one row of glEvalMesh2(GL_FILL): a quad strip whose quads are
     /// split as Mesa's triangle strips split them (`primitive::assemble_mesh_row`).
     pub fn draw_mesh_row(&mut self, vertices: &[SubmittedVertex]) {
-        self.draw_assembled(PrimitiveMode::QuadStrip, vertices, true)
+        self.draw_assembled(PrimitiveMode::QuadStrip, vertices, Assembly::MeshRow)
     }
 
-    fn draw_assembled(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], mesh_row: bool) {
+    fn draw_assembled(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], assembly: Assembly) {
         if vertices.is_empty() || self.framebuffer.shape().is_none() {
             return;
         }
-        match run_split(mode).filter(|_| !mesh_row && vertices.len() > RUN_VERTICES) {
-            None => self.draw_run(mode, vertices, mesh_row),
+        match run_split(mode).filter(|_| assembly != Assembly::MeshRow && vertices.len() > RUN_VERTICES) {
+            None => self.draw_run(mode, vertices, assembly),
             Some(overlap) => {
                 let mut start = 0;
                 loop {
                     let end = (start + RUN_VERTICES).min(vertices.len());
-                    self.draw_run(mode, &vertices[start..end], false);
+                    self.draw_run(mode, &vertices[start..end], assembly);
                     if end == vertices.len() {
                         break;
                     }
@@ -194,14 +222,14 @@ impl Context {
     }
 
     /// Transforms, lights, sets up and rasterizes (or records) one run of a draw.
-    fn draw_run(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], mesh_row: bool) {
+    fn draw_run(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], assembly: Assembly) {
         let mut processed = std::mem::take(&mut self.clip_pool);
         self.process_vertices(vertices, &mut processed);
-        self.draw_processed(mode, &processed, mesh_row);
+        self.draw_processed(mode, &processed, assembly);
         self.clip_pool = processed;
     }
 
-    fn draw_processed(&mut self, mode: PrimitiveMode, processed: &[ClipVertex], mesh_row: bool) {
+    fn draw_processed(&mut self, mode: PrimitiveMode, processed: &[ClipVertex], assembly: Assembly) {
         if !self.render_mode_draws() {
             self.record_primitives(mode, processed);
             return;
@@ -231,8 +259,9 @@ impl Context {
         let batched = makes_only_triangles && bands::max_threads() > 1;
         let assemble = |setup: &mut Setup| {
             let clipped = setup.outcodes.iter().any(|&c| c != 0);
-            let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
-            if mesh_row {
+            let v1v3 = clipped || unfilled || stippled || assembly == Assembly::QuadsOnV1V3;
+            let diagonal = if v1v3 { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
+            if assembly == Assembly::MeshRow {
                 primitive::assemble_mesh_row(processed.len(), setup);
             } else {
                 primitive::assemble(mode, processed.len(), diagonal, |i| processed[i].edge_flag, setup);

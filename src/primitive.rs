@@ -11,7 +11,8 @@
 //! polygon becomes a fan around its first vertex (measured: docs/MESA-RASTER.md
 //! §2). Independent quads are split on v0–v2, except in draws that Mesa sends
 //! through its draw pipeline (some vertex needs clipping, unfilled polygon
-//! mode, polygon stipple), which split them on v1–v3 ([`QuadDiagonal`]). Incomplete primitives (too few vertices) are dropped, as the spec says.
+//! mode, polygon stipple) and in indexed array draws and display lists,
+//! which split them on v1–v3 ([`QuadDiagonal`]; the draw decides). Incomplete primitives (too few vertices) are dropped, as the spec says.
 
 use crate::enums::PrimitiveMode;
 
