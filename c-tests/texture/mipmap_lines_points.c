@@ -33,11 +33,7 @@ void scene(void)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
 
     glViewport(0, 0, 256, 256);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, 256, 0, 256, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    harness_pixel_ortho();
 
     static const float texels_per_pixel[4] = {1.0f / 64, 1.0f / 8, 0.5f, 2.0f};
     for (int k = 0; k < 4; k++) {
@@ -84,11 +80,7 @@ void scene(void)
     glEnd();
 
     glViewport(0, 0, 256, 256);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, 256, 0, 256, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    harness_pixel_ortho();
     for (int lod = 0; lod < 2; lod++) {
         glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, lod ? 2.0f : -1000.0f);
         for (int s = 0; s < 2; s++) {
