@@ -4,8 +4,8 @@
 
 use crate::quadric::{ErrorFn, Quadric};
 use crate::mipmap::{self, Client, ClientMut};
-use crate::{project, strings};
-use std::ffi::{c_char, c_int, CStr};
+use crate::{project, strings, tess};
+use std::ffi::{c_char, c_int, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
@@ -280,4 +280,216 @@ pub extern "C" fn gluBuild3DMipmapLevels(
     guard(mipmap::GLU_INVALID_VALUE, || {
         mipmap::build_3d_mipmap_levels(target, internal, w, h, d, format, ty, user, base, max, &Client { ptr: data })
     })
+}
+
+// Tessellation. The tessellator holds its core (`tess::Tess`) and the C
+// callbacks as typed function pointers; every entry point lets go of the
+// object before calling back, so a callback may call GLU again (even on the
+// same tessellator).
+
+type Ptr = *mut c_void;
+
+#[derive(Clone, Copy, Default)]
+struct TessCallbacks {
+    begin: Option<extern "C" fn(u32)>,
+    begin_data: Option<extern "C" fn(u32, Ptr)>,
+    vertex: Option<extern "C" fn(Ptr)>,
+    vertex_data: Option<extern "C" fn(Ptr, Ptr)>,
+    end: Option<extern "C" fn()>,
+    end_data: Option<extern "C" fn(Ptr)>,
+    error: Option<extern "C" fn(u32)>,
+    error_data: Option<extern "C" fn(u32, Ptr)>,
+    edge_flag: Option<extern "C" fn(u8)>,
+    edge_flag_data: Option<extern "C" fn(u8, Ptr)>,
+    combine: Option<extern "C" fn(*const f64, *const Ptr, *const f32, *mut Ptr)>,
+    combine_data: Option<extern "C" fn(*const f64, *const Ptr, *const f32, *mut Ptr, Ptr)>,
+}
+
+/// As SGI does, a _DATA callback wins over the plain one when both are set.
+impl tess::Callbacks for TessCallbacks {
+    fn begin(&mut self, mode: u32, poly: usize) {
+        match (self.begin_data, self.begin) {
+            (Some(f), _) => f(mode, poly as Ptr),
+            (None, Some(f)) => f(mode),
+            _ => {}
+        }
+    }
+    fn vertex(&mut self, data: usize, poly: usize) {
+        match (self.vertex_data, self.vertex) {
+            (Some(f), _) => f(data as Ptr, poly as Ptr),
+            (None, Some(f)) => f(data as Ptr),
+            _ => {}
+        }
+    }
+    fn end(&mut self, poly: usize) {
+        match (self.end_data, self.end) {
+            (Some(f), _) => f(poly as Ptr),
+            (None, Some(f)) => f(),
+            _ => {}
+        }
+    }
+    fn edge_flag(&mut self, boundary: bool, poly: usize) {
+        match (self.edge_flag_data, self.edge_flag) {
+            (Some(f), _) => f(boundary as u8, poly as Ptr),
+            (None, Some(f)) => f(boundary as u8),
+            _ => {}
+        }
+    }
+    fn error(&mut self, code: u32, poly: usize) {
+        match (self.error_data, self.error) {
+            (Some(f), _) => f(code, poly as Ptr),
+            (None, Some(f)) => f(code),
+            _ => {}
+        }
+    }
+    fn combine(&mut self, coords: [f64; 3], data: [usize; 4], weights: [f32; 4], poly: usize) -> usize {
+        let data = data.map(|d| d as Ptr);
+        let mut out: Ptr = std::ptr::null_mut();
+        match (self.combine_data, self.combine) {
+            (Some(f), _) => f(coords.as_ptr(), data.as_ptr(), weights.as_ptr(), &mut out, poly as Ptr),
+            (None, Some(f)) => f(coords.as_ptr(), data.as_ptr(), weights.as_ptr(), &mut out),
+            _ => {}
+        }
+        out as usize
+    }
+}
+
+pub struct Tesselator {
+    core: tess::Tess,
+    callbacks: TessCallbacks,
+}
+
+/// Runs `f` on the tessellator, then reports the errors it collected once
+/// the object is no longer borrowed.
+fn with_tess<R: Default>(t: *mut Tesselator, f: impl FnOnce(&mut Tesselator, &mut tess::Errors) -> R) -> R {
+    guard(R::default(), || {
+        let mut errors = Vec::new();
+        let (r, mut cb) = {
+            let Some(t) = (unsafe { t.as_mut() }) else { return R::default() };
+            (f(t, &mut errors), t.callbacks)
+        };
+        for (code, poly) in errors {
+            tess::Callbacks::error(&mut cb, code, poly);
+        }
+        r
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn gluNewTess() -> *mut Tesselator {
+    guard(std::ptr::null_mut(), || {
+        Box::into_raw(Box::new(Tesselator { core: tess::Tess::default(), callbacks: TessCallbacks::default() }))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn gluDeleteTess(t: *mut Tesselator) {
+    if t.is_null() {
+        return;
+    }
+    with_tess(t, |t, errors| t.core.delete(errors));
+    guard((), || drop(unsafe { Box::from_raw(t) }))
+}
+
+#[no_mangle]
+pub extern "C" fn gluTessCallback(t: *mut Tesselator, which: u32, f: Option<unsafe extern "C" fn()>) {
+    with_tess(t, |t, errors| {
+        // The casts: the GLU API makes the caller pass a function of the
+        // type `which` names, cast to _GLUfuncptr.
+        let (core, slot) = (&mut t.core, &mut t.callbacks);
+        use std::mem::transmute as cast;
+        unsafe {
+            match which {
+                tess::BEGIN => slot.begin = f.map(|f| cast(f)),
+                tess::BEGIN_DATA => slot.begin_data = f.map(|f| cast(f)),
+                tess::VERTEX => slot.vertex = f.map(|f| cast(f)),
+                tess::VERTEX_DATA => slot.vertex_data = f.map(|f| cast(f)),
+                tess::END => slot.end = f.map(|f| cast(f)),
+                tess::END_DATA => slot.end_data = f.map(|f| cast(f)),
+                tess::ERROR => slot.error = f.map(|f| cast(f)),
+                tess::ERROR_DATA => slot.error_data = f.map(|f| cast(f)),
+                tess::EDGE_FLAG => slot.edge_flag = f.map(|f| cast(f)),
+                tess::EDGE_FLAG_DATA => slot.edge_flag_data = f.map(|f| cast(f)),
+                tess::COMBINE => slot.combine = f.map(|f| cast(f)),
+                tess::COMBINE_DATA => slot.combine_data = f.map(|f| cast(f)),
+                _ => return errors.push((tess::INVALID_ENUM, core.polygon_data())),
+            }
+        }
+        // SGI: the last edge-flag callback set (or cleared) decides whether
+        // edges are flagged.
+        if which == tess::EDGE_FLAG || which == tess::EDGE_FLAG_DATA {
+            core.flag_boundary = f.is_some();
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn gluTessProperty(t: *mut Tesselator, which: u32, value: f64) {
+    with_tess(t, |t, errors| t.core.set_property(which, value, errors))
+}
+
+#[no_mangle]
+pub extern "C" fn gluGetTessProperty(t: *mut Tesselator, which: u32, value: *mut f64) {
+    let v = with_tess(t, |t, errors| Some(t.core.get_property(which, errors)));
+    if let (Some(v), false) = (v, value.is_null()) {
+        unsafe { *value = v };
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn gluTessNormal(t: *mut Tesselator, x: f64, y: f64, z: f64) {
+    with_tess(t, |t, _| t.core.normal = [x, y, z])
+}
+
+#[no_mangle]
+pub extern "C" fn gluTessBeginPolygon(t: *mut Tesselator, data: Ptr) {
+    with_tess(t, |t, errors| t.core.begin_polygon(data as usize, errors))
+}
+
+#[no_mangle]
+pub extern "C" fn gluTessBeginContour(t: *mut Tesselator) {
+    with_tess(t, |t, errors| t.core.begin_contour(errors))
+}
+
+/// A null `coords` is ignored (SGI would read through it).
+#[no_mangle]
+pub extern "C" fn gluTessVertex(t: *mut Tesselator, coords: *const f64, data: Ptr) {
+    if coords.is_null() {
+        return;
+    }
+    let c = unsafe { [*coords, *coords.add(1), *coords.add(2)] };
+    with_tess(t, |t, errors| t.core.vertex(c, data as usize, errors))
+}
+
+#[no_mangle]
+pub extern "C" fn gluTessEndContour(t: *mut Tesselator) {
+    with_tess(t, |t, errors| t.core.end_contour(errors))
+}
+
+#[no_mangle]
+pub extern "C" fn gluTessEndPolygon(t: *mut Tesselator) {
+    // The job runs with a copy of the callbacks and the tessellator let go.
+    let job = with_tess(t, |t, errors| Some((t.core.end_polygon(errors), t.callbacks)));
+    if let Some((job, mut cb)) = job {
+        guard((), || job.run(&mut cb))
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn gluBeginPolygon(t: *mut Tesselator) {
+    gluTessBeginPolygon(t, std::ptr::null_mut());
+    gluTessBeginContour(t);
+}
+
+/// The contour type is a hint GLU 1.2 and later ignore.
+#[no_mangle]
+pub extern "C" fn gluNextContour(t: *mut Tesselator, _kind: u32) {
+    gluTessEndContour(t);
+    gluTessBeginContour(t);
+}
+
+#[no_mangle]
+pub extern "C" fn gluEndPolygon(t: *mut Tesselator) {
+    gluTessEndContour(t);
+    gluTessEndPolygon(t);
 }

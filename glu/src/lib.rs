@@ -16,3 +16,4 @@ pub mod mipmap;
 pub mod project;
 pub mod quadric;
 pub mod strings;
+pub mod tess;

@@ -19,6 +19,12 @@ pub fn error_string(code: u32) -> Option<&'static [u8]> {
         100902 => b"out of memory\0",
         100903 => b"incompatible gl version\0",
         100904 => b"invalid operation\0",
+        100151 => b"tessellation: gluTessBeginPolygon was not called\0",
+        100152 => b"tessellation: gluTessBeginContour was not called\0",
+        100153 => b"tessellation: gluTessEndPolygon was not called\0",
+        100154 => b"tessellation: gluTessEndContour was not called\0",
+        100155 => b"tessellation: coordinate beyond GLU_TESS_MAX_COORD\0",
+        100156 => b"tessellation: crossing edges need a combine callback\0",
         _ => return None,
     })
 }
@@ -44,6 +50,10 @@ mod tests {
     fn strings() {
         assert_eq!(error_string(0x0501), Some(&b"invalid value\0"[..]));
         assert_eq!(error_string(12345), None);
+        for e in 100151..=100156 {
+            assert!(error_string(e).is_some_and(|s| s.starts_with(b"tessellation: ") && s.ends_with(b"\0")));
+        }
+        assert_eq!(error_string(100157), None);
         assert!(check_extension(b"GL_ARB_foo", b"GL_EXT_a GL_ARB_foo GL_b"));
         assert!(!check_extension(b"GL_ARB_fo", b"GL_ARB_foo"));
         assert!(!check_extension(b"", b"GL_ARB_foo"));

@@ -49,6 +49,7 @@ fn recorder() -> &'static Path {
             .arg(root.join("tests/sgi/record.c"))
             .arg("-o")
             .arg(&out)
+            .arg("-lm")
             .status()
             .expect("run the C compiler");
         assert!(status.success(), "compiling tests/sgi/record.c failed");
@@ -134,4 +135,14 @@ fn mipmap_and_scaling_errors_are_reported_not_crashed() {
     ];
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines, expected, "our GLU's answers to bad arguments");
+}
+
+/// Tessellation where SGI's output is defined by its fast path: single
+/// convex contours (both orientations, every winding rule, user and computed
+/// normals, four planes, boundary-only), degenerate contours, huge
+/// coordinates, the _DATA callbacks, and every error sequence (calls out of
+/// order, bad enums and values, gluDeleteTess inside a contour).
+#[test]
+fn tessellation_fan_path_and_errors_match_sgi() {
+    compare("tess");
 }

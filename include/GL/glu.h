@@ -1,6 +1,7 @@
 /* glu.h: GLU 1.3 as fixedgl's GLU provides it (matrices, projection, error
- * strings, quadrics).  Names and values follow GLU 1.3; tessellation and
- * NURBS tokens are listed for source compatibility but not implemented. */
+ * strings, quadrics, mipmaps, polygon tessellation).  Names and values follow
+ * GLU 1.3; NURBS tokens are listed for source compatibility but not
+ * implemented. */
 #ifndef FIXEDGL_GLU_H
 #define FIXEDGL_GLU_H
 #define __glu_h__
@@ -51,7 +52,7 @@ extern "C" {
 /* Callbacks */
 #define GLU_ERROR 100103
 
-/* Tessellation (not implemented) */
+/* Tessellation: callbacks */
 #define GLU_TESS_BEGIN          100100
 #define GLU_BEGIN               100100
 #define GLU_TESS_VERTEX         100101
@@ -68,11 +69,13 @@ extern "C" {
 #define GLU_TESS_ERROR_DATA     100109
 #define GLU_TESS_EDGE_FLAG_DATA 100110
 #define GLU_TESS_COMBINE_DATA   100111
+/* Contour types (gluNextContour; hints only) */
 #define GLU_CW       100120
 #define GLU_CCW      100121
 #define GLU_INTERIOR 100122
 #define GLU_EXTERIOR 100123
 #define GLU_UNKNOWN  100124
+/* Tessellation properties and winding rules */
 #define GLU_TESS_WINDING_RULE  100140
 #define GLU_TESS_BOUNDARY_ONLY 100141
 #define GLU_TESS_TOLERANCE     100142
@@ -82,6 +85,22 @@ extern "C" {
 #define GLU_TESS_WINDING_NEGATIVE    100133
 #define GLU_TESS_WINDING_ABS_GEQ_TWO 100134
 #define GLU_TESS_MAX_COORD 1.0e150
+
+/* Tessellation errors */
+#define GLU_TESS_ERROR1 100151
+#define GLU_TESS_ERROR2 100152
+#define GLU_TESS_ERROR3 100153
+#define GLU_TESS_ERROR4 100154
+#define GLU_TESS_ERROR5 100155
+#define GLU_TESS_ERROR6 100156
+#define GLU_TESS_ERROR7 100157
+#define GLU_TESS_ERROR8 100158
+#define GLU_TESS_MISSING_BEGIN_POLYGON GLU_TESS_ERROR1
+#define GLU_TESS_MISSING_BEGIN_CONTOUR GLU_TESS_ERROR2
+#define GLU_TESS_MISSING_END_POLYGON   GLU_TESS_ERROR3
+#define GLU_TESS_MISSING_END_CONTOUR   GLU_TESS_ERROR4
+#define GLU_TESS_COORD_TOO_LARGE       GLU_TESS_ERROR5
+#define GLU_TESS_NEED_COMBINE_CALLBACK GLU_TESS_ERROR6
 
 typedef struct GLUquadric GLUquadric;
 typedef struct GLUquadric GLUquadricObj;
@@ -126,6 +145,22 @@ GLAPI void GLAPIENTRY gluDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, 
 GLAPI void GLAPIENTRY gluPartialDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices,
                                      GLint loops, GLdouble start, GLdouble sweep);
 GLAPI void GLAPIENTRY gluSphere(GLUquadric *quad, GLdouble radius, GLint slices, GLint stacks);
+
+GLAPI GLUtesselator *GLAPIENTRY gluNewTess(void);
+GLAPI void GLAPIENTRY gluDeleteTess(GLUtesselator *tess);
+GLAPI void GLAPIENTRY gluTessCallback(GLUtesselator *tess, GLenum which, _GLUfuncptr CallBackFunc);
+GLAPI void GLAPIENTRY gluTessProperty(GLUtesselator *tess, GLenum which, GLdouble data);
+GLAPI void GLAPIENTRY gluGetTessProperty(GLUtesselator *tess, GLenum which, GLdouble *data);
+GLAPI void GLAPIENTRY gluTessNormal(GLUtesselator *tess, GLdouble valueX, GLdouble valueY, GLdouble valueZ);
+GLAPI void GLAPIENTRY gluTessBeginPolygon(GLUtesselator *tess, GLvoid *data);
+GLAPI void GLAPIENTRY gluTessBeginContour(GLUtesselator *tess);
+GLAPI void GLAPIENTRY gluTessVertex(GLUtesselator *tess, GLdouble *location, GLvoid *data);
+GLAPI void GLAPIENTRY gluTessEndContour(GLUtesselator *tess);
+GLAPI void GLAPIENTRY gluTessEndPolygon(GLUtesselator *tess);
+/* GLU 1.0 forms */
+GLAPI void GLAPIENTRY gluBeginPolygon(GLUtesselator *tess);
+GLAPI void GLAPIENTRY gluNextContour(GLUtesselator *tess, GLenum type);
+GLAPI void GLAPIENTRY gluEndPolygon(GLUtesselator *tess);
 
 #ifdef __cplusplus
 }

@@ -10,6 +10,7 @@
  * call, so two GLUs that pass the same pixels through different pixel-store
  * settings print the same). Two runs, one per libGLU, must print the same. */
 #include <dlfcn.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -466,6 +467,193 @@ static void scenario_quadrics(void)
     destroy(q);
 }
 
+/* ---- tessellation: callbacks print what they get ------------------------ */
+
+static GLdouble pool[64][3];
+static int pool_used;
+static int tag = 0; /* polygon data: &tag */
+
+static int vid(void *p) { return p ? (int)(((GLdouble *)p - pool[0]) / 3) : -1; }
+static const char *poly_name(void *p) { return p == &tag ? "tag" : p ? "other" : "null"; }
+static void cb_begin(GLenum m) { printf("begin 0x%x\n", m); }
+static void cb_vertex(void *p) { printf("  vertex %d\n", vid(p)); }
+static void cb_end(void) { printf("end\n"); }
+static void cb_error(GLenum e) { printf("error %u\n", e); }
+static void cb_edge(GLboolean f) { printf("  edge %d\n", f); }
+static void cb_begin_d(GLenum m, void *d) { printf("begin_data 0x%x %s\n", m, poly_name(d)); }
+static void cb_vertex_d(void *p, void *d) { printf("  vertex_data %d %s\n", vid(p), poly_name(d)); }
+static void cb_end_d(void *d) { printf("end_data %s\n", poly_name(d)); }
+static void cb_error_d(GLenum e, void *d) { printf("error_data %u %s\n", e, poly_name(d)); }
+
+typedef void (*tess_fn)(void);
+static GLUtesselator *(*t_new)(void);
+static void (*t_delete)(GLUtesselator *);
+static void (*t_callback)(GLUtesselator *, GLenum, tess_fn);
+static void (*t_property)(GLUtesselator *, GLenum, GLdouble);
+static void (*t_get)(GLUtesselator *, GLenum, GLdouble *);
+static void (*t_normal)(GLUtesselator *, GLdouble, GLdouble, GLdouble);
+static void (*t_begin_polygon)(GLUtesselator *, void *);
+static void (*t_begin_contour)(GLUtesselator *);
+static void (*t_vertex)(GLUtesselator *, GLdouble *, void *);
+static void (*t_end_contour)(GLUtesselator *);
+static void (*t_end_polygon)(GLUtesselator *);
+
+static void tess_syms(void)
+{
+    t_new = sym("gluNewTess"); t_delete = sym("gluDeleteTess"); t_callback = sym("gluTessCallback");
+    t_property = sym("gluTessProperty"); t_get = sym("gluGetTessProperty"); t_normal = sym("gluTessNormal");
+    t_begin_polygon = sym("gluTessBeginPolygon"); t_begin_contour = sym("gluTessBeginContour");
+    t_vertex = sym("gluTessVertex"); t_end_contour = sym("gluTessEndContour"); t_end_polygon = sym("gluTessEndPolygon");
+}
+
+/* Adds a vertex to the pool and passes it (its pool slot is its data). */
+static void put(GLUtesselator *t, double x, double y, double z)
+{
+    GLdouble *v = pool[pool_used++ % 64];
+    v[0] = x; v[1] = y; v[2] = z;
+    t_vertex(t, v, v);
+}
+
+/* One contour of n points on an ellipse (CCW when step > 0), in the plane
+ * given by the axes: 0 xy, 1 xz, 2 yz, 3 tilted. */
+static void ellipse(GLUtesselator *t, int n, int step, int plane, double scale)
+{
+    t_begin_contour(t);
+    for (int i = 0; i < n; i++) {
+        double a = 2 * 3.14159265358979 * (double)(i * step) / n + 0.3;
+        double u = scale * 1.5 * cos(a), v = scale * sin(a);
+        if (plane == 0) put(t, u, v, 0.25);
+        else if (plane == 1) put(t, u, 0.5, v);
+        else if (plane == 2) put(t, -1.0, u, v);
+        else put(t, u, v, 0.3 * u + 0.2 * v);
+    }
+    t_end_contour(t);
+}
+
+static void polygon(GLUtesselator *t, const char *what, int n, int step, int plane, double scale)
+{
+    printf("-- %s\n", what);
+    pool_used = 0;
+    t_begin_polygon(t, &tag);
+    ellipse(t, n, step, plane, scale);
+    t_end_polygon(t);
+}
+
+static void scenario_tess(void)
+{
+    tess_syms();
+    static const GLenum rules[] = {GLU_TESS_WINDING_ODD, GLU_TESS_WINDING_NONZERO, GLU_TESS_WINDING_POSITIVE,
+                                   GLU_TESS_WINDING_NEGATIVE, GLU_TESS_WINDING_ABS_GEQ_TWO};
+    static const double normals[][3] = {{0, 0, 0}, {0, 0, 1}, {0, 0, -1}, {0, 1, 0}, {1, 0, 0}, {0.3, -0.2, 1}};
+    GLUtesselator *t = t_new();
+    t_callback(t, GLU_TESS_BEGIN, (tess_fn)cb_begin);
+    t_callback(t, GLU_TESS_VERTEX, (tess_fn)cb_vertex);
+    t_callback(t, GLU_TESS_END, (tess_fn)cb_end);
+    t_callback(t, GLU_TESS_ERROR, (tess_fn)cb_error);
+    for (int b = 0; b < 2; b++)
+        for (size_t r = 0; r < 5; r++)
+            for (size_t nm = 0; nm < sizeof normals / sizeof *normals; nm++) {
+                t_property(t, GLU_TESS_BOUNDARY_ONLY, b);
+                t_property(t, GLU_TESS_WINDING_RULE, rules[r]);
+                t_normal(t, normals[nm][0], normals[nm][1], normals[nm][2]);
+                printf("== boundary %d rule %u normal %zu\n", b, rules[r], nm);
+                for (int plane = 0; plane < 4; plane++) {
+                    polygon(t, "convex ccw", 7, 1, plane, 1.0);
+                    polygon(t, "convex cw", 6, -1, plane, 1.0);
+                    polygon(t, "triangle ccw", 3, 1, plane, 2.0);
+                    polygon(t, "triangle cw", 3, -1, plane, 2.0);
+                    polygon(t, "100 vertices", 100, 1, plane, 1.0);
+                }
+                polygon(t, "two points", 2, 1, 0, 1.0);
+                polygon(t, "one point", 1, 1, 0, 1.0);
+                printf("-- collinear\n");
+                t_begin_polygon(t, &tag); t_begin_contour(t);
+                put(t, 0, 0, 0); put(t, 1, 1, 0); put(t, 3, 3, 0); put(t, 2, 2, 0);
+                t_end_contour(t); t_end_polygon(t);
+                printf("-- all equal\n");
+                t_begin_polygon(t, &tag); t_begin_contour(t);
+                put(t, 1, 1, 1); put(t, 1, 1, 1); put(t, 1, 1, 1); put(t, 1, 1, 1);
+                t_end_contour(t); t_end_polygon(t);
+                printf("-- empty contours around one\n");
+                t_begin_polygon(t, &tag); t_begin_contour(t); t_end_contour(t);
+                ellipse(t, 5, 1, 0, 1.0);
+                t_begin_contour(t); t_end_contour(t); t_end_polygon(t);
+                printf("-- huge coordinates\n");
+                t_begin_polygon(t, &tag); t_begin_contour(t);
+                put(t, -1e200, -1e160, 0); put(t, 1e151, -2e150, 0); put(t, 1e300, 1e300, 0); put(t, -1e150, 1e150, 0);
+                t_end_contour(t); t_end_polygon(t);
+            }
+    t_normal(t, 0, 0, 0);
+    t_property(t, GLU_TESS_BOUNDARY_ONLY, 0);
+    t_property(t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD);
+
+    printf("== _DATA callbacks win over the plain ones\n");
+    t_callback(t, GLU_TESS_BEGIN_DATA, (tess_fn)cb_begin_d);
+    t_callback(t, GLU_TESS_VERTEX_DATA, (tess_fn)cb_vertex_d);
+    t_callback(t, GLU_TESS_END_DATA, (tess_fn)cb_end_d);
+    t_callback(t, GLU_TESS_ERROR_DATA, (tess_fn)cb_error_d);
+    polygon(t, "convex with data", 5, 1, 0, 1.0);
+    printf("-- vertex outside any polygon\n");
+    pool_used = 0;
+    put(t, 0, 0, 0); put(t, 1, 0, 0); put(t, 1, 1, 0);
+    t_end_contour(t); t_end_polygon(t);
+    printf("-- begin polygon twice\n");
+    t_begin_polygon(t, &tag); t_begin_contour(t); put(t, 0, 0, 0); put(t, 1, 0, 0);
+    t_begin_polygon(t, &tag); t_begin_contour(t); put(t, 0, 0, 0); put(t, 1, 0, 0); put(t, 0, 1, 0);
+    t_end_contour(t); t_end_polygon(t);
+    printf("-- end polygon inside a contour\n");
+    t_begin_polygon(t, &tag); t_begin_contour(t); put(t, 0, 0, 0); put(t, 2, 0, 0); put(t, 0, 2, 0); t_end_polygon(t);
+    printf("-- end contour and end polygon alone\n");
+    t_end_contour(t); t_end_polygon(t);
+    printf("-- begin contour alone\n");
+    t_begin_contour(t); put(t, 0, 0, 0); put(t, 3, 0, 0); put(t, 0, 3, 0); t_end_contour(t); t_end_polygon(t);
+    printf("-- bad enums and values\n");
+    t_callback(t, 12345, (tess_fn)cb_begin);
+    t_callback(t, 100113, (tess_fn)cb_begin);
+    t_property(t, 4242, 1.0);
+    /* Not here: an unknown whole-number rule (100135), which SGI ignores
+     * silently while turning BOUNDARY_ONLY on (a fall-through); ours reports
+     * GLU_INVALID_VALUE and changes nothing (tested in tess_api.rs). */
+    t_property(t, GLU_TESS_WINDING_RULE, 100130.5);
+    t_property(t, GLU_TESS_TOLERANCE, -0.5);
+    t_property(t, GLU_TESS_TOLERANCE, 1.5);
+    t_property(t, GLU_TESS_TOLERANCE, 0.25);
+    t_property(t, GLU_TESS_BOUNDARY_ONLY, 7.0);
+    GLdouble v = -1;
+    t_get(t, GLU_TESS_TOLERANCE, &v); printf("tolerance %g\n", v);
+    t_get(t, GLU_TESS_BOUNDARY_ONLY, &v); printf("boundary %g\n", v);
+    t_property(t, GLU_TESS_BOUNDARY_ONLY, 0.0);
+    t_get(t, GLU_TESS_BOUNDARY_ONLY, &v); printf("boundary %g\n", v);
+    t_property(t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_NEGATIVE);
+    t_get(t, GLU_TESS_WINDING_RULE, &v); printf("rule %g\n", v);
+    t_get(t, 999, &v); printf("bad %g\n", v);
+    t_property(t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD);
+    printf("-- the plain error callback again\n");
+    t_callback(t, GLU_TESS_ERROR_DATA, NULL);
+    t_callback(t, GLU_TESS_BEGIN_DATA, NULL);
+    t_callback(t, GLU_TESS_VERTEX_DATA, NULL);
+    t_callback(t, GLU_TESS_END_DATA, NULL);
+    t_property(t, 4243, 0.0);
+    polygon(t, "plain again", 4, 1, 0, 1.0);
+    printf("-- edge flag set then cleared\n");
+    t_callback(t, GLU_TESS_EDGE_FLAG, (tess_fn)cb_edge);
+    t_callback(t, GLU_TESS_EDGE_FLAG, NULL);
+    polygon(t, "fan again", 6, 1, 0, 1.0);
+    printf("-- GLU 1.0 forms\n");
+    {
+        void (*bp)(GLUtesselator *) = sym("gluBeginPolygon");
+        void (*nc)(GLUtesselator *, GLenum) = sym("gluNextContour");
+        void (*ep)(GLUtesselator *) = sym("gluEndPolygon");
+        pool_used = 0;
+        bp(t); put(t, 0, 0, 0); put(t, 1, 0, 0); put(t, 1, 1, 0); put(t, 0, 1, 0); ep(t);
+        bp(t); nc(t, GLU_EXTERIOR); put(t, 0, 0, 0); put(t, 0, 1, 0); put(t, 1, 1, 0); nc(t, GLU_INTERIOR); ep(t);
+    }
+    printf("-- delete inside a contour\n");
+    t_begin_polygon(t, &tag); t_begin_contour(t); put(t, 0, 0, 0);
+    t_delete(t);
+    printf("-- done\n");
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -479,6 +667,7 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "build3d")) scenario_build3d();
     else if (!strcmp(s, "abuse")) scenario_abuse();
     else if (!strcmp(s, "quadrics")) scenario_quadrics();
+    else if (!strcmp(s, "tess")) scenario_tess();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
