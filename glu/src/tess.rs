@@ -519,6 +519,18 @@ struct Graph<'a> {
     at: HashMap<(u64, u64), usize>,
     cb: &'a mut dyn Callbacks,
     poly: usize,
+    /// The projection: s is coordinate `axis + 1`, t is `tsign` times
+    /// coordinate `axis + 2` (mod 3).
+    axis: usize,
+    tsign: f64,
+    /// Points closer than this (a 1e-10 part of the extent) are one point
+    /// when a crossing makes them, and a point this close to an edge is on
+    /// it: rounding would otherwise leave tiny edges that three concurrent
+    /// lines cross in inconsistent ways.
+    eps: f64,
+    /// The points by cells of size `eps`, from `origin`.
+    grid: HashMap<(i64, i64), Vec<usize>>,
+    origin: (f64, f64),
 }
 
 fn key(s: f64, t: f64) -> (u64, u64) {
@@ -549,13 +561,32 @@ fn general_path(job: &Job, cb: &mut dyn Callbacks) {
         }
         start += n;
     }
+    let mut tsign = flip;
     if computed {
         let area: f64 = edges.iter().map(|&(a, b)| (pts[a].s - pts[b].s) * (pts[a].t + pts[b].t)).sum();
         if area < 0.0 {
             pts.iter_mut().for_each(|p| p.t = -p.t);
+            tsign = -flip;
         }
     }
-    let mut g = Graph { pts: Vec::new(), edges: Vec::new(), at: HashMap::new(), cb, poly: job.poly };
+    let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
+    for p in &pts {
+        lo = (lo.0.min(p.s), lo.1.min(p.t));
+        hi = (hi.0.max(p.s), hi.1.max(p.t));
+    }
+    let eps = 1e-10 * (hi.0 - lo.0).max(hi.1 - lo.1);
+    let mut g = Graph {
+        pts: Vec::new(),
+        edges: Vec::new(),
+        at: HashMap::new(),
+        cb,
+        poly: job.poly,
+        axis: i,
+        tsign,
+        eps,
+        grid: HashMap::new(),
+        origin: lo,
+    };
     g.merge_coincident(pts, edges);
     if !g.split_edges() {
         g.cb.error(NEED_COMBINE_CALLBACK, g.poly);
@@ -572,6 +603,14 @@ fn general_path(job: &Job, cb: &mut dyn Callbacks) {
         return;
     }
     let triangles = triangulate(&g.pts, &loops);
+    if std::env::var("TESS_DEBUG").is_ok() {
+        eprintln!("boundary edges {} loops {}", boundary.len(), loops.len());
+        for l in &loops {
+            eprintln!("  loop area {} len {}", loop_area(&g.pts, l.iter().copied()), l.len());
+        }
+        let ta: f64 = triangles.iter().map(|t| orient(pos(&g.pts, t[0].0), pos(&g.pts, t[1].0), pos(&g.pts, t[2].0))).sum();
+        eprintln!("  triangles {} twice area {}", triangles.len(), ta);
+    }
     if triangles.is_empty() {
         return;
     }
@@ -607,11 +646,44 @@ impl Graph<'_> {
                 None => {
                     map[k] = self.pts.len();
                     self.at.insert(key(p.s, p.t), self.pts.len());
-                    self.pts.push(*p);
+                    self.add(*p);
                 }
             }
         }
         self.edges = edges.into_iter().map(|(a, b)| (map[a], map[b])).filter(|(a, b)| a != b).collect();
+    }
+
+    fn cell(&self, s: f64, t: f64) -> (i64, i64) {
+        if self.eps > 0.0 {
+            (((s - self.origin.0) / self.eps) as i64, ((t - self.origin.1) / self.eps) as i64)
+        } else {
+            (0, 0)
+        }
+    }
+
+    fn add(&mut self, p: Pt) -> usize {
+        let id = self.pts.len();
+        let c = self.cell(p.s, p.t);
+        self.grid.entry(c).or_default().push(id);
+        self.pts.push(p);
+        id
+    }
+
+    /// The nearest point within `eps` of (s, t), if any.
+    fn near(&self, s: f64, t: f64) -> Option<usize> {
+        let (cx, cy) = self.cell(s, t);
+        let mut best = None;
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for &j in self.grid.get(&(cx.saturating_add(dx), cy.saturating_add(dy))).into_iter().flatten() {
+                    let d = (self.pts[j].s - s).abs().max((self.pts[j].t - t).abs());
+                    if d <= self.eps && best.is_none_or(|(bd, _)| d < bd) {
+                        best = Some((d, j));
+                    }
+                }
+            }
+        }
+        best.map(|b| b.1)
     }
 
     fn st(&self, v: usize) -> (f64, f64) {
@@ -648,10 +720,13 @@ impl Graph<'_> {
                             continue;
                         }
                         let (px, py) = (self.st(x), self.st(y));
-                        if orient(px, py, pv) == 0.0 {
+                        let len = (py.0 - px.0).abs().max((py.1 - px.1).abs());
+                        if orient(px, py, pv).abs() <= self.eps * len {
                             if let Some(u) = param_on(px, py, pv) {
-                                splits[edge].push((u, v));
-                                any = true;
+                                if u * len > self.eps && (1.0 - u) * len > self.eps {
+                                    splits[edge].push((u, v));
+                                    any = true;
+                                }
                             }
                         }
                     }
@@ -693,14 +768,12 @@ impl Graph<'_> {
         true
     }
 
-    /// The point where edge a→b (at `lam`) crosses c→d (at `mu`).
+    /// The point where edge a→b (at `lam`) crosses c→d (at `mu`): the
+    /// weighted mean of the four end points (the weights COMBINE gets), its
+    /// plane position the projection of that, so the triangles' geometry is
+    /// the geometry tessellated.
     fn crossing(&mut self, v: [usize; 4], lam: f64, mu: f64) -> Option<usize> {
         let p = v.map(|i| self.pts[i]);
-        let s = 0.5 * (p[0].s + lam * (p[1].s - p[0].s)) + 0.5 * (p[2].s + mu * (p[3].s - p[2].s));
-        let t = 0.5 * (p[0].t + lam * (p[1].t - p[0].t)) + 0.5 * (p[2].t + mu * (p[3].t - p[2].t));
-        if let Some(&j) = self.at.get(&key(s, t)) {
-            return Some(j);
-        }
         let w = [0.5 * (1.0 - lam), 0.5 * lam, 0.5 * (1.0 - mu), 0.5 * mu];
         let mut coords = [0.0; 3];
         for k in 0..4 {
@@ -708,15 +781,16 @@ impl Graph<'_> {
                 *c += w[k] * x;
             }
         }
+        let (s, t) = (coords[(self.axis + 1) % 3], self.tsign * coords[(self.axis + 2) % 3]);
+        if let Some(j) = self.near(s, t) {
+            return Some(j);
+        }
         let weights = w.map(|x| x as f32);
         let data = self.cb.combine(coords, p.map(|x| x.data), weights, self.poly);
         if data == 0 {
             return None;
         }
-        let id = self.pts.len();
-        self.pts.push(Pt { s, t, coords, data });
-        self.at.insert(key(s, t), id);
-        Some(id)
+        Some(self.add(Pt { s, t, coords, data }))
     }
 
     /// The edges between an inside and an outside region, directed with the
@@ -737,7 +811,9 @@ impl Graph<'_> {
         for (gi, &((a, b), w)) in groups.iter().enumerate() {
             let (pa, pb) = (segs[gi].0, segs[gi].1);
             let m = (0.5 * pa.0 + 0.5 * pb.0, 0.5 * pa.1 + 0.5 * pb.1);
-            let (left, right) = if pa.1 != pb.1 {
+            // The ray runs across the edge's longer extent, so its start is
+            // well inside the edge's span even for nearly flat edges.
+            let (left, right) = if (pb.1 - pa.1).abs() >= (pb.0 - pa.0).abs() {
                 // Winding just beyond the edge in +s (a ray along +s).
                 let mut beyond = 0;
                 for (k, &(p, q, wk)) in segs.iter().enumerate() {
@@ -754,7 +830,7 @@ impl Graph<'_> {
                     (beyond, beyond - w)
                 }
             } else {
-                // Horizontal: the winding just beyond it in +t.
+                // Mostly horizontal: the winding just beyond it in +t.
                 let mut above = 0;
                 for (k, &(p, q, wk)) in segs.iter().enumerate() {
                     if k != gi && (p.0 > m.0) != (q.0 > m.0) {
@@ -833,6 +909,9 @@ fn trace_loops(pts: &[Pt], edges: &[(usize, usize)]) -> Vec<Vec<usize>> {
         }
         if closed && l.len() >= 3 {
             loops.push(l);
+        } else if std::env::var("TESS_DEBUG").is_ok() {
+            eprintln!("open loop: {:?}", l.iter().map(|&v| (v, pts[v].s, pts[v].t)).collect::<Vec<_>>());
+            eprintln!("  stuck at {:?} outgoing {:?}", edges[k], out_of.get(&edges[k].1));
         }
     }
     loops
@@ -1016,7 +1095,12 @@ fn ear_clip(pts: &[Pt], ring: &[Corner], out: &mut Vec<[Corner; 3]>) {
     while left > 3 {
         let (a, b, c) = (prev[cur], cur, next[cur]);
         let turn = orient(p(a), p(b), p(c));
-        let mut ear = turn > 0.0;
+        // The new side a–c must leave a and c into the ring's own corners
+        // there (at a vertex the ring passes twice, the other pass's edges
+        // may cross the triangle without a vertex in it).
+        let mut ear = turn > 0.0
+            && in_wedge(p(prev[a]), p(a), p(b), p(c))
+            && in_wedge(p(b), p(c), p(next[c]), p(a));
         if ear {
             let (pa, pb, pc) = (p(a), p(b), p(c));
             let mut k = next[c];
@@ -1032,20 +1116,29 @@ fn ear_clip(pts: &[Pt], ring: &[Corner], out: &mut Vec<[Corner; 3]>) {
                 k = next[k];
             }
         }
+        let spike = |k: usize| {
+            let (a, b, c) = (p(prev[k]), p(k), p(next[k]));
+            orient(a, b, c) == 0.0 && (a.0 - b.0) * (c.0 - b.0) + (a.1 - b.1) * (c.1 - b.1) > 0.0
+        };
         let clip = if ear {
             Some((b, true))
+        } else if spike(b) {
+            // The ring goes out and back along one line: nothing to cover.
+            Some((b, false))
         } else if tried >= left {
-            // No ear in a whole turn: the most convex corner, or drop a flat one.
+            // No ear in a whole turn (rounding): drop a flat corner if
+            // there is one, else clip the most convex corner.
             let mut best = (f64::NEG_INFINITY, b);
             let mut k = b;
             for _ in 0..left {
                 let t = orient(p(prev[k]), p(k), p(next[k]));
-                if t > best.0 {
-                    best = (t, k);
+                let score = if t == 0.0 { f64::INFINITY } else { t };
+                if score > best.0 {
+                    best = (score, k);
                 }
                 k = next[k];
             }
-            Some((best.1, best.0 > 0.0))
+            Some((best.1, best.0 > 0.0 && best.0.is_finite()))
         } else {
             None
         };
@@ -1081,5 +1174,29 @@ fn ear_clip(pts: &[Pt], ring: &[Corner], out: &mut Vec<[Corner; 3]>) {
         if orient(p(a), p(b), p(c)) > 0.0 {
             out.push([(v(a), flag[a]), (v(b), flag[b]), (v(c), flag[c])]);
         }
+    }
+}
+
+#[cfg(test)]
+mod debug_tests {
+    use super::*;
+    struct P;
+    impl Callbacks for P {
+        fn begin(&mut self, m: u32, _: usize) { println!("begin {m:#x}"); }
+        fn vertex(&mut self, d: usize, _: usize) { println!("  v {d}"); }
+        fn end(&mut self, _: usize) { println!("end"); }
+        fn edge_flag(&mut self, b: bool, _: usize) { println!("  edge {b}"); }
+        fn error(&mut self, c: u32, _: usize) { println!("error {c}"); }
+        fn combine(&mut self, c: [f64; 3], _: [usize; 4], _: [f32; 4], _: usize) -> usize { println!("combine {c:?}"); 99 }
+    }
+    #[test]
+    fn dbg() {
+        let sq = |x0: f64, y0: f64, x1: f64, y1: f64, base: usize| vec![
+            Vertex { coords: [x0, y0, 0.0], data: base }, Vertex { coords: [x1, y0, 0.0], data: base + 1 },
+            Vertex { coords: [x1, y1, 0.0], data: base + 2 }, Vertex { coords: [x0, y1, 0.0], data: base + 3 }];
+        let job = Job { contours: vec![sq(0.0, 0.0, 1.0, 1.0, 1), sq(1.0, 1.0, 2.0, 2.0, 11)], normal: [0.0; 3], winding: Winding::Odd, boundary_only: true, flag_boundary: false, poly: 0 };
+        job.run(&mut P);
+        let job = Job { boundary_only: false, ..job };
+        job.run(&mut P);
     }
 }
