@@ -602,15 +602,7 @@ fn general_path(job: &Job, cb: &mut dyn Callbacks) {
         }
         return;
     }
-    let triangles = triangulate(&g.pts, &loops);
-    if std::env::var("TESS_DEBUG").is_ok() {
-        eprintln!("boundary edges {} loops {}", boundary.len(), loops.len());
-        for l in &loops {
-            eprintln!("  loop area {} len {}", loop_area(&g.pts, l.iter().copied()), l.len());
-        }
-        let ta: f64 = triangles.iter().map(|t| orient(pos(&g.pts, t[0].0), pos(&g.pts, t[1].0), pos(&g.pts, t[2].0))).sum();
-        eprintln!("  triangles {} twice area {}", triangles.len(), ta);
-    }
+    let triangles = triangulate(&g.pts, &loops, g.eps);
     if triangles.is_empty() {
         return;
     }
@@ -909,9 +901,6 @@ fn trace_loops(pts: &[Pt], edges: &[(usize, usize)]) -> Vec<Vec<usize>> {
         }
         if closed && l.len() >= 3 {
             loops.push(l);
-        } else if std::env::var("TESS_DEBUG").is_ok() {
-            eprintln!("open loop: {:?}", l.iter().map(|&v| (v, pts[v].s, pts[v].t)).collect::<Vec<_>>());
-            eprintln!("  stuck at {:?} outgoing {:?}", edges[k], out_of.get(&edges[k].1));
         }
     }
     loops
@@ -925,7 +914,7 @@ type Corner = (usize, bool);
 
 /// Triangles (counter-clockwise corners) covering the faces the loops bound:
 /// outer loops (positive area) with the holes (negative area) inside them.
-fn triangulate(pts: &[Pt], loops: &[Vec<usize>]) -> Vec<[Corner; 3]> {
+fn triangulate(pts: &[Pt], loops: &[Vec<usize>], eps: f64) -> Vec<[Corner; 3]> {
     let area = |l: &Vec<usize>| loop_area(pts, l.iter().copied());
     let mut outers: Vec<(usize, f64, Vec<usize>)> = Vec::new();
     let mut holes: Vec<usize> = Vec::new();
@@ -959,9 +948,9 @@ fn triangulate(pts: &[Pt], loops: &[Vec<usize>]) -> Vec<[Corner; 3]> {
         hole_rings.sort_by(|x, y| right(y).total_cmp(&right(x)));
         for i in 0..hole_rings.len() {
             let (done, pending) = hole_rings.split_at(i + 1);
-            ring = bridge(pts, ring, &done[i], pending);
+            ring = bridge(pts, ring, &done[i], pending, eps);
         }
-        ear_clip(pts, &ring, &mut tris);
+        ear_clip(pts, &ring, eps, &mut tris);
     }
     tris
 }
@@ -1001,7 +990,7 @@ fn in_wedge(p: (f64, f64), o: (f64, f64), n: (f64, f64), d: (f64, f64)) -> bool 
 
 /// Joins a hole to the ring with a bridge (two coincident edges, there and
 /// back) from the hole's rightmost vertex to the nearest visible ring vertex.
-fn bridge(pts: &[Pt], ring: Vec<Corner>, hole: &[Corner], pending: &[Vec<Corner>]) -> Vec<Corner> {
+fn bridge(pts: &[Pt], ring: Vec<Corner>, hole: &[Corner], pending: &[Vec<Corner>], eps: f64) -> Vec<Corner> {
     if hole.is_empty() || ring.is_empty() {
         return ring;
     }
@@ -1030,7 +1019,7 @@ fn bridge(pts: &[Pt], ring: Vec<Corner>, hole: &[Corner], pending: &[Vec<Corner>
         for r in rings {
             for k in 0..r.len() {
                 let (x, y) = (r[k].0, r[(k + 1) % r.len()].0);
-                if blocks(pos(pts, x), pos(pts, y), [x, y], po, ph, [o, h]) {
+                if blocks(pos(pts, x), pos(pts, y), [x, y], po, ph, [o, h], eps) {
                     return false;
                 }
             }
@@ -1051,9 +1040,12 @@ fn bridge(pts: &[Pt], ring: Vec<Corner>, hole: &[Corner], pending: &[Vec<Corner>
 }
 
 /// Whether edge x–y gets in the way of the bridge o–h: crosses it, or has an
-/// end point on it (other than the bridge's own ends).
-fn blocks(px: (f64, f64), py: (f64, f64), xy: [usize; 2], po: (f64, f64), ph: (f64, f64), oh: [usize; 2]) -> bool {
-    let on = |v: usize, p: (f64, f64)| !oh.contains(&v) && orient(po, ph, p) == 0.0 && param_on(po, ph, p).is_some();
+/// end point on it or within `eps` of it (other than the bridge's own ends).
+fn blocks(px: (f64, f64), py: (f64, f64), xy: [usize; 2], po: (f64, f64), ph: (f64, f64), oh: [usize; 2], eps: f64) -> bool {
+    let len = (ph.0 - po.0).abs().max((ph.1 - po.1).abs());
+    let on = |v: usize, p: (f64, f64)| {
+        !oh.contains(&v) && orient(po, ph, p).abs() <= eps * len && param_on(po, ph, p).is_some()
+    };
     if on(xy[0], px) || on(xy[1], py) {
         return true;
     }
@@ -1066,9 +1058,11 @@ fn blocks(px: (f64, f64), py: (f64, f64), xy: [usize; 2], po: (f64, f64), ph: (f
 
 /// Ear clipping of a weakly simple ring (bridges repeat vertices): a corner
 /// is an ear when it turns left and no other vertex lies in or on its
-/// triangle. When rounding leaves no ear, the most convex corner is clipped
-/// (or a flat one dropped), so the loop always ends.
-fn ear_clip(pts: &[Pt], ring: &[Corner], out: &mut Vec<[Corner; 3]>) {
+/// triangle (within `eps` of it: crossings are rounded, and a vertex that
+/// should lie on the new side must block it). When rounding leaves no ear,
+/// the most convex corner is clipped (or a flat one dropped), so the loop
+/// always ends.
+fn ear_clip(pts: &[Pt], ring: &[Corner], eps: f64, out: &mut Vec<[Corner; 3]>) {
     let mut ring: Vec<Corner> = ring.to_vec();
     ring.dedup_by(|later, earlier| {
         let same = later.0 == earlier.0;
@@ -1103,12 +1097,14 @@ fn ear_clip(pts: &[Pt], ring: &[Corner], out: &mut Vec<[Corner; 3]>) {
             && in_wedge(p(b), p(c), p(next[c]), p(a));
         if ear {
             let (pa, pb, pc) = (p(a), p(b), p(c));
+            let len = |x: (f64, f64), y: (f64, f64)| -eps * (y.0 - x.0).abs().max((y.1 - x.1).abs());
+            let (lab, lbc, lca) = (len(pa, pb), len(pb, pc), len(pc, pa));
             let mut k = next[c];
             while k != a {
                 let id = v(k);
                 if id != v(a) && id != v(b) && id != v(c) {
                     let q = p(k);
-                    if orient(pa, pb, q) >= 0.0 && orient(pb, pc, q) >= 0.0 && orient(pc, pa, q) >= 0.0 {
+                    if orient(pa, pb, q) >= lab && orient(pb, pc, q) >= lbc && orient(pc, pa, q) >= lca {
                         ear = false;
                         break;
                     }
@@ -1174,29 +1170,5 @@ fn ear_clip(pts: &[Pt], ring: &[Corner], out: &mut Vec<[Corner; 3]>) {
         if orient(p(a), p(b), p(c)) > 0.0 {
             out.push([(v(a), flag[a]), (v(b), flag[b]), (v(c), flag[c])]);
         }
-    }
-}
-
-#[cfg(test)]
-mod debug_tests {
-    use super::*;
-    struct P;
-    impl Callbacks for P {
-        fn begin(&mut self, m: u32, _: usize) { println!("begin {m:#x}"); }
-        fn vertex(&mut self, d: usize, _: usize) { println!("  v {d}"); }
-        fn end(&mut self, _: usize) { println!("end"); }
-        fn edge_flag(&mut self, b: bool, _: usize) { println!("  edge {b}"); }
-        fn error(&mut self, c: u32, _: usize) { println!("error {c}"); }
-        fn combine(&mut self, c: [f64; 3], _: [usize; 4], _: [f32; 4], _: usize) -> usize { println!("combine {c:?}"); 99 }
-    }
-    #[test]
-    fn dbg() {
-        let sq = |x0: f64, y0: f64, x1: f64, y1: f64, base: usize| vec![
-            Vertex { coords: [x0, y0, 0.0], data: base }, Vertex { coords: [x1, y0, 0.0], data: base + 1 },
-            Vertex { coords: [x1, y1, 0.0], data: base + 2 }, Vertex { coords: [x0, y1, 0.0], data: base + 3 }];
-        let job = Job { contours: vec![sq(0.0, 0.0, 1.0, 1.0, 1), sq(1.0, 1.0, 2.0, 2.0, 11)], normal: [0.0; 3], winding: Winding::Odd, boundary_only: true, flag_boundary: false, poly: 0 };
-        job.run(&mut P);
-        let job = Job { boundary_only: false, ..job };
-        job.run(&mut P);
     }
 }
