@@ -786,7 +786,11 @@ impl Graph<'_> {
     }
 
     /// The edges between an inside and an outside region, directed with the
-    /// inside on their left.
+    /// inside on their left. The faces of the plane graph are walked once
+    /// (half-edges, the next one first clockwise from the way back); one ray
+    /// cast per connected piece gives a face's winding number, and crossing
+    /// an edge changes it by the edge's net count, so the cost is one
+    /// O(n) ray per piece instead of one per edge.
     fn boundary_edges(&self, rule: Winding) -> Vec<(usize, usize)> {
         // Group the contour edges by their end points: net count from the
         // lower-numbered end.
@@ -799,45 +803,80 @@ impl Graph<'_> {
         groups.sort_unstable();
         let segs: Vec<((f64, f64), (f64, f64), i64)> =
             groups.iter().map(|&((a, b), w)| (self.st(a), self.st(b), w)).collect();
+        // Half-edge h runs along group h / 2, forwards when h is even.
+        let n = 2 * groups.len();
+        let from = |h: usize| if h % 2 == 0 { groups[h / 2].0 .0 } else { groups[h / 2].0 .1 };
+        let angle = |h: usize| {
+            let (p, q) = (self.st(from(h)), self.st(from(h ^ 1)));
+            (q.1 - p.1).atan2(q.0 - p.0)
+        };
+        let mut around: HashMap<usize, Vec<usize>> = HashMap::new();
+        for h in 0..n {
+            around.entry(from(h)).or_default().push(h);
+        }
+        let mut rank = vec![0; n];
+        for list in around.values_mut() {
+            // Clockwise: decreasing angle.
+            list.sort_by(|&x, &y| angle(y).total_cmp(&angle(x)));
+            for (r, &h) in list.iter().enumerate() {
+                rank[h] = r;
+            }
+        }
+        let next = |h: usize| {
+            let list = &around[&from(h ^ 1)];
+            list[(rank[h ^ 1] + 1) % list.len()]
+        };
+        let mut face = vec![usize::MAX; n];
+        let mut faces = 0;
+        for h in 0..n {
+            if face[h] != usize::MAX {
+                continue;
+            }
+            let mut k = h;
+            for _ in 0..n {
+                face[k] = faces;
+                k = next(k);
+                if face[k] != usize::MAX {
+                    break;
+                }
+            }
+            faces += 1;
+        }
+        // Neighbouring faces: the left face of group g's forward half-edge
+        // winds w more than its right face.
+        let mut across: Vec<Vec<(usize, i64)>> = vec![Vec::new(); faces];
+        for (g, &(_, w)) in groups.iter().enumerate() {
+            let (l, r) = (face[2 * g], face[2 * g + 1]);
+            across[r].push((l, w));
+            across[l].push((r, -w));
+        }
+        let mut winding: Vec<Option<i64>> = vec![None; faces];
+        let mut queue = Vec::new();
+        for g in 0..groups.len() {
+            if winding[face[2 * g]].is_some() {
+                continue;
+            }
+            let (left, right) = side_windings(&segs, g);
+            winding[face[2 * g]] = Some(left);
+            queue.push(face[2 * g]);
+            if winding[face[2 * g + 1]].is_none() {
+                winding[face[2 * g + 1]] = Some(right);
+                queue.push(face[2 * g + 1]);
+            }
+            while let Some(f) = queue.pop() {
+                let wf = winding[f].unwrap_or(0);
+                for &(o, d) in &across[f] {
+                    if winding[o].is_none() {
+                        winding[o] = Some(wf + d);
+                        queue.push(o);
+                    }
+                }
+            }
+        }
         let mut out = Vec::new();
-        for (gi, &((a, b), w)) in groups.iter().enumerate() {
-            let (pa, pb) = (segs[gi].0, segs[gi].1);
-            let m = (0.5 * pa.0 + 0.5 * pb.0, 0.5 * pa.1 + 0.5 * pb.1);
-            // The ray runs across the edge's longer extent, so its start is
-            // well inside the edge's span even for nearly flat edges.
-            let (left, right) = if (pb.1 - pa.1).abs() >= (pb.0 - pa.0).abs() {
-                // Winding just beyond the edge in +s (a ray along +s).
-                let mut beyond = 0;
-                for (k, &(p, q, wk)) in segs.iter().enumerate() {
-                    if k != gi && (p.1 > m.1) != (q.1 > m.1) {
-                        let x = p.0 + (m.1 - p.1) * (q.0 - p.0) / (q.1 - p.1);
-                        if x > m.0 {
-                            beyond += if q.1 > p.1 { wk } else { -wk };
-                        }
-                    }
-                }
-                if pb.1 > pa.1 {
-                    (beyond + w, beyond)
-                } else {
-                    (beyond, beyond - w)
-                }
-            } else {
-                // Mostly horizontal: the winding just beyond it in +t.
-                let mut above = 0;
-                for (k, &(p, q, wk)) in segs.iter().enumerate() {
-                    if k != gi && (p.0 > m.0) != (q.0 > m.0) {
-                        let y = p.1 + (m.0 - p.0) * (q.1 - p.1) / (q.0 - p.0);
-                        if y > m.1 {
-                            above += if q.0 < p.0 { wk } else { -wk };
-                        }
-                    }
-                }
-                if pb.0 > pa.0 {
-                    (above, above - w)
-                } else {
-                    (above + w, above)
-                }
-            };
+        for (g, &((a, b), _)) in groups.iter().enumerate() {
+            let left = winding[face[2 * g]].unwrap_or(0);
+            let right = winding[face[2 * g + 1]].unwrap_or(0);
             match (rule.inside(left), rule.inside(right)) {
                 (true, false) => out.push((a, b)),
                 (false, true) => out.push((b, a)),
@@ -845,6 +884,49 @@ impl Graph<'_> {
             }
         }
         out
+    }
+}
+
+/// The winding numbers left and right of segment `gi` (from its first end
+/// to its second, with net count w), by a ray from its midpoint across its
+/// longer extent, the segment itself left out.
+fn side_windings(segs: &[((f64, f64), (f64, f64), i64)], gi: usize) -> (i64, i64) {
+    let (pa, pb, w) = segs[gi];
+    let m = (0.5 * pa.0 + 0.5 * pb.0, 0.5 * pa.1 + 0.5 * pb.1);
+    // Across the longer extent, the ray starts well inside the segment's
+    // span even when the segment is nearly flat.
+    if (pb.1 - pa.1).abs() >= (pb.0 - pa.0).abs() {
+        // The winding just beyond the segment in +s (a ray along +s).
+        let mut beyond = 0;
+        for (k, &(p, q, wk)) in segs.iter().enumerate() {
+            if k != gi && (p.1 > m.1) != (q.1 > m.1) {
+                let x = p.0 + (m.1 - p.1) * (q.0 - p.0) / (q.1 - p.1);
+                if x > m.0 {
+                    beyond += if q.1 > p.1 { wk } else { -wk };
+                }
+            }
+        }
+        if pb.1 > pa.1 {
+            (beyond + w, beyond)
+        } else {
+            (beyond, beyond - w)
+        }
+    } else {
+        // Mostly horizontal: the winding just beyond it in +t.
+        let mut above = 0;
+        for (k, &(p, q, wk)) in segs.iter().enumerate() {
+            if k != gi && (p.0 > m.0) != (q.0 > m.0) {
+                let y = p.1 + (m.0 - p.0) * (q.1 - p.1) / (q.0 - p.0);
+                if y > m.1 {
+                    above += if q.0 < p.0 { wk } else { -wk };
+                }
+            }
+        }
+        if pb.0 > pa.0 {
+            (above, above - w)
+        } else {
+            (above + w, above)
+        }
     }
 }
 

@@ -576,3 +576,24 @@ fn random_contours_in_general_position() {
         }
     }
 }
+
+#[test]
+fn many_crossings_finish() {
+    // The star polygon {151/75}: 151 edges, about 11 000 crossings. Under
+    // NONZERO it covers the disc inside its innermost crossings; under ODD
+    // a ring of alternating cells.
+    let n = 151;
+    let c: Vec<[f64; 2]> = (0..n)
+        .map(|i| {
+            let a = (i * 75) as f64 * std::f64::consts::TAU / n as f64;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    for rule in [Winding::NonZero, Winding::Odd] {
+        let rec = run(&[xy(&c)], &Setup { rule, ..PLAIN });
+        assert!(rec.errors.is_empty());
+        assert!(rec.combines.len() > 10_000, "{} crossings", rec.combines.len());
+        let got = check_region(&format!("{{151/75}} {rule:?}"), &[c.clone()], rule, &rec, 1.0, 40);
+        assert!(got > 0.0 && got < std::f64::consts::PI, "{rule:?}: area {got}");
+    }
+}
