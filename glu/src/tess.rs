@@ -4,31 +4,49 @@
 //!
 //! The stages, in order:
 //! 1. the GLU state machine ([`Tess`]): out-of-order calls are repaired the
-//!    way SGI's libGLU repairs them, reporting MISSING_BEGIN_POLYGON etc.;
-//!    coordinates beyond ±[`MAX_COORD`] are clamped and reported as
-//!    COORD_TOO_LARGE (as SGI does); a NaN coordinate is reported the same
-//!    way and the vertex is dropped (SGI has no defined behaviour there).
-//! 2. SGI's fast path ([`fan_path`]): one contour of at most 100 vertices
-//!    whose fan from the first vertex is consistently oriented goes out as
-//!    one GL_TRIANGLE_FAN (GL_TRIANGLES for three vertices, GL_LINE_LOOP for
-//!    boundaries), in the given order or reversed, exactly as SGI emits it —
-//!    so smooth-coloured convex polygons render like they do over SGI's GLU.
-//! 3. otherwise the general path ([`general_path`]): projection onto the
+//!    way SGI's libGLU repairs them, reporting MISSING_BEGIN_POLYGON etc.
+//!    (an abandoned polygon is dropped); coordinates beyond ±[`MAX_COORD`]
+//!    (infinities too) are clamped and reported as COORD_TOO_LARGE, as SGI
+//!    does; a NaN coordinate is reported the same way and the vertex is
+//!    dropped (SGI has no defined behaviour there). Bad property values give
+//!    GLU_INVALID_VALUE and change nothing — also for a whole number that is
+//!    no winding rule, which SGI ignores while turning BOUNDARY_ONLY on, and
+//!    for a NaN tolerance, which SGI stores. A normal with NaN or infinity in
+//!    it counts as (0, 0, 0): computed.
+//! 2. SGI's fast path (`fan_path`): one contour of at most 100 vertices
+//!    (no edge-flag callback) whose fan triangles from the first vertex all
+//!    have one orientation goes out as one GL_TRIANGLE_FAN (GL_TRIANGLES for
+//!    three vertices, GL_LINE_LOOP for boundaries), in the given order or
+//!    v0, vn-1 … v1, and only if the winding rule accepts its sign — exactly
+//!    SGI's calls (glu/tests/sgi_compare.rs), so smooth-coloured convex
+//!    polygons render as they do over SGI's GLU. Like SGI, a contour whose
+//!    fan agrees in orientation but overlaps itself is drawn as that fan.
+//! 3. otherwise the general path (`general_path`): projection onto the
 //!    plane (dropping the normal's largest axis; with a computed normal the
-//!    sign makes the contours' total area positive), merging of coincident
-//!    vertices, splitting of edges at crossings and touching vertices (new
-//!    vertices through COMBINE), winding numbers on both sides of every
-//!    edge, the edges between inside and outside traced into loops with the
-//!    inside on the left, holes bridged into their outer loops, ear clipping.
-//!    The output is one GL_TRIANGLES primitive (edge flags when asked) or one
-//!    GL_LINE_LOOP per loop. The triangles are not SGI's (SGI makes fans and
-//!    strips of monotone pieces) but cover the same region; the tests check
-//!    the region, not the triangles.
+//!    sign makes the contours' total area positive, as SGI orients it),
+//!    merging of points at equal positions (COMBINE is offered the pair,
+//!    need not answer), splitting of edges at crossings (new points through
+//!    COMBINE; no answer means NEED_COMBINE_CALLBACK and no output) and at
+//!    vertices on them, winding numbers of the faces, the edges between
+//!    inside and outside traced into loops with the inside on the left,
+//!    holes bridged into their outer loops, ear clipping. The output is one
+//!    GL_TRIANGLES primitive (edge flags, when asked, only where they change,
+//!    as SGI) or one GL_LINE_LOOP per loop. The triangles are not SGI's (SGI
+//!    makes fans and strips of monotone pieces) but cover the same region;
+//!    tests/tess_region.rs checks the region, not the triangles.
 //!
-//! Costs: crossings and winding numbers are pairwise (O(n²) in edges, with a
-//! sort-and-sweep on the s extent) and ear clipping is O(n²) per face —
-//! fine for the thousands of vertices programs pass, never exponential.
-//! No input may panic or loop forever: every loop is bounded by a count.
+//! Rounding: points a crossing makes within a 1e-10 part of the extent of
+//! an existing point are that point, and a point that close to an edge is on
+//! it; otherwise three concurrent lines leave tiny edges that cross in
+//! inconsistent ways. Ear tests use the same margin.
+//!
+//! Costs: crossings are found pairwise with a sort-and-sweep on the s
+//! extent; winding numbers walk the faces once and cast one O(n) ray per
+//! connected piece; ear clipping is O(n²) per face. Measured (release): a
+//! 10 000-vertex contour 0.33 s, 3000 vertices with a hole 60 ms, the star
+//! polygon {501/250} (125 000 crossings) 3 s (when winding numbers came from
+//! one ray per edge it took 235 s). Every loop is bounded by a count: no
+//! input may panic or loop forever.
 
 use std::collections::HashMap;
 
@@ -457,7 +475,7 @@ fn computed_normal(v: &[Vertex]) -> [f64; 3] {
     if ext(2) > ext(i) {
         i = 2;
     }
-    if !(ext(i) > 0.0) {
+    if ext(i).is_nan() || ext(i) <= 0.0 {
         return [0.0, 0.0, 1.0];
     }
     let (a, b) = (v[lo[i]].coords, v[hi[i]].coords);
@@ -801,11 +819,11 @@ impl Graph<'_> {
         }
         let mut groups: Vec<((usize, usize), i64)> = net.into_iter().filter(|&(_, w)| w != 0).collect();
         groups.sort_unstable();
-        let segs: Vec<((f64, f64), (f64, f64), i64)> =
+        let segs: Vec<Seg> =
             groups.iter().map(|&((a, b), w)| (self.st(a), self.st(b), w)).collect();
         // Half-edge h runs along group h / 2, forwards when h is even.
         let n = 2 * groups.len();
-        let from = |h: usize| if h % 2 == 0 { groups[h / 2].0 .0 } else { groups[h / 2].0 .1 };
+        let from = |h: usize| if h & 1 == 0 { groups[h / 2].0 .0 } else { groups[h / 2].0 .1 };
         let angle = |h: usize| {
             let (p, q) = (self.st(from(h)), self.st(from(h ^ 1)));
             (q.1 - p.1).atan2(q.0 - p.0)
@@ -887,10 +905,13 @@ impl Graph<'_> {
     }
 }
 
+/// A grouped edge: its ends in the plane and its net count.
+type Seg = ((f64, f64), (f64, f64), i64);
+
 /// The winding numbers left and right of segment `gi` (from its first end
 /// to its second, with net count w), by a ray from its midpoint across its
 /// longer extent, the segment itself left out.
-fn side_windings(segs: &[((f64, f64), (f64, f64), i64)], gi: usize) -> (i64, i64) {
+fn side_windings(segs: &[Seg], gi: usize) -> (i64, i64) {
     let (pa, pb, w) = segs[gi];
     let m = (0.5 * pa.0 + 0.5 * pb.0, 0.5 * pa.1 + 0.5 * pb.1);
     // Across the longer extent, the ray starts well inside the segment's
