@@ -146,3 +146,17 @@ fn mipmap_and_scaling_errors_are_reported_not_crashed() {
 fn tessellation_fan_path_and_errors_match_sgi() {
     compare("tess");
 }
+
+/// Null tessellators, null coordinates and value pointers are ignored (SGI's
+/// GLU would crash), and a vertex callback may start and finish another
+/// polygon on the same tessellator: the nested polygon comes out whole, in
+/// the middle of the outer one.
+#[test]
+fn tessellator_abuse_is_survived() {
+    let out = transcript(&our_glu(), "tess_abuse");
+    let expected = [
+        "null tess 5", "begin 0x4", "  vertex 0 depth 0", "begin 0x4", "  vertex 3 depth 1", "  vertex 4 depth 2",
+        "  vertex 5 depth 3", "end", "  vertex 1 depth 4", "  vertex 2 depth 5", "end", "reentered",
+    ];
+    assert_eq!(out.lines().collect::<Vec<_>>(), expected);
+}

@@ -654,6 +654,48 @@ static void scenario_tess(void)
     printf("-- done\n");
 }
 
+/* Bad arguments and re-entrant callbacks (our GLU only: SGI's crashes on
+ * null pointers). A vertex callback that starts a new polygon on the same
+ * tessellator and feeds it, and an error callback that deletes another. */
+static GLUtesselator *reentrant;
+static int depth;
+static void cb_vertex_reenter(void *p)
+{
+    printf("  vertex %d depth %d\n", vid(p), depth);
+    if (depth++ == 0) {
+        t_begin_polygon(reentrant, NULL); t_begin_contour(reentrant);
+        put(reentrant, 0, 0, 0); put(reentrant, 4, 0, 0); put(reentrant, 0, 4, 0);
+        t_end_contour(reentrant); t_end_polygon(reentrant);
+    }
+}
+
+static void scenario_tess_abuse(void)
+{
+    tess_syms();
+    t_delete(NULL);
+    t_callback(NULL, GLU_TESS_BEGIN, (tess_fn)cb_begin);
+    t_property(NULL, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD);
+    t_normal(NULL, 0, 0, 1);
+    t_begin_polygon(NULL, NULL); t_begin_contour(NULL); t_vertex(NULL, pool[0], NULL);
+    t_end_contour(NULL); t_end_polygon(NULL);
+    GLdouble v = 5;
+    t_get(NULL, GLU_TESS_WINDING_RULE, &v);
+    printf("null tess %g\n", v);
+    GLUtesselator *t = t_new();
+    t_callback(t, GLU_TESS_ERROR, (tess_fn)cb_error);
+    t_get(t, GLU_TESS_WINDING_RULE, NULL);
+    t_begin_polygon(t, NULL); t_begin_contour(t);
+    t_vertex(t, NULL, NULL);
+    put(t, 0, 0, 0); put(t, 1, 0, 0); put(t, 0, 1, 0);
+    t_callback(t, GLU_TESS_BEGIN, (tess_fn)cb_begin);
+    t_callback(t, GLU_TESS_VERTEX, (tess_fn)cb_vertex_reenter);
+    t_callback(t, GLU_TESS_END, (tess_fn)cb_end);
+    reentrant = t;
+    t_end_contour(t); t_end_polygon(t);
+    printf("reentered\n");
+    t_delete(t);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -668,6 +710,7 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "abuse")) scenario_abuse();
     else if (!strcmp(s, "quadrics")) scenario_quadrics();
     else if (!strcmp(s, "tess")) scenario_tess();
+    else if (!strcmp(s, "tess_abuse")) scenario_tess_abuse();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
