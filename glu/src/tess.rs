@@ -716,12 +716,13 @@ impl Graph<'_> {
                 let smax = pa.0.max(pb.0);
                 let (tlo, thi) = (pa.1.min(pb.1), pa.1.max(pb.1));
                 for &f in &order[oi + 1..] {
-                    if smin(self, f) > smax {
+                    // Boxes widened by eps: a vertex that close to an edge is on it.
+                    if smin(self, f) > smax + self.eps {
                         break;
                     }
                     let (c, d) = self.edges[f];
                     let (pc, pd) = (self.st(c), self.st(d));
-                    if pc.1.max(pd.1) < tlo || pc.1.min(pd.1) > thi {
+                    if pc.1.max(pd.1) < tlo - self.eps || pc.1.min(pd.1) > thi + self.eps {
                         continue;
                     }
                     // Vertices lying inside the other edge.
