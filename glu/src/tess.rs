@@ -1050,9 +1050,8 @@ fn triangulate(pts: &[Pt], loops: &[Vec<usize>], eps: f64) -> Vec<[Corner; 3]> {
         // already bridged.
         let right = |r: &Vec<Corner>| r.iter().map(|c| pts[c.0].s).fold(f64::NEG_INFINITY, f64::max);
         hole_rings.sort_by(|x, y| right(y).total_cmp(&right(x)));
-        for i in 0..hole_rings.len() {
-            let (done, pending) = hole_rings.split_at(i + 1);
-            ring = bridge(pts, ring, &done[i], pending, eps);
+        for hole in &hole_rings {
+            ring = bridge(pts, ring, hole, loops, eps);
         }
         ear_clip(pts, &ring, eps, &mut tris);
     }
@@ -1093,8 +1092,10 @@ fn in_wedge(p: (f64, f64), o: (f64, f64), n: (f64, f64), d: (f64, f64)) -> bool 
 }
 
 /// Joins a hole to the ring with a bridge (two coincident edges, there and
-/// back) from the hole's rightmost vertex to the nearest visible ring vertex.
-fn bridge(pts: &[Pt], ring: Vec<Corner>, hole: &[Corner], pending: &[Vec<Corner>], eps: f64) -> Vec<Corner> {
+/// back) from the hole's rightmost vertex to the nearest visible ring vertex:
+/// one that crosses no edge of the ring (its bridges included) nor of any
+/// loop — other holes, and islands inside holes.
+fn bridge(pts: &[Pt], ring: Vec<Corner>, hole: &[Corner], loops: &[Vec<usize>], eps: f64) -> Vec<Corner> {
     if hole.is_empty() || ring.is_empty() {
         return ring;
     }
@@ -1106,6 +1107,9 @@ fn bridge(pts: &[Pt], ring: Vec<Corner>, hole: &[Corner], pending: &[Vec<Corner>
         .unwrap_or(0);
     let h = hole[hi].0;
     let ph = pos(pts, h);
+    // A hole that touches itself passes its rightmost vertex more than once:
+    // the bridge must leave from the pass whose corner it leaves into.
+    let passes: Vec<usize> = (0..hole.len()).filter(|&j| hole[j].0 == h).collect();
     let dist = |v: usize| {
         let p = pos(pts, v);
         (p.0 - ph.0).abs() + (p.1 - ph.1).abs()
@@ -1113,16 +1117,19 @@ fn bridge(pts: &[Pt], ring: Vec<Corner>, hole: &[Corner], pending: &[Vec<Corner>
     let mut candidates: Vec<usize> = (0..ring.len()).collect();
     candidates.sort_by(|&x, &y| dist(ring[x].0).total_cmp(&dist(ring[y].0)));
     let n = ring.len();
-    let visible = |i: usize| {
+    let m = hole.len();
+    let ring_ids: Vec<usize> = ring.iter().map(|c| c.0).collect();
+    let visible = |i: usize, j: usize| {
         let o = ring[i].0;
         let po = pos(pts, o);
-        if !in_wedge(pos(pts, ring[(i + n - 1) % n].0), po, pos(pts, ring[(i + 1) % n].0), ph) {
+        if !in_wedge(pos(pts, ring[(i + n - 1) % n].0), po, pos(pts, ring[(i + 1) % n].0), ph)
+            || !in_wedge(pos(pts, hole[(j + m - 1) % m].0), ph, pos(pts, hole[(j + 1) % m].0), po)
+        {
             return false;
         }
-        let rings = std::iter::once(&ring[..]).chain(std::iter::once(hole)).chain(pending.iter().map(|r| &r[..]));
-        for r in rings {
+        for r in std::iter::once(&ring_ids).chain(loops) {
             for k in 0..r.len() {
-                let (x, y) = (r[k].0, r[(k + 1) % r.len()].0);
+                let (x, y) = (r[k], r[(k + 1) % r.len()]);
                 if blocks(pos(pts, x), pos(pts, y), [x, y], po, ph, [o, h], eps) {
                     return false;
                 }
@@ -1130,7 +1137,10 @@ fn bridge(pts: &[Pt], ring: Vec<Corner>, hole: &[Corner], pending: &[Vec<Corner>
         }
         true
     };
-    let i = candidates.iter().copied().find(|&i| visible(i)).unwrap_or(candidates[0]);
+    let (i, hi) = candidates
+        .iter()
+        .find_map(|&i| passes.iter().find(|&&j| visible(i, j)).map(|&j| (i, j)))
+        .unwrap_or((candidates[0], hi));
     let mut out = Vec::with_capacity(ring.len() + hole.len() + 2);
     out.extend_from_slice(&ring[..i]);
     out.push((ring[i].0, false));
