@@ -48,6 +48,8 @@
 //! one ray per edge it took 235 s). Every loop is bounded by a count: no
 //! input may panic or loop forever.
 
+#![forbid(unsafe_code)]
+
 use std::collections::HashMap;
 
 pub const BEGIN: u32 = 100100;
