@@ -160,3 +160,104 @@ fn tessellator_abuse_is_survived() {
     ];
     assert_eq!(out.lines().collect::<Vec<_>>(), expected);
 }
+
+/// One polygon of the `tess_regions` scenario: its input contours and the
+/// triangles a GLU drew (with their orientation).
+struct Drawn {
+    title: String,
+    contours: Vec<Vec<[f64; 2]>>,
+    triangles: Vec<[[f64; 2]; 3]>,
+}
+
+fn parse_regions(text: &str) -> Vec<Drawn> {
+    let mut cases: Vec<Drawn> = Vec::new();
+    let mut mode = 0;
+    let mut verts: Vec<[f64; 2]> = Vec::new();
+    for line in text.lines() {
+        let words: Vec<&str> = line.split(' ').collect();
+        match words[0] {
+            "==" => cases.push(Drawn { title: line.into(), contours: Vec::new(), triangles: Vec::new() }),
+            "contour" => {
+                let n: Vec<f64> = words[1..].iter().map(|w| w.parse().unwrap()).collect();
+                cases.last_mut().unwrap().contours.push(n.chunks(2).map(|p| [p[0], p[1]]).collect());
+            }
+            "begin" => {
+                mode = words[1].parse().unwrap();
+                verts.clear();
+            }
+            "v" => verts.push([words[1].parse().unwrap(), words[2].parse().unwrap()]),
+            "end" => {
+                let tris = &mut cases.last_mut().unwrap().triangles;
+                match mode {
+                    4 => tris.extend(verts.chunks(3).map(|c| [c[0], c[1], c[2]])),
+                    5 => tris.extend((2..verts.len()).map(|i| {
+                        if i % 2 == 0 { [verts[i - 2], verts[i - 1], verts[i]] } else { [verts[i - 1], verts[i - 2], verts[i]] }
+                    })),
+                    6 => tris.extend((2..verts.len()).map(|i| [verts[0], verts[i - 1], verts[i]])),
+                    m => panic!("primitive {m}"),
+                }
+            }
+            _ => panic!("unexpected line `{line}`"),
+        }
+    }
+    cases
+}
+
+fn cross(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+}
+
+fn near_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2], margin: f64) -> bool {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let u = if len2 > 0.0 { (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    (p[0] - a[0] - u * dx).hypot(p[1] - a[1] - u * dy) < margin
+}
+
+/// The general path's triangles are our own, so this compares regions, not
+/// lines: 120 random integer polygons (1–3 contours, many degeneracies; some
+/// on a tilted plane; normals computed, +z and -z) under the five winding
+/// rules. At every sample point away from the edges both GLUs' triangles
+/// cover it the same number of times, and the signed areas agree (SGI rounds
+/// its crossings through float weights: to within 1e-4).
+#[test]
+fn tessellated_regions_match_sgi() {
+    let sgi = parse_regions(&transcript(&sgi_glu(), "tess_regions"));
+    let ours = parse_regions(&transcript(&our_glu(), "tess_regions"));
+    assert_eq!(sgi.len(), 600);
+    assert_eq!(sgi.len(), ours.len());
+    let (mut compared, mut covered) = (0, 0);
+    for (a, b) in sgi.iter().zip(&ours) {
+        assert_eq!(a.title, b.title);
+        let area = |d: &Drawn| d.triangles.iter().map(|t| 0.5 * cross(t[0], t[1], t[2])).sum::<f64>();
+        assert!((area(a) - area(b)).abs() < 1e-4, "{}: signed area {} (SGI) vs {} (ours)", a.title, area(a), area(b));
+        let edges: Vec<([f64; 2], [f64; 2])> = a
+            .triangles
+            .iter()
+            .chain(&b.triangles)
+            .flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])))
+            .chain(a.contours.iter().flat_map(|c| (0..c.len()).map(move |i| (c[i], c[(i + 1) % c.len()]))))
+            .collect();
+        let covers = |d: &Drawn, p: [f64; 2]| {
+            d.triangles
+                .iter()
+                .filter(|t| {
+                    let s = cross(t[0], t[1], t[2]).signum();
+                    s != 0.0 && (0..3).all(|k| s * cross(t[k], t[(k + 1) % 3], p) > 0.0)
+                })
+                .count()
+        };
+        for i in 0..40 {
+            for j in 0..30 {
+                let p = [(i as f64 + 0.3137) * 8.0 / 40.0, (j as f64 + 0.5821) * 6.0 / 30.0];
+                if edges.iter().any(|&(x, y)| near_segment(p, x, y, 1e-4)) {
+                    continue;
+                }
+                assert_eq!(covers(a, p), covers(b, p), "{}: sample {p:?} (SGI vs ours)\n{:?}", a.title, a.contours);
+                compared += 1;
+                covered += (covers(a, p) > 0) as usize;
+            }
+        }
+    }
+    assert!(compared > 500_000 && covered > 50_000, "only {compared} samples compared, {covered} covered");
+}

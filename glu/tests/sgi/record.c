@@ -696,6 +696,75 @@ static void scenario_tess_abuse(void)
     t_delete(t);
 }
 
+/* Regions (compared by sampling in sgi_compare.rs, not line by line: the
+ * triangles differ): every primitive with its vertices' x and y. */
+static GLdouble big_pool[4096][3];
+static int big_used;
+static void cb_begin_xy(GLenum m) { printf("begin %u\n", m); }
+static void cb_vertex_xy(void *p) { const GLdouble *v = p; printf("v %.17g %.17g\n", v[0], v[1]); }
+static void cb_end_xy(void) { printf("end\n"); }
+static void cb_combine_xy(GLdouble c[3], void *d[4], GLfloat w[4], void **out)
+{
+    (void)d; (void)w;
+    GLdouble *v = big_pool[big_used++ % 4096];
+    v[0] = c[0]; v[1] = c[1]; v[2] = c[2];
+    *out = v;
+}
+static void put_big(GLUtesselator *t, double x, double y, double z)
+{
+    GLdouble *v = big_pool[big_used++ % 4096];
+    v[0] = x; v[1] = y; v[2] = z;
+    t_vertex(t, v, v);
+}
+
+static void scenario_tess_regions(void)
+{
+    tess_syms();
+    static const GLenum rules[] = {GLU_TESS_WINDING_ODD, GLU_TESS_WINDING_NONZERO, GLU_TESS_WINDING_POSITIVE,
+                                   GLU_TESS_WINDING_NEGATIVE, GLU_TESS_WINDING_ABS_GEQ_TWO};
+    GLUtesselator *t = t_new();
+    t_callback(t, GLU_TESS_BEGIN, (tess_fn)cb_begin_xy);
+    t_callback(t, GLU_TESS_VERTEX, (tess_fn)cb_vertex_xy);
+    t_callback(t, GLU_TESS_END, (tess_fn)cb_end_xy);
+    t_callback(t, GLU_TESS_COMBINE, (tess_fn)cb_combine_xy);
+    t_callback(t, GLU_TESS_ERROR, (tess_fn)cb_error);
+    unsigned x = 5;
+    for (int k = 0; k < 120; k++) {
+        int contours = 1 + k % 3, tilted = k % 5 == 4;
+        int normal = k % 4; /* computed, +z, -z, computed */
+        int coords[4][12][2], lens[4];
+        for (int c = 0; c < contours; c++) {
+            x = x * 1103515245u + 12345;
+            lens[c] = 3 + (x >> 16) % 9;
+            for (int i = 0; i < lens[c]; i++) {
+                x = x * 1103515245u + 12345; coords[c][i][0] = (x >> 16) % 9;
+                x = x * 1103515245u + 12345; coords[c][i][1] = (x >> 16) % 7;
+            }
+        }
+        for (int r = 0; r < 5; r++) {
+            t_property(t, GLU_TESS_WINDING_RULE, rules[r]);
+            t_normal(t, 0, 0, normal == 1 ? 1 : normal == 2 ? -1 : 0);
+            printf("== case %d rule %d\n", k, r);
+            for (int c = 0; c < contours; c++) {
+                printf("contour");
+                for (int i = 0; i < lens[c]; i++) printf(" %d %d", coords[c][i][0], coords[c][i][1]);
+                printf("\n");
+            }
+            t_begin_polygon(t, NULL);
+            for (int c = 0; c < contours; c++) {
+                t_begin_contour(t);
+                for (int i = 0; i < lens[c]; i++) {
+                    double px = coords[c][i][0], py = coords[c][i][1];
+                    put_big(t, px, py, tilted ? 0.3 * px + 0.2 * py : 0.5);
+                }
+                t_end_contour(t);
+            }
+            t_end_polygon(t);
+        }
+    }
+    t_delete(t);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -711,6 +780,7 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "quadrics")) scenario_quadrics();
     else if (!strcmp(s, "tess")) scenario_tess();
     else if (!strcmp(s, "tess_abuse")) scenario_tess_abuse();
+    else if (!strcmp(s, "tess_regions")) scenario_tess_regions();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
