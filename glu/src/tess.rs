@@ -33,7 +33,8 @@
 //!    GL_TRIANGLES primitive (edge flags, when asked, only where they change,
 //!    as SGI) or one GL_LINE_LOOP per loop. The triangles are not SGI's (SGI
 //!    makes fans and strips of monotone pieces) but cover the same region;
-//!    tests/tess_region.rs checks the region, not the triangles.
+//!    tests/tess_region.rs checks the region, not the triangles, and
+//!    tests/sgi_compare.rs samples it against SGI's for random polygons.
 //!
 //! Rounding: points a crossing makes within a 1e-10 part of the extent of
 //! an existing point are that point, and a point that close to an edge is on
