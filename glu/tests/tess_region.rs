@@ -9,12 +9,15 @@
 
 use GLU::tess::*;
 
+type Primitive = (u32, Vec<(usize, Option<bool>)>);
+
 /// Records the output; vertex data are 1-based indices into `pts`
 /// (0 is NULL), combined vertices are appended.
 #[derive(Default)]
 struct Rec {
     pts: Vec<[f64; 3]>,
-    prims: Vec<(u32, Vec<(usize, Option<bool>)>)>,
+    /// Primitives: mode, then each vertex with the edge flag current at it.
+    prims: Vec<Primitive>,
     errors: Vec<u32>,
     combines: Vec<([usize; 4], [f32; 4])>,
     refuse_combine: bool,
@@ -232,7 +235,7 @@ fn star_under_each_winding_rule() {
         for (_, w) in &rec.combines {
             assert!((w.iter().sum::<f32>() - 1.0).abs() < 1e-6, "weights {w:?} do not sum to 1");
         }
-        let got = check_region(&format!("star {rule:?}"), &[s.clone()], rule, &rec, 1.0, 60);
+        let got = check_region(&format!("star {rule:?}"), std::slice::from_ref(&s), rule, &rec, 1.0, 60);
         let want = match rule {
             Winding::Odd => points,
             Winding::NonZero | Winding::Positive => points + center,
@@ -243,7 +246,7 @@ fn star_under_each_winding_rule() {
     }
     // With the normal pointing away (-z) the windings are negative.
     let rec = run(&[xy(&s)], &Setup { rule: Winding::Negative, normal: [0.0, 0.0, -1.0], ..PLAIN });
-    let got = check_region("star NEGATIVE, normal -z", &[s.clone()], Winding::Negative, &rec, -1.0, 60);
+    let got = check_region("star NEGATIVE, normal -z", std::slice::from_ref(&s), Winding::Negative, &rec, -1.0, 60);
     assert!(close(got, points + center));
     let rec = run(&[xy(&s)], &Setup { rule: Winding::Positive, normal: [0.0, 0.0, -1.0], ..PLAIN });
     assert!(triangles(&rec).is_empty(), "POSITIVE with the normal reversed selects nothing");
@@ -280,7 +283,7 @@ fn square_with_a_hole() {
         assert!(close(got, want), "{rule:?}: {got}");
     }
     // Boundary only: two loops, the outer counter-clockwise, the hole clockwise.
-    let c = vec![outer, tri_hole];
+    let c = [outer, tri_hole];
     let rec = run(&c.iter().map(|c| xy(c)).collect::<Vec<_>>(), &Setup { boundary_only: true, ..PLAIN });
     assert_eq!(rec.prims.len(), 2);
     let mut areas: Vec<f64> = rec
@@ -375,13 +378,13 @@ fn collinear_points_duplicates_and_concave_contours() {
     // computed normal so that the area is positive).
     let cw = reversed(comb.clone());
     let rec = run(&[xy(&cw)], &Setup { rule: Winding::Positive, ..PLAIN });
-    let got = check_region("comb clockwise", &[cw.clone()], Winding::Positive, &rec, -1.0, 80);
+    let got = check_region("comb clockwise", std::slice::from_ref(&cw), Winding::Positive, &rec, -1.0, 80);
     assert!(close(got, exact));
 }
 
 #[test]
 fn edge_flags_mark_the_boundary() {
-    let c = vec![square(0.0, 0.0, 4.0, 3.0), vec![[1.0, 1.0], [2.0, 2.0], [3.0, 1.0]]];
+    let c = [square(0.0, 0.0, 4.0, 3.0), vec![[1.0, 1.0], [2.0, 2.0], [3.0, 1.0]]];
     let cc: Vec<_> = c.iter().map(|c| xy(c)).collect();
     let on_boundary = |a: [f64; 2], b: [f64; 2]| {
         c.iter().any(|l| {
@@ -492,7 +495,7 @@ fn hostile_input_never_panics() {
     // NaN: reported, the vertex dropped; the rest tessellates.
     let rec = run(&[vec![[0.0, 0.0, 0.0], [nan, 1.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]]], &PLAIN);
     assert_eq!(rec.errors, [COORD_TOO_LARGE]);
-    assert_eq!(triangles(&rec).iter().map(|t| area(t)).sum::<f64>(), 1.0);
+    assert_eq!(triangles(&rec).iter().map(area).sum::<f64>(), 1.0);
     // Infinities and huge values: clamped to ±GLU_TESS_MAX_COORD, reported.
     let rec = run(&[vec![[-inf, -inf, 0.0], [inf, -1e300, 0.0], [1e300, inf, 0.0], [-1e151, 1e149, 0.0]]], &PLAIN);
     assert_eq!(rec.errors, [COORD_TOO_LARGE; 4]);
@@ -514,7 +517,7 @@ fn hostile_input_never_panics() {
     let mut rng = Lcg(99);
     let wild = |r: &mut Lcg| match r.next() % 8 {
         0 => 0.0,
-        1 => 1e150 * if r.next() % 2 == 0 { 1.0 } else { -1.0 },
+        1 => 1e150 * if r.next().is_multiple_of(2) { 1.0 } else { -1.0 },
         2 => (r.next() % 5) as f64 * 1e-300,
         3 => (r.next() % 3) as f64,
         4 => f64::from_bits(r.next() << 31 | r.next()) % 1e10,
