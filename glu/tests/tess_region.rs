@@ -596,7 +596,7 @@ fn many_crossings_finish() {
         let rec = run(&[xy(&c)], &Setup { rule, ..PLAIN });
         assert!(rec.errors.is_empty());
         assert!(rec.combines.len() > 10_000, "{} crossings", rec.combines.len());
-        let got = check_region(&format!("{{151/75}} {rule:?}"), &[c.clone()], rule, &rec, 1.0, 40);
+        let got = check_region(&format!("{{151/75}} {rule:?}"), std::slice::from_ref(&c), rule, &rec, 1.0, 40);
         assert!(got > 0.0 && got < std::f64::consts::PI, "{rule:?}: area {got}");
     }
 }
