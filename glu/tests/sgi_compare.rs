@@ -167,6 +167,7 @@ struct Drawn {
     title: String,
     contours: Vec<Vec<[f64; 2]>>,
     triangles: Vec<[[f64; 2]; 3]>,
+    loops: Vec<Vec<[f64; 2]>>,
 }
 
 fn parse_regions(text: &str) -> Vec<Drawn> {
@@ -176,7 +177,7 @@ fn parse_regions(text: &str) -> Vec<Drawn> {
     for line in text.lines() {
         let words: Vec<&str> = line.split(' ').collect();
         match words[0] {
-            "==" => cases.push(Drawn { title: line.into(), contours: Vec::new(), triangles: Vec::new() }),
+            "==" => cases.push(Drawn { title: line.into(), contours: Vec::new(), triangles: Vec::new(), loops: Vec::new() }),
             "contour" => {
                 let n: Vec<f64> = words[1..].iter().map(|w| w.parse().unwrap()).collect();
                 cases.last_mut().unwrap().contours.push(n.chunks(2).map(|p| [p[0], p[1]]).collect());
@@ -187,8 +188,10 @@ fn parse_regions(text: &str) -> Vec<Drawn> {
             }
             "v" => verts.push([words[1].parse().unwrap(), words[2].parse().unwrap()]),
             "end" => {
-                let tris = &mut cases.last_mut().unwrap().triangles;
+                let case = cases.last_mut().unwrap();
+                let tris = &mut case.triangles;
                 match mode {
+                    2 => case.loops.push(verts.clone()),
                     4 => tris.extend(verts.chunks(3).map(|c| [c[0], c[1], c[2]])),
                     5 => tris.extend((2..verts.len()).map(|i| {
                         if i % 2 == 0 { [verts[i - 2], verts[i - 1], verts[i]] } else { [verts[i - 1], verts[i - 2], verts[i]] }
@@ -219,16 +222,23 @@ fn near_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2], margin: f64) -> bool {
 /// on a tilted plane; normals computed, +z and -z) under the five winding
 /// rules. At every sample point away from the edges both GLUs' triangles
 /// cover it the same number of times, and the signed areas agree (SGI rounds
-/// its crossings through float weights: to within 1e-4).
+/// its crossings through float weights: to within 1e-4). With BOUNDARY_ONLY
+/// the loops enclose the same signed area (not always the same length: SGI
+/// sometimes adds a loop that runs along an edge and back, area 0).
 #[test]
 fn tessellated_regions_match_sgi() {
     let sgi = parse_regions(&transcript(&sgi_glu(), "tess_regions"));
     let ours = parse_regions(&transcript(&our_glu(), "tess_regions"));
-    assert_eq!(sgi.len(), 600);
+    assert_eq!(sgi.len(), 1200);
     assert_eq!(sgi.len(), ours.len());
-    let (mut compared, mut covered) = (0, 0);
+    let (mut compared, mut covered, mut loops) = (0, 0, 0);
     for (a, b) in sgi.iter().zip(&ours) {
         assert_eq!(a.title, b.title);
+        let shoelace = |d: &Drawn| {
+            d.loops.iter().map(|l| (0..l.len()).map(|i| 0.5 * cross([0.0; 2], l[i], l[(i + 1) % l.len()])).sum::<f64>()).sum::<f64>()
+        };
+        assert!((shoelace(a) - shoelace(b)).abs() < 1e-4, "{}: loops enclose {} (SGI) vs {}", a.title, shoelace(a), shoelace(b));
+        loops += a.loops.len();
         let area = |d: &Drawn| d.triangles.iter().map(|t| 0.5 * cross(t[0], t[1], t[2])).sum::<f64>();
         assert!((area(a) - area(b)).abs() < 1e-4, "{}: signed area {} (SGI) vs {} (ours)", a.title, area(a), area(b));
         let edges: Vec<([f64; 2], [f64; 2])> = a
@@ -260,4 +270,5 @@ fn tessellated_regions_match_sgi() {
         }
     }
     assert!(compared > 500_000 && covered > 50_000, "only {compared} samples compared, {covered} covered");
+    assert!(loops > 200, "only {loops} boundary loops");
 }

@@ -741,10 +741,11 @@ static void scenario_tess_regions(void)
                 x = x * 1103515245u + 12345; coords[c][i][1] = (x >> 16) % 7;
             }
         }
-        for (int r = 0; r < 5; r++) {
-            t_property(t, GLU_TESS_WINDING_RULE, rules[r]);
+        for (int r = 0; r < 10; r++) {
+            t_property(t, GLU_TESS_WINDING_RULE, rules[r % 5]);
+            t_property(t, GLU_TESS_BOUNDARY_ONLY, r >= 5);
             t_normal(t, 0, 0, normal == 1 ? 1 : normal == 2 ? -1 : 0);
-            printf("== case %d rule %d\n", k, r);
+            printf("== case %d rule %d boundary %d\n", k, r % 5, r >= 5);
             for (int c = 0; c < contours; c++) {
                 printf("contour");
                 for (int i = 0; i < lens[c]; i++) printf(" %d %d", coords[c][i][0], coords[c][i][1]);
