@@ -43,11 +43,13 @@
 //!
 //! Costs: crossings are found pairwise with a sort-and-sweep on the s
 //! extent; winding numbers walk the faces once and cast one O(n) ray per
-//! connected piece; ear clipping is O(n²) per face. Measured (release): a
-//! 10 000-vertex contour 0.33 s, 3000 vertices with a hole 60 ms, the star
+//! connected piece; ear clipping is O(n²) per face. Measured (release, on
+//! the shared 2-core machine, so noisy): a 10 000-vertex contour 0.3–0.6 s,
+//! 3000 vertices with a hole 20–60 ms, 2000 with 100 holes 0.2 s, the star
 //! polygon {501/250} (125 000 crossings) 3 s (when winding numbers came from
-//! one ray per edge it took 235 s). Every loop is bounded by a count: no
-//! input may panic or loop forever.
+//! one ray per edge it took 235 s). Output grows with the crossings (n² for
+//! such stars), memory too. Every loop is bounded by a count: no input may
+//! panic or loop forever.
 
 #![forbid(unsafe_code)]
 
