@@ -49,6 +49,7 @@ fn recorder() -> &'static Path {
             .arg(root.join("tests/sgi/record.c"))
             .arg("-o")
             .arg(&out)
+            .arg("-lm")
             .status()
             .expect("run the C compiler");
         assert!(status.success(), "compiling tests/sgi/record.c failed");
@@ -134,4 +135,140 @@ fn mipmap_and_scaling_errors_are_reported_not_crashed() {
     ];
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines, expected, "our GLU's answers to bad arguments");
+}
+
+/// Tessellation where SGI's output is defined by its fast path: single
+/// convex contours (both orientations, every winding rule, user and computed
+/// normals, four planes, boundary-only), degenerate contours, huge
+/// coordinates, the _DATA callbacks, and every error sequence (calls out of
+/// order, bad enums and values, gluDeleteTess inside a contour).
+#[test]
+fn tessellation_fan_path_and_errors_match_sgi() {
+    compare("tess");
+}
+
+/// Null tessellators, null coordinates and value pointers are ignored (SGI's
+/// GLU would crash), and a vertex callback may start and finish another
+/// polygon on the same tessellator: the nested polygon comes out whole, in
+/// the middle of the outer one.
+#[test]
+fn tessellator_abuse_is_survived() {
+    let out = transcript(&our_glu(), "tess_abuse");
+    let expected = [
+        "null tess 5", "begin 0x4", "  vertex 0 depth 0", "begin 0x4", "  vertex 3 depth 1", "  vertex 4 depth 2",
+        "  vertex 5 depth 3", "end", "  vertex 1 depth 4", "  vertex 2 depth 5", "end", "reentered",
+    ];
+    assert_eq!(out.lines().collect::<Vec<_>>(), expected);
+}
+
+/// One polygon of the `tess_regions` scenario: its input contours and the
+/// triangles a GLU drew (with their orientation).
+struct Drawn {
+    title: String,
+    contours: Vec<Vec<[f64; 2]>>,
+    triangles: Vec<[[f64; 2]; 3]>,
+    loops: Vec<Vec<[f64; 2]>>,
+}
+
+fn parse_regions(text: &str) -> Vec<Drawn> {
+    let mut cases: Vec<Drawn> = Vec::new();
+    let mut mode = 0;
+    let mut verts: Vec<[f64; 2]> = Vec::new();
+    for line in text.lines() {
+        let words: Vec<&str> = line.split(' ').collect();
+        match words[0] {
+            "==" => cases.push(Drawn { title: line.into(), contours: Vec::new(), triangles: Vec::new(), loops: Vec::new() }),
+            "contour" => {
+                let n: Vec<f64> = words[1..].iter().map(|w| w.parse().unwrap()).collect();
+                cases.last_mut().unwrap().contours.push(n.chunks(2).map(|p| [p[0], p[1]]).collect());
+            }
+            "begin" => {
+                mode = words[1].parse().unwrap();
+                verts.clear();
+            }
+            "v" => verts.push([words[1].parse().unwrap(), words[2].parse().unwrap()]),
+            "end" => {
+                let case = cases.last_mut().unwrap();
+                let tris = &mut case.triangles;
+                match mode {
+                    2 => case.loops.push(verts.clone()),
+                    4 => tris.extend(verts.chunks(3).map(|c| [c[0], c[1], c[2]])),
+                    5 => tris.extend((2..verts.len()).map(|i| {
+                        if i % 2 == 0 { [verts[i - 2], verts[i - 1], verts[i]] } else { [verts[i - 1], verts[i - 2], verts[i]] }
+                    })),
+                    6 => tris.extend((2..verts.len()).map(|i| [verts[0], verts[i - 1], verts[i]])),
+                    m => panic!("primitive {m}"),
+                }
+            }
+            _ => panic!("unexpected line `{line}`"),
+        }
+    }
+    cases
+}
+
+fn cross(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+}
+
+fn near_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2], margin: f64) -> bool {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let u = if len2 > 0.0 { (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    (p[0] - a[0] - u * dx).hypot(p[1] - a[1] - u * dy) < margin
+}
+
+/// The general path's triangles are our own, so this compares regions, not
+/// lines: 120 random integer polygons (1–3 contours, many degeneracies; some
+/// on a tilted plane; normals computed, +z and -z) under the five winding
+/// rules. At every sample point away from the edges both GLUs' triangles
+/// cover it the same number of times, and the signed areas agree (SGI rounds
+/// its crossings through float weights: to within 1e-4). With BOUNDARY_ONLY
+/// the loops enclose the same signed area (not always the same length: SGI
+/// sometimes adds a loop that runs along an edge and back, area 0).
+#[test]
+fn tessellated_regions_match_sgi() {
+    let sgi = parse_regions(&transcript(&sgi_glu(), "tess_regions"));
+    let ours = parse_regions(&transcript(&our_glu(), "tess_regions"));
+    assert_eq!(sgi.len(), 1200);
+    assert_eq!(sgi.len(), ours.len());
+    let (mut compared, mut covered, mut loops) = (0, 0, 0);
+    for (a, b) in sgi.iter().zip(&ours) {
+        assert_eq!(a.title, b.title);
+        let shoelace = |d: &Drawn| {
+            d.loops.iter().map(|l| (0..l.len()).map(|i| 0.5 * cross([0.0; 2], l[i], l[(i + 1) % l.len()])).sum::<f64>()).sum::<f64>()
+        };
+        assert!((shoelace(a) - shoelace(b)).abs() < 1e-4, "{}: loops enclose {} (SGI) vs {}", a.title, shoelace(a), shoelace(b));
+        loops += a.loops.len();
+        let area = |d: &Drawn| d.triangles.iter().map(|t| 0.5 * cross(t[0], t[1], t[2])).sum::<f64>();
+        assert!((area(a) - area(b)).abs() < 1e-4, "{}: signed area {} (SGI) vs {} (ours)", a.title, area(a), area(b));
+        let edges: Vec<([f64; 2], [f64; 2])> = a
+            .triangles
+            .iter()
+            .chain(&b.triangles)
+            .flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])))
+            .chain(a.contours.iter().flat_map(|c| (0..c.len()).map(move |i| (c[i], c[(i + 1) % c.len()]))))
+            .collect();
+        let covers = |d: &Drawn, p: [f64; 2]| {
+            d.triangles
+                .iter()
+                .filter(|t| {
+                    let s = cross(t[0], t[1], t[2]).signum();
+                    s != 0.0 && (0..3).all(|k| s * cross(t[k], t[(k + 1) % 3], p) > 0.0)
+                })
+                .count()
+        };
+        for i in 0..40 {
+            for j in 0..30 {
+                let p = [(i as f64 + 0.3137) * 8.0 / 40.0, (j as f64 + 0.5821) * 6.0 / 30.0];
+                if edges.iter().any(|&(x, y)| near_segment(p, x, y, 1e-4)) {
+                    continue;
+                }
+                assert_eq!(covers(a, p), covers(b, p), "{}: sample {p:?} (SGI vs ours)\n{:?}", a.title, a.contours);
+                compared += 1;
+                covered += (covers(a, p) > 0) as usize;
+            }
+        }
+    }
+    assert!(compared > 500_000 && covered > 50_000, "only {compared} samples compared, {covered} covered");
+    assert!(loops > 200, "only {loops} boundary loops");
 }
