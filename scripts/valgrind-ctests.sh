@@ -7,12 +7,13 @@
 # it suppresses (a per-thread handle, made once), and why.
 #
 # Usage: scripts/valgrind-ctests.sh [name-filter]
-# Builds the cdylib in the dev profile first (cargo build -p fixedgl).
+# Builds the cdylib and our libGLU (c-tests/glu/ dlopen it beside the
+# cdylib) in the dev profile first.
 set -eu
 cd "$(dirname "$0")/.."
 filter="${1:-}"
 command -v valgrind >/dev/null || { echo "valgrind is not installed (apt-get install valgrind)"; exit 2; }
-cargo build -q -p fixedgl
+cargo build -q -p fixedgl -p fixedgl-glu
 lib=target/debug
 out=target/valgrind
 mkdir -p "$out/lib"
