@@ -17,6 +17,8 @@
 
 use crate::consts::*;
 use crate::error::{GlError, GlResult};
+use crate::fragment::SPAN_MAX;
+use crate::texture::bilinear::SpanTexels;
 use crate::texture::BaseFormat;
 
 /// GL_TEXTURE_ENV_MODE.
@@ -487,6 +489,35 @@ pub fn fixed_fragment(rgb: RgbOp, alpha: AlphaOp, cc: &[f32; 4], cf: [f32; 4], c
         AlphaOp::Blend => cf[3] * (1.0 - ct[3]) + cc[3] * ct[3],
     };
     out
+}
+
+/// [`fixed_fragment`] over the first `lanes` fragments of a span, channel
+/// by channel so each loop vectorizes (the same operations, so the same
+/// numbers): `color` is the span's colour (R, G, B, A arrays), `tex` the
+/// unit's texels.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+pub fn fixed_span(rgb: RgbOp, alpha: AlphaOp, cc: &[f32; 4], color: &mut [[f32; SPAN_MAX]; 4], tex: &SpanTexels, lanes: usize) {
+    let n = lanes.min(SPAN_MAX);
+    let ta = &tex[3];
+    for ch in 0..3 {
+        let (c, t, k) = (&mut color[ch], &tex[ch], cc[ch]);
+        match rgb {
+            RgbOp::Keep => {}
+            RgbOp::Modulate => (0..n).for_each(|i| c[i] *= t[i]),
+            RgbOp::Replace => c[..n].copy_from_slice(&t[..n]),
+            RgbOp::Add => (0..n).for_each(|i| c[i] = (c[i] + t[i]).min(1.0)),
+            RgbOp::Blend => (0..n).for_each(|i| c[i] = c[i] * (1.0 - t[i]) + k * t[i]),
+            RgbOp::Decal => (0..n).for_each(|i| c[i] = c[i] * (1.0 - ta[i]) + t[i] * ta[i]),
+        }
+    }
+    let (c, k) = (&mut color[3], cc[3]);
+    match alpha {
+        AlphaOp::Keep => {}
+        AlphaOp::Modulate => (0..n).for_each(|i| c[i] *= ta[i]),
+        AlphaOp::Replace => c[..n].copy_from_slice(&ta[..n]),
+        AlphaOp::Add => (0..n).for_each(|i| c[i] = (c[i] + ta[i]).min(1.0)),
+        AlphaOp::Blend => (0..n).for_each(|i| c[i] = c[i] * (1.0 - ta[i]) + k * ta[i]),
+    }
 }
 
 #[cfg(test)]

@@ -12,6 +12,7 @@
 //!   fragment's interpolated coordinates. Out: the textured colour, before the
 //!   secondary colour is added and before fog.
 
+pub mod bilinear;
 pub mod env;
 pub mod get;
 pub mod image;

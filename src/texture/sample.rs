@@ -22,7 +22,9 @@
 //! NaN and infinite coordinates give some texel of the image (never an
 //! index outside it): every float is clamped before it becomes an integer.
 
+use crate::fragment::SPAN_MAX;
 use crate::state::texture::TextureTarget;
+use crate::texture::bilinear::{self, SpanLevels, SpanTexels};
 use crate::texture::TexImage;
 
 /// GL_TEXTURE_WRAP_S/T/R.
@@ -354,34 +356,10 @@ fn wrap_index(i: i32, n: i32) -> i32 {
 /// (NaN to −2²²), the 1.5·2²³ magic number in f32, bit casts.
 #[inline(always)]
 #[expect(clippy::manual_clamp, reason = "f32::clamp keeps NaN; max/min map it to the lower bound")]
-fn round_index(x: f32) -> i32 {
+pub(crate) fn round_index(x: f32) -> i32 {
     const MAGIC: f32 = 12_582_912.0;
     let xc = x.max(-4_194_304.0).min(4_194_304.0);
     (xc + MAGIC).to_bits() as i32 - MAGIC.to_bits() as i32
-}
-
-/// [`wrap_linear_fixed`] over a run of coordinates on a power-of-two axis
-/// of size `n`: texel indices i0, i1 and the 8-bit weight of i1.
-#[inline(always)]
-fn axis_fixed(wrap: Wrap, s: &[f32], n: i32, idx: &mut [[i32; crate::fragment::SPAN_MAX]; 2], weight: &mut [i32]) {
-    let nf = n as f32;
-    for (i, &s) in s.iter().enumerate() {
-        let u = if wrap == Wrap::Repeat {
-            (s - floor_index(s) as f32) * nf
-        } else {
-            s.max(-2.0 / nf).min(1.0 + 2.0 / nf) * nf
-        };
-        let fixed = round_index(u * 256.0) - 128;
-        let i0 = fixed >> 8;
-        weight[i] = fixed & 0xff;
-        if wrap == Wrap::Repeat {
-            idx[0][i] = i0 & (n - 1);
-            idx[1][i] = (i0 + 1) & (n - 1);
-        } else {
-            idx[0][i] = i0.max(0).min(n - 1);
-            idx[1][i] = (i0 + 1).max(0).min(n - 1);
-        }
-    }
 }
 
 /// llvmpipe's 8-bit lerp: a + ⌊(w·(b − a) + 128) / 256⌋ (measured,
@@ -621,59 +599,54 @@ impl Sampler {
         self.levels[0][self.params.base_level].as_ref().expect("base level checked at construction")
     }
 
-    fn level(&self, face: usize, level: usize) -> Option<&Level> {
+    pub(crate) fn level(&self, face: usize, level: usize) -> Option<&Level> {
         self.levels.get(face)?.get(level)?.as_ref()
     }
 
     /// LINEAR on the base level of a 2D texture in 8-bit fixed point (REPEAT
-    /// or CLAMP_TO_EDGE on both axes), for a run of at most `SPAN_MAX`
-    /// fragments: the arithmetic of [`Sampler::sample`] in three passes
-    /// (fixed-point coordinates, the gather of four packed texels, the
-    /// lerps per channel) so the first and the last vectorize. Sizes that are
-    /// not powers of two take the per-fragment path.
-    pub fn bilinear_fixed_2d(&self, s: &[f32], t: &[f32], out: &mut [[f32; 4]]) {
-        const N: usize = crate::fragment::SPAN_MAX;
-        let level = self.base_level();
-        let [w, h, _] = level.size;
-        let len = s.len().min(t.len()).min(out.len()).min(N);
+    /// or CLAMP_TO_EDGE on both axes) for the first `len` fragments of a
+    /// span: [`bilinear::bilinear_span`] on one level. Sizes that are not
+    /// powers of two take the per-fragment path.
+    pub fn bilinear_fixed_2d(&self, s: &[f32; SPAN_MAX], t: &[f32; SPAN_MAX], len: usize, out: &mut SpanTexels) {
+        let [w, h, _] = self.base_level().size;
+        let len = len.min(SPAN_MAX);
         if w & (w - 1) != 0 || h & (h - 1) != 0 {
             for i in 0..len {
-                out[i] = self.sample(0, [s[i], t[i], 0.0], LevelChoice::Magnify);
+                let c = self.sample(0, [s[i], t[i], 0.0], LevelChoice::Magnify);
+                for ch in 0..4 {
+                    out[ch][i] = c[ch];
+                }
             }
             return;
         }
-        let mut packed = [0u32; N];
-        bilinear_packed(level, self.params.wrap, &s[..len], &t[..len], &mut packed[..len]);
-        for ch in 0..4 {
-            let shift = 8 * ch as u32;
-            for i in 0..len {
-                out[i][ch] = ((packed[i] >> shift) & 0xff) as f32 * (1.0 / 255.0);
-            }
-        }
+        let mut levels = SpanLevels::default();
+        levels.first.fill(self.params.base_level as u32);
+        levels.second.fill(self.params.base_level as u32);
+        bilinear::bilinear_span(self, s, t, len, &levels, out);
     }
 
-    /// Whether [`Sampler::bilinear_fixed_2d_levels`] may sample this
-    /// texture: a 2D texture filtered LINEAR both ways (mipmapped or not) in
-    /// 8-bit fixed point, whose levels from the base to q all exist with
-    /// power-of-two sizes.
+    /// Whether [`bilinear::bilinear_span`] may sample this texture: a 2D
+    /// texture filtered LINEAR both ways (mipmapped or not) in 8-bit fixed
+    /// point, whose levels from the base to q (the base alone without
+    /// mipmaps) exist with power-of-two sizes max(base size >> k, 1) and the
+    /// base level's border (as for a complete texture).
     pub fn bilinear_levels_apply(&self) -> bool {
         let p = &self.params;
-        let pot = |n: i32| n & (n - 1) == 0;
+        let base = self.base_level();
+        let pot = |n: i32| n > 0 && n & (n - 1) == 0;
+        let last = if p.mip == MipFilter::None { p.base_level } else { p.max_level };
         self.target == TextureTarget::Tex2D
             && self.fixed_point
             && p.mag == Filter::Linear
             && p.min == Filter::Linear
-            && (p.base_level..=p.max_level).all(|l| self.level(0, l).is_some_and(|l| pot(l.size[0]) && pot(l.size[1])))
-    }
-
-    /// LINEAR within a level and, between two levels, llvmpipe's 8-bit lerp
-    /// with the weight `picks[i].weight` (0 for one level): the arithmetic of
-    /// [`Sampler::sample`] for the choices `picks` stands for, over a run of
-    /// fragments, in passes over the run as [`Sampler::bilinear_fixed_2d`]
-    /// (each fragment may use other levels than its neighbours). Only when
-    /// [`Sampler::bilinear_levels_apply`].
-    pub fn bilinear_fixed_2d_levels(&self, s: &[f32], t: &[f32], picks: &[LevelPick], out: &mut [[f32; 4]]) {
-        bilinear_levels(self, s, t, picks, out)
+            && pot(base.size[0])
+            && pot(base.size[1])
+            && (p.base_level..=last).all(|l| {
+                let k = (l - p.base_level) as u32;
+                self.level(0, l).is_some_and(|lv| {
+                    lv.size[0] == (base.size[0] >> k.min(31)).max(1) && lv.size[1] == (base.size[1] >> k.min(31)).max(1) && lv.border == base.border
+                })
+            })
     }
 
     /// The filtered colour at `coord` (s, t, r after any division by q, or
@@ -752,72 +725,6 @@ pub fn cube_face_coords(face: usize, r: [f32; 3]) -> [f32; 3] {
 mod tests {
     use super::*;
     use crate::texture::BaseFormat;
-
-    #[test]
-    fn the_span_bilinear_equals_the_per_fragment_one() {
-        let texels: Vec<[u8; 4]> = (0..64u32).map(|i| [(i * 37 % 256) as u8, (i * 11 % 256) as u8, (255 - i * 3) as u8, (i * 90 % 256) as u8]).collect();
-        let faces = vec![vec![Some(TexImage::new(8, 8, 1, 0, 0, BaseFormat::Rgba, texels))]];
-        for wrap in [Wrap::Repeat, Wrap::ClampToEdge] {
-            let params = SamplerParams { min: Filter::Linear, mag: Filter::Linear, mip: MipFilter::None, wrap: [wrap; 3], ..SamplerParams::default() };
-            let sampler = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
-            let s: Vec<f32> = (0..64).map(|i| -1.3 + i as f32 * 0.0571).chain([f32::NAN, 1e30, -1e30, 0.0]).collect();
-            let t: Vec<f32> = (0..68).map(|i| 2.1 - i as f32 * 0.043).collect();
-            for chunk in 0..2 {
-                let r = chunk * 34..chunk * 34 + 34;
-                let mut out = vec![[0.0f32; 4]; 34];
-                sampler.bilinear_fixed_2d(&s[r.clone()], &t[r.clone()], &mut out);
-                for (k, i) in r.enumerate() {
-                    if s[i].is_finite() && s[i].abs() < 1e6 {
-                        assert_eq!(out[k], sampler.sample(0, [s[i], t[i], 0.0], LevelChoice::Magnify), "{wrap:?} s={} t={}", s[i], t[i]);
-                    }
-                    assert!(out[k].iter().all(|c| (0.0..=1.0).contains(c)));
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn the_span_path_over_levels_equals_the_per_fragment_one() {
-        // A 16 × 8 texture with all its levels (16×8 … 1×1), texels from a hash.
-        let texel = |i: usize, l: usize| {
-            let h = (i as u32 + 1).wrapping_mul(2_654_435_761).wrapping_add(l as u32 * 97);
-            [(h >> 24) as u8, (h >> 16) as u8, (h >> 8) as u8, h as u8]
-        };
-        let mut levels = vec![];
-        let (mut w, mut h) = (16, 8);
-        for l in 0.. {
-            levels.push(Some(image(w, h, (0..w * h).map(|i| texel(i, l)).collect())));
-            if w == 1 && h == 1 {
-                break;
-            }
-            (w, h) = ((w / 2).max(1), (h / 2).max(1));
-        }
-        let faces = vec![levels];
-        for wrap in [Wrap::Repeat, Wrap::ClampToEdge] {
-            for mip in [MipFilter::None, MipFilter::Nearest, MipFilter::Linear] {
-                let params = SamplerParams { min: Filter::Linear, mag: Filter::Linear, mip, wrap: [wrap; 3], ..SamplerParams::default() };
-                let sampler = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
-                assert!(sampler.bilinear_levels_apply());
-                let n = 64;
-                let s: Vec<f32> = (0..n).map(|i| -1.3 + i as f32 * 0.0571).collect();
-                let t: Vec<f32> = (0..n).map(|i| 2.1 - i as f32 * 0.043).collect();
-                // λ from below the switch to beyond the last level, fractions included.
-                let choices: Vec<LevelChoice> = (0..n).map(|i| choose_levels(&sampler.params, -0.7 + i as f32 * 0.093)).collect();
-                let picks: Vec<LevelPick> = choices.iter().map(|&c| LevelPick::new(&sampler.params, c)).collect();
-                let mut out = vec![[0.0f32; 4]; n];
-                sampler.bilinear_fixed_2d_levels(&s, &t, &picks, &mut out);
-                for i in 0..n {
-                    assert_eq!(out[i], sampler.sample(0, [s[i], t[i], 0.0], choices[i]), "{wrap:?} {mip:?} {:?} s={} t={}", choices[i], s[i], t[i]);
-                }
-                if mip == MipFilter::Linear {
-                    assert!(choices.iter().any(|c| matches!(c, LevelChoice::Two(_, _, w) if *w > 0.1)));
-                }
-            }
-        }
-        // A nearest magnification filter is not this path's.
-        let params = SamplerParams { min: Filter::Linear, mag: Filter::Nearest, ..SamplerParams::default() };
-        assert!(!Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap().bilinear_levels_apply());
-    }
 
     fn image(w: usize, h: usize, texels: Vec<[u8; 4]>) -> TexImage {
         TexImage::new(w, h, 1, 0, 0, BaseFormat::Rgba, texels)
@@ -982,104 +889,5 @@ mod tests {
         let s = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
         assert_eq!(s.sample(0, [-0.2, 0.5, 0.0], LevelChoice::Magnify), [1.0; 4]);
         assert_eq!(s.sample(0, [f32::NAN, f32::INFINITY, 0.0], LevelChoice::Magnify).len(), 4);
-    }
-}
-
-/// The levels one fragment samples and the 8-bit weight of the second
-/// (a [`LevelChoice`] resolved for [`Sampler::bilinear_fixed_2d_levels`]).
-#[derive(Copy, Clone, Debug, Default, PartialEq)]
-pub struct LevelPick {
-    pub first: usize,
-    pub second: usize,
-    pub weight: i32,
-}
-
-impl LevelPick {
-    /// The levels `choice` names (the base level for magnification), with
-    /// the weight quantized as [`Sampler::sample`] quantizes it.
-    #[inline]
-    pub fn new(p: &SamplerParams, choice: LevelChoice) -> LevelPick {
-        match choice {
-            LevelChoice::Magnify => LevelPick { first: p.base_level, second: p.base_level, weight: 0 },
-            LevelChoice::One(l) => LevelPick { first: l, second: l, weight: 0 },
-            LevelChoice::Two(a, b, w) => LevelPick { first: a, second: b, weight: clamp(w * 256.0, 0.0, 255.0) as i32 },
-        }
-    }
-}
-
-/// [`Sampler::bilinear_fixed_2d_levels`]; compiled for AVX2 as well, where the
-/// per-channel lerps run eight fragments an instruction. Fragments are taken
-/// in runs that sample the same levels (λ changes slowly along a row).
-#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn bilinear_levels(sampler: &Sampler, s: &[f32], t: &[f32], picks: &[LevelPick], out: &mut [[f32; 4]]) {
-    const N: usize = crate::fragment::SPAN_MAX;
-    let len = s.len().min(t.len()).min(picks.len()).min(out.len()).min(N);
-    let levels = &sampler.levels[0];
-    let wrap = sampler.params.wrap;
-    // Both levels' bilinear results, packed RGBA8, then the lerp between them.
-    let mut packed = [[0u32; N]; 2];
-    let mut start = 0;
-    while start < len {
-        let (first, second) = (picks[start].first, picks[start].second);
-        let mut end = start + 1;
-        while end < len && (picks[end].first, picks[end].second) == (first, second) {
-            end += 1;
-        }
-        let run = start..end;
-        if let Some(Some(level)) = levels.get(first) {
-            bilinear_packed(level, wrap, &s[run.clone()], &t[run.clone()], &mut packed[0][run.clone()]);
-        }
-        if second == first {
-            let (a, b) = packed.split_at_mut(1);
-            b[0][run.clone()].copy_from_slice(&a[0][run]);
-        } else if let Some(Some(level)) = levels.get(second) {
-            bilinear_packed(level, wrap, &s[run.clone()], &t[run.clone()], &mut packed[1][run]);
-        }
-        start = end;
-    }
-    for ch in 0..4 {
-        let shift = 8 * ch as u32;
-        for i in 0..len {
-            let a = ((packed[0][i] >> shift) & 0xff) as i32;
-            let b = ((packed[1][i] >> shift) & 0xff) as i32;
-            out[i][ch] = (a + ((picks[i].weight * (b - a) + 128) >> 8)) as f32 * (1.0 / 255.0);
-        }
-    }
-}
-
-/// LINEAR on one power-of-two 2D level in 8-bit fixed point (REPEAT or
-/// CLAMP_TO_EDGE) for at most `SPAN_MAX` fragments, as packed RGBA8: the
-/// arithmetic of [`Sampler::sample`] in three passes (fixed-point
-/// coordinates, the gather of four packed texels, the lerps per channel) so
-/// the first and the last vectorize.
-#[inline(always)]
-fn bilinear_packed(level: &Level, wrap: [Wrap; 3], s: &[f32], t: &[f32], out: &mut [u32]) {
-    const N: usize = crate::fragment::SPAN_MAX;
-    let len = s.len().min(t.len()).min(out.len()).min(N);
-    let [w, h, _] = level.size;
-    let (texels, row, b) = level.raw();
-    let mut x = [[0i32; N]; 2];
-    let mut y = [[0i32; N]; 2];
-    let mut fx = [0i32; N];
-    let mut fy = [0i32; N];
-    axis_fixed(wrap[0], &s[..len], w, &mut x, &mut fx);
-    axis_fixed(wrap[1], &t[..len], h, &mut y, &mut fy);
-    let mut quad = [[0u32; N]; 4];
-    for i in 0..len {
-        for (k, q) in quad.iter_mut().enumerate() {
-            let idx = (y[k >> 1][i] + b) as usize * row + (x[k & 1][i] + b) as usize;
-            q[i] = u32::from_le_bytes(texels.get(idx).copied().unwrap_or([0; 4]));
-        }
-    }
-    out[..len].fill(0);
-    for ch in 0..4 {
-        let shift = 8 * ch as u32;
-        for i in 0..len {
-            let c = |k: usize| ((quad[k][i] >> shift) & 0xff) as i32;
-            let top = c(0) + ((fx[i] * (c(1) - c(0)) + 128) >> 8);
-            let bottom = c(2) + ((fx[i] * (c(3) - c(2)) + 128) >> 8);
-            let v = top + ((fy[i] * (bottom - top) + 128) >> 8);
-            out[i] |= (v as u32 & 0xff) << shift;
-        }
     }
 }

@@ -25,10 +25,11 @@
 use glam::Vec4;
 
 use crate::context::Context;
-use crate::fragment::{Span, SPAN_MAX};
+use crate::fragment::{Span, LANES, SPAN_MAX};
 use crate::raster::triangle::Plane;
 use crate::state::texture::{TextureObject, TextureState, TextureTarget, TextureUnit, MAX_TEXTURE_UNITS};
-use crate::texture::env::{combine_fragment, fixed_fragment, AlphaOp, CombineInputs, EnvOp, RgbOp, Source};
+use crate::texture::bilinear::{self, SpanLevels, SpanTexels, QUADS_MAX};
+use crate::texture::env::{combine_fragment, fixed_fragment, fixed_span, AlphaOp, CombineInputs, EnvOp, RgbOp, Source};
 use crate::texture::sample::{self, Filter, LevelChoice, MipFilter, Sampler, SamplerParams, Wrap};
 use crate::texture::texgen::TexGenDraw;
 use crate::transform::VertexTransform;
@@ -252,36 +253,35 @@ impl Texturing {
         if self.fast_nearest {
             return self.nearest(span);
         }
+        let len = span.len;
         if let [stage] = self.units.as_slice() {
             if let EnvOp::Fixed { rgb, alpha, color } = stage.env {
-                // One unit, a fixed mode: its texels need no buffer.
-                let mut texels = [[0.0f32; 4]; SPAN_MAX];
+                // One unit, a fixed mode: channel by channel over the span.
+                let mut texels = [[0.0f32; SPAN_MAX]; 4];
                 stage.sample_span(span, &mut texels);
-                for (i, texel) in texels.iter().enumerate().take(span.len) {
-                    let c = fixed_fragment(rgb, alpha, &color, span.color(i), *texel);
-                    span.set_color(i, c);
-                }
+                let lanes = len.div_ceil(LANES) * LANES;
+                let colour = span.attrs[attr::COLOR..].first_chunk_mut::<4>().expect("four colour attributes");
+                fixed_span(rgb, alpha, &color, colour, &texels, lanes);
                 return;
             }
         }
-        let len = span.len;
-        let mut texels = [[[0.0f32; 4]; SPAN_MAX]; MAX_TEXTURE_UNITS];
+        let mut texels = [[[0.0f32; SPAN_MAX]; 4]; MAX_TEXTURE_UNITS];
         for stage in &self.units {
             stage.sample_span(span, &mut texels[stage.unit]);
         }
+        let texel = |u: usize, i: usize| -> [f32; 4] { std::array::from_fn(|ch| texels[u][ch][i]) };
         let primary: Option<Box<[[f32; 4]; SPAN_MAX]>> = self.reads_primary.then(|| Box::new(std::array::from_fn(|i| span.color(i))));
         for stage in &self.units {
-            let t = &texels[stage.unit];
             match &stage.env {
                 EnvOp::Fixed { rgb, alpha, color } => {
-                    for (i, texel) in t.iter().enumerate().take(len) {
-                        let c = fixed_fragment(*rgb, *alpha, color, span.color(i), *texel);
+                    for i in 0..len {
+                        let c = fixed_fragment(*rgb, *alpha, color, span.color(i), texel(stage.unit, i));
                         span.set_color(i, c);
                     }
                 }
                 EnvOp::Combine(env) => {
                     for i in 0..len {
-                        let all: [[f32; 4]; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| texels[u][i]);
+                        let all: [[f32; 4]; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| texel(u, i));
                         let previous = span.color(i);
                         let inputs = CombineInputs {
                             previous,
@@ -412,36 +412,27 @@ impl UnitStage {
     }
 
     /// The filtered texels of the span's fragments.
-    fn sample_span(&self, span: &Span, out: &mut [[f32; 4]; SPAN_MAX]) {
+    fn sample_span(&self, span: &Span, out: &mut SpanTexels) {
         let cube = self.sampler.target == TextureTarget::CubeMap;
         let p = &self.sampler.params;
+        let base = attr::TEX + 4 * self.unit;
+        let len = span.len;
         if self.lod == LodMode::None && !cube && !self.projective && self.sampler.dims == 2 && self.sampler.fixed_point && p.mag == Filter::Linear {
-            let base = attr::TEX + 4 * self.unit;
-            let len = span.len;
-            return self.sampler.bilinear_fixed_2d(&span.attrs[base][..len], &span.attrs[base + 1][..len], &mut out[..len]);
+            return self.sampler.bilinear_fixed_2d(&span.attrs[base], &span.attrs[base + 1], len, out);
         }
         if let (LodMode::PerQuad { exact }, false, true) = (self.lod, self.projective, self.bilinear_levels) {
             // λ once per 2×2 quad, then every fragment's levels in passes.
-            let base = attr::TEX + 4 * self.unit;
-            let len = span.len;
-            let mut lambdas = [0.0f32; SPAN_MAX / 2 + 1];
+            let mut lambdas = [0.0f32; QUADS_MAX];
             let first_quad = span.x >> 1;
             let quads = ((span.x + len - 1) >> 1) - first_quad + 1;
-            span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, &mut lambdas[..quads]);
-            let mut quad_picks = [sample::LevelPick::default(); SPAN_MAX / 2 + 1];
-            for (pick, &lambda) in quad_picks.iter_mut().zip(&lambdas[..quads]) {
-                *pick = sample::LevelPick::new(p, sample::choose_levels(p, lambda));
-            }
-            let mut picks = [sample::LevelPick::default(); SPAN_MAX];
-            for (i, slot) in picks.iter_mut().enumerate().take(len) {
-                *slot = quad_picks[((span.x + i) >> 1) - first_quad];
-            }
-            let (s, t) = (&span.attrs[base][..len], &span.attrs[base + 1][..len]);
-            return self.sampler.bilinear_fixed_2d_levels(s, t, &picks[..len], &mut out[..len]);
+            span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, &mut lambdas);
+            let mut levels = SpanLevels::default();
+            bilinear::span_levels(p, &lambdas, span.x & 1, len, &mut levels);
+            return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, &levels, out);
         }
         let mut choice = LevelChoice::Magnify;
         let mut quad = usize::MAX;
-        for (i, texel) in out.iter_mut().enumerate().take(span.len) {
+        for i in 0..len.min(SPAN_MAX) {
             if let LodMode::PerQuad { exact } = self.lod {
                 let x = span.x + i;
                 if x >> 1 != quad {
@@ -451,12 +442,15 @@ impl UnitStage {
                 }
             }
             let c = self.coords(span, i);
-            *texel = if cube {
+            let texel = if cube {
                 let (face, st) = sample::cube_face([c[0], c[1], c[2]]);
                 self.sampler.sample(face, [st[0], st[1], 0.0], choice)
             } else {
                 self.sampler.sample(0, [c[0], c[1], c[2]], choice)
             };
+            for ch in 0..4 {
+                out[ch][i] = texel[ch];
+            }
         }
     }
 }
@@ -465,11 +459,12 @@ impl UnitStage {
 /// `first_quad ..` (quad q holds pixels 2q and 2q + 1) on row `y`, into
 /// `out`: only s and t are evaluated at the corners (r and q do not enter ρ),
 /// in passes over the quads so the f64 plane evaluations vectorize (AVX2
-/// too); the same numbers.
+/// too); the same numbers. The two log2s take separate loops (in one, the
+/// libm call ran for every quad whichever was asked for).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [f32]) {
-    const Q: usize = SPAN_MAX / 2 + 1;
-    let n = quads.min(Q).min(out.len());
+fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [f32; QUADS_MAX]) {
+    const Q: usize = QUADS_MAX;
+    let n = quads.min(Q);
     if !planes.valid {
         out[..n].fill(f32::NEG_INFINITY);
         return;
@@ -488,11 +483,21 @@ fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, q
         }
     }
     let size = stage.sampler.base_size;
+    let mut rho2 = [0.0f32; Q];
     for q in 0..n {
         let d = |a: usize, corner: usize| (st[corner][a][q] - st[0][a][q]) * size[a];
         let (sx, tx, sy, ty) = (d(0, 1), d(1, 1), d(0, 2), d(1, 2));
-        let rho2 = (sx * sx + tx * tx).max(sy * sy + ty * ty);
-        out[q] = sample::adjust_lod(&stage.sampler.params, sample::lod_from_rho2(rho2, exact));
+        rho2[q] = (sx * sx + tx * tx).max(sy * sy + ty * ty);
+    }
+    let params = &stage.sampler.params;
+    if exact {
+        for q in 0..n {
+            out[q] = sample::adjust_lod(params, sample::lod_from_rho2(rho2[q], true));
+        }
+    } else {
+        for q in 0..n {
+            out[q] = sample::adjust_lod(params, sample::lod_from_rho2(rho2[q], false));
+        }
     }
 }
 
@@ -532,17 +537,17 @@ mod tests {
             planes.coords[6] = Plane { c: f(10), dx: f(11), dy: f(12) };
             let (x, y) = (k as usize % 37, k as usize % 23);
             for exact in [true, false] {
-                let mut lambdas = [0.0f32; 3];
+                let mut lambdas = [0.0f32; QUADS_MAX];
                 span_quad_lods_2d(&stage, &planes, x >> 1, 3, y, exact, &mut lambdas);
-                for (q, lambda) in lambdas.iter().enumerate() {
+                for (q, lambda) in lambdas.iter().take(3).enumerate() {
                     assert_eq!(lambda.to_bits(), stage.quad_lod(&planes, x + 2 * q, y, exact).to_bits());
                 }
             }
         }
         planes.valid = false;
         assert_eq!(stage.quad_lod(&planes, 5, 7, true), f32::NEG_INFINITY);
-        let mut lambdas = [0.0f32; 2];
+        let mut lambdas = [0.0f32; QUADS_MAX];
         span_quad_lods_2d(&stage, &planes, 2, 2, 7, true, &mut lambdas);
-        assert_eq!(lambdas, [f32::NEG_INFINITY; 2]);
+        assert_eq!(lambdas[..2], [f32::NEG_INFINITY; 2]);
     }
 }
