@@ -27,31 +27,18 @@
 //! levels, see docs/TEXTURE.md for the figures of this version.
 
 use crate::fragment::{LANES, SPAN_MAX};
-use crate::texture::sample::{floor_index, round_index, Level, MipFilter, Sampler, SamplerParams, Wrap};
+use crate::texture::sample::{floor_index, round_index, MipFilter, Sampler, SamplerParams, Wrap};
 
 const N: usize = SPAN_MAX;
+
+/// Fragments taken together: one AVX2 register of f32 or u32.
+const G: usize = LANES;
 
 /// One quad more than half a span: a span may start on a quad's right pixel.
 pub const QUADS_MAX: usize = SPAN_MAX / 2 + 1;
 
 /// The texels of a span, one array per channel (R, G, B, A), in [0, 1].
 pub type SpanTexels = [[f32; N]; 4];
-
-/// The levels each fragment of a span samples: first and second level
-/// (equal when one level is used) and the 8-bit weight of the second, as
-/// [`Sampler::sample`] quantizes a [`crate::texture::sample::LevelChoice`].
-#[derive(Clone, Debug)]
-pub struct SpanLevels {
-    pub first: [u32; N],
-    pub second: [u32; N],
-    pub weight: [u32; N],
-}
-
-impl Default for SpanLevels {
-    fn default() -> Self {
-        Self { first: [0; N], second: [0; N], weight: [0; N] }
-    }
-}
 
 /// The even (R, B) and odd (G, A) channels of packed RGBA8 texels.
 const LO: u32 = 0x00ff_00ff;
@@ -65,211 +52,227 @@ fn lerp_pair(a: u32, b: u32, w: u32) -> u32 {
     ((a * (256 - w) + b * w + 0x0080_0080) >> 8) & LO
 }
 
-/// The fragments of a span in whole groups of [`LANES`] (lanes past `len`
-/// compute values nothing reads).
+/// Per-fragment λ from the λ of a span's quads (`quad[k]` for quad k of the
+/// span): fragment i is in quad (i + phase) / 2, `phase` being 1 when the
+/// span starts on the right pixel of its first quad.
 #[inline(always)]
-fn lanes_of(len: usize) -> usize {
-    len.div_ceil(LANES).min(N / LANES) * LANES
+pub fn spread_quads(quad: &[f32; QUADS_MAX], phase: usize, out: &mut [f32; N]) {
+    let mut pairs = [0.0f32; 2 * QUADS_MAX];
+    for (k, &l) in quad.iter().enumerate() {
+        pairs[2 * k] = l;
+        pairs[2 * k + 1] = l;
+    }
+    let phase = phase & 1;
+    out.copy_from_slice(&pairs[phase..phase + N]);
 }
 
-/// The levels of `quads` quads from their λ (pass 1, per quad): the level
-/// choice of [`crate::texture::sample::choose_levels`] with the weight
-/// quantized as [`crate::texture::sample::LevelPick`]... as
-/// [`Sampler::sample`] does, in selects so the loop vectorizes.
+/// Pass 1: every fragment's levels from its λ: [`crate::texture::sample::choose_levels`]
+/// with the weight quantized as [`Sampler::sample`] does (⌊fract(λ)·256⌋ in
+/// [0, 255]), in selects so the loops vectorize. `first`, `second` and
+/// `weight` for the first `lanes` fragments.
 #[inline(always)]
 #[expect(clippy::neg_cmp_op_on_partial_ord, reason = "NaN must magnify")]
-fn quad_levels(p: &SamplerParams, lambda: &[f32; QUADS_MAX], quads: usize, out: &mut [[u32; QUADS_MAX]; 3]) {
+fn levels(p: &SamplerParams, lambda: Option<&[f32; N]>, lanes: usize, out: &mut [[u32; N]; 3]) {
     let base = p.base_level as u32;
     let q = p.max_level as u32;
     let switch = p.switch_point();
     let span = (q - base) as f32;
-    let n = quads.min(QUADS_MAX);
-    match p.mip {
+    let n = lanes.min(N);
+    let (lambda, mip) = match lambda {
+        Some(l) => (l, p.mip),
+        None => (&[0.0; N], MipFilter::None),
+    };
+    let [first, second, weight] = out;
+    match mip {
         MipFilter::None => {
-            out[0][..n].fill(base);
-            out[1][..n].fill(base);
-            out[2][..n].fill(0);
+            first[..n].fill(base);
+            second[..n].fill(base);
+            weight[..n].fill(0);
         }
         MipFilter::Nearest => {
-            for k in 0..n {
-                let l = lambda[k];
+            for i in 0..n {
+                let l = lambda[i];
                 // d = 0 if λ ≤ ½, else ⌈λ + ½⌉ − 1 = −⌊−(λ + ½)⌋ − 1, in [0, q − base].
                 let d = if l <= 0.5 { 0 } else { (-floor_index(-(l + 0.5)) - 1).max(0).min((q - base) as i32) };
                 let level = if !(l > switch) { base } else { base + d as u32 };
-                out[0][k] = level;
-                out[1][k] = level;
-                out[2][k] = 0;
+                first[i] = level;
+                second[i] = level;
+                weight[i] = 0;
             }
         }
         MipFilter::Linear => {
-            for k in 0..n {
-                let l = lambda[k];
+            for i in 0..n {
+                let l = lambda[i];
                 let fl = floor_index(l);
-                let first = base.wrapping_add(fl as u32);
-                // ⌊fract(λ)·256⌋ truncated to [0, 255].
+                let d1 = base.wrapping_add(fl as u32);
                 let w = floor_index(((l - fl as f32) * 256.0).max(0.0).min(255.0)) as u32;
                 let (a, b, w) = if !(l > switch) {
                     (base, base, 0)
                 } else if l >= span {
                     (q, q, 0)
                 } else {
-                    (first, first + 1, w)
+                    (d1, d1 + 1, w)
                 };
-                out[0][k] = a;
-                out[1][k] = b;
-                out[2][k] = w;
+                first[i] = a;
+                second[i] = b;
+                weight[i] = w;
             }
         }
     }
 }
 
-/// Pass 1: the levels of a span's `len` fragments from the λ of its quads;
-/// `phase` is 1 when the span starts on the right pixel of its first quad.
-pub fn span_levels(p: &SamplerParams, lambda: &[f32; QUADS_MAX], phase: usize, len: usize, out: &mut SpanLevels) {
-    let quads = (len + phase).div_ceil(2);
-    let mut per_quad = [[0u32; QUADS_MAX]; 3];
-    quad_levels(p, lambda, quads, &mut per_quad);
-    let n = len.min(N);
-    let phase = phase & 1;
-    for i in 0..n {
-        let k = (i + phase) >> 1;
-        out.first[i] = per_quad[0][k];
-        out.second[i] = per_quad[1][k];
-        out.weight[i] = per_quad[2][k];
-    }
-}
-
-/// Pass 2 on one axis: for every lane, the level's size n = max(n0 >>
-/// shift, 1), then [`crate::texture::sample::wrap_linear_fixed`]'s texel
-/// indices i0, i1 and 8-bit weight (the arithmetic of the span loop it
-/// replaced: ⌊s⌋ and rounding by magic numbers).
+/// [`crate::texture::sample::wrap_linear_fixed`] on one axis of size n (a
+/// power of two), with the arithmetic of the span loop it replaced (⌊s⌋
+/// and rounding by magic numbers): texel indices i0, i1 and the 8-bit
+/// weight of i1.
 #[inline(always)]
 #[expect(clippy::manual_clamp, reason = "f32::clamp keeps NaN; max/min map it to the lower bound")]
-fn axis<const REPEAT: bool>(s: &[f32; N], lanes: usize, n0: u32, shift: &[u32; N], i0: &mut [u32; N], i1: &mut [u32; N], weight: &mut [u32; N]) {
-    for i in 0..lanes {
-        let n = (n0.wrapping_shr(shift[i])).max(1) as i32;
-        let nf = n as f32;
-        let s = s[i];
-        let u = if REPEAT { (s - floor_index(s) as f32) * nf } else { s.max(-2.0 / nf).min(1.0 + 2.0 / nf) * nf };
-        let fixed = round_index(u * 256.0) - 128;
-        let lo = fixed >> 8;
-        weight[i] = (fixed & 0xff) as u32;
-        if REPEAT {
-            i0[i] = (lo & (n - 1)) as u32;
-            i1[i] = ((lo + 1) & (n - 1)) as u32;
-        } else {
-            i0[i] = lo.max(0).min(n - 1) as u32;
-            i1[i] = (lo + 1).max(0).min(n - 1) as u32;
-        }
-    }
-}
-
-/// One level's bilinear result per lane, as even and odd channel pairs.
-struct Filtered {
-    even: [u32; N],
-    odd: [u32; N],
-}
-
-/// Passes 2–4 for the level `level[i]` of every fragment.
-#[inline(always)]
-fn filter_level(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, level: &[u32; N], out: &mut Filtered) {
-    let lanes = lanes_of(len);
-    let base = sampler.params.base_level as u32;
-    let base_level = sampler.base_level();
-    let [w0, h0, _] = base_level.size();
-    let b = base_level.raw().2 as u32;
-    let mut shift = [0u32; N];
-    for i in 0..lanes {
-        shift[i] = level[i].wrapping_sub(base);
-    }
-    let (mut x0, mut x1, mut fx) = ([0u32; N], [0u32; N], [0u32; N]);
-    let (mut y0, mut y1, mut fy) = ([0u32; N], [0u32; N], [0u32; N]);
-    let wrap = sampler.params.wrap;
-    if wrap[0] == Wrap::Repeat {
-        axis::<true>(s, lanes, w0 as u32, &shift, &mut x0, &mut x1, &mut fx);
+fn axis<const REPEAT: bool>(s: f32, n: u32) -> (u32, u32, u32) {
+    let n = n as i32;
+    let nf = n as f32;
+    let u = if REPEAT { (s - floor_index(s) as f32) * nf } else { s.max(-2.0 / nf).min(1.0 + 2.0 / nf) * nf };
+    let fixed = round_index(u * 256.0) - 128;
+    let lo = fixed >> 8;
+    let w = (fixed & 0xff) as u32;
+    if REPEAT {
+        ((lo & (n - 1)) as u32, ((lo + 1) & (n - 1)) as u32, w)
     } else {
-        axis::<false>(s, lanes, w0 as u32, &shift, &mut x0, &mut x1, &mut fx);
-    }
-    if wrap[1] == Wrap::Repeat {
-        axis::<true>(t, lanes, h0 as u32, &shift, &mut y0, &mut y1, &mut fy);
-    } else {
-        axis::<false>(t, lanes, h0 as u32, &shift, &mut y0, &mut y1, &mut fy);
-    }
-    // Stored index (y + b)·row + x + b, row = level width + 2·border.
-    let mut idx = [[0u32; N]; 4];
-    for i in 0..lanes {
-        let row = (w0 as u32).wrapping_shr(shift[i]).max(1) + 2 * b;
-        let (r0, r1) = ((y0[i] + b) * row + b, (y1[i] + b) * row + b);
-        idx[0][i] = r0 + x0[i];
-        idx[1][i] = r0 + x1[i];
-        idx[2][i] = r1 + x0[i];
-        idx[3][i] = r1 + x1[i];
-    }
-    // The gather, per run of fragments on one level.
-    let mut quad = [[0u32; N]; 4];
-    let n = len.min(N);
-    let mut start = 0;
-    while start < n {
-        let l = level[start];
-        let mut end = start + 1;
-        while end < n && level[end] == l {
-            end += 1;
-        }
-        if let Some(lv) = sampler.level(0, l as usize) {
-            gather(lv, &idx, start, end, &mut quad);
-        }
-        start = end;
-    }
-    for i in 0..lanes {
-        let (a, bb, c, d) = (quad[0][i], quad[1][i], quad[2][i], quad[3][i]);
-        let (wx, wy) = (fx[i], fy[i]);
-        let top = lerp_pair(a & LO, bb & LO, wx);
-        let bottom = lerp_pair(c & LO, d & LO, wx);
-        out.even[i] = lerp_pair(top, bottom, wy);
-        let top = lerp_pair((a >> 8) & LO, (bb >> 8) & LO, wx);
-        let bottom = lerp_pair((c >> 8) & LO, (d >> 8) & LO, wx);
-        out.odd[i] = lerp_pair(top, bottom, wy);
+        (lo.max(0).min(n - 1) as u32, (lo + 1).max(0).min(n - 1) as u32, w)
     }
 }
 
-/// Pass 3 for fragments `start..end`, all on level `lv`.
+/// The base level's size and border: a level's size is max(base size >>
+/// (level − base), 1) ([`Sampler::bilinear_levels_apply`] checked it).
+#[derive(Copy, Clone)]
+struct Geometry {
+    base: u32,
+    w0: u32,
+    h0: u32,
+    border: u32,
+}
+
+/// The stored texels of `level` (none if it is missing: then zeros).
 #[inline(always)]
-fn gather(lv: &Level, idx: &[[u32; N]; 4], start: usize, end: usize, quad: &mut [[u32; N]; 4]) {
-    let texels = lv.raw().0;
-    let Some(last) = texels.len().checked_sub(1) else { return };
-    for k in 0..4 {
-        for i in start..end.min(N) {
-            quad[k][i] = u32::from_le_bytes(texels[(idx[k][i] as usize).min(last)]);
+fn texels(sampler: &Sampler, level: u32) -> &[[u8; 4]] {
+    sampler.level(0, level as usize).map_or(&[], |lv| lv.raw().0)
+}
+
+/// The texels at `idx` of one level, into `out`. A level of 2ᵏ texels (no
+/// border) is indexed through a mask, so the compiler drops the bounds
+/// checks (the indices are in range by construction); others are clamped.
+#[inline(always)]
+fn gather(tex: &[[u8; 4]], idx: &[[u32; G]; 4], out: &mut [[u32; G]; 4]) {
+    let len = tex.len();
+    if len.is_power_of_two() {
+        let mask = len - 1;
+        let tex = &tex[..=mask];
+        for k in 0..4 {
+            for j in 0..G {
+                out[k][j] = u32::from_le_bytes(tex[idx[k][j] as usize & mask]);
+            }
+        }
+    } else if let Some(last) = len.checked_sub(1) {
+        for k in 0..4 {
+            for j in 0..G {
+                out[k][j] = u32::from_le_bytes(tex[(idx[k][j] as usize).min(last)]);
+            }
         }
     }
 }
 
-/// The filtered texels of a span: the first level's alone, or lerped with
-/// the second's by the 8-bit weight. Only when [`Sampler::bilinear_levels_apply`].
+/// Passes 2–4 for a group of fragments, each on its level `level[j]`:
+/// the bilinear result as even and odd channel pairs.
+#[inline(always)]
+fn filter_group<const RS: bool, const RT: bool>(
+    sampler: &Sampler,
+    g: Geometry,
+    s: &[f32; G],
+    t: &[f32; G],
+    level: &[u32; G],
+) -> ([u32; G], [u32; G]) {
+    let mut idx = [[0u32; G]; 4];
+    let (mut fx, mut fy) = ([0u32; G], [0u32; G]);
+    let b = g.border;
+    for j in 0..G {
+        let shift = level[j].wrapping_sub(g.base);
+        let w = g.w0.wrapping_shr(shift).max(1);
+        let h = g.h0.wrapping_shr(shift).max(1);
+        let (x0, x1, wx) = axis::<RS>(s[j], w);
+        let (y0, y1, wy) = axis::<RT>(t[j], h);
+        // Stored index (y + b)·row + x + b, row = level width + 2·border.
+        let row = w + 2 * b;
+        let (r0, r1) = ((y0 + b) * row + b, (y1 + b) * row + b);
+        (idx[0][j], idx[1][j], idx[2][j], idx[3][j]) = (r0 + x0, r0 + x1, r1 + x0, r1 + x1);
+        (fx[j], fy[j]) = (wx, wy);
+    }
+    // The gather: the only scalar pass.
+    let mut q = [[0u32; G]; 4];
+    if level.iter().all(|&l| l == level[0]) {
+        gather(texels(sampler, level[0]), &idx, &mut q);
+    } else {
+        // Fragments on other levels than their neighbours' (rare: λ
+        // changes slowly), lane by lane.
+        for j in 0..G {
+            let tex = texels(sampler, level[j]);
+            for k in 0..4 {
+                q[k][j] = tex.get((idx[k][j] as usize).min(tex.len().saturating_sub(1))).map_or(0, |&c| u32::from_le_bytes(c));
+            }
+        }
+    }
+    let (mut even, mut odd) = ([0u32; G], [0u32; G]);
+    for j in 0..G {
+        let (a, bb, c, d) = (q[0][j], q[1][j], q[2][j], q[3][j]);
+        let (wx, wy) = (fx[j], fy[j]);
+        even[j] = lerp_pair(lerp_pair(a & LO, bb & LO, wx), lerp_pair(c & LO, d & LO, wx), wy);
+        odd[j] = lerp_pair(lerp_pair((a >> 8) & LO, (bb >> 8) & LO, wx), lerp_pair((c >> 8) & LO, (d >> 8) & LO, wx), wy);
+    }
+    (even, odd)
+}
+
+/// The filtered texels of the first `len` fragments of a span: with `lambda`
+/// (per fragment, after bias and clamps) the levels it selects, lerped by
+/// the 8-bit weight; without, the base level alone. Only when
+/// [`Sampler::bilinear_levels_apply`].
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, levels: &SpanLevels, out: &mut SpanTexels) {
-    let lanes = lanes_of(len);
-    let mut a = Filtered { even: [0; N], odd: [0; N] };
-    filter_level(sampler, s, t, len, &levels.first, &mut a);
-    let two = levels.first[..len.min(N)] != levels.second[..len.min(N)];
-    let (even, odd) = if two {
-        let mut b = Filtered { even: [0; N], odd: [0; N] };
-        filter_level(sampler, s, t, len, &levels.second, &mut b);
-        for i in 0..lanes {
-            let w = levels.weight[i];
-            b.even[i] = lerp_pair(a.even[i], b.even[i], w);
-            b.odd[i] = lerp_pair(a.odd[i], b.odd[i], w);
-        }
-        (b.even, b.odd)
-    } else {
-        (a.even, a.odd)
-    };
+pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: &mut SpanTexels) {
+    let wrap = sampler.params.wrap;
+    match (wrap[0] == Wrap::Repeat, wrap[1] == Wrap::Repeat) {
+        (true, true) => span::<true, true>(sampler, s, t, len, lambda, out),
+        (true, false) => span::<true, false>(sampler, s, t, len, lambda, out),
+        (false, true) => span::<false, true>(sampler, s, t, len, lambda, out),
+        (false, false) => span::<false, false>(sampler, s, t, len, lambda, out),
+    }
+}
+
+/// [`bilinear_span`] for one pair of wraps (REPEAT or CLAMP_TO_EDGE on s, t).
+#[inline(always)]
+fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: &mut SpanTexels) {
+    let groups = len.div_ceil(G).min(N / G);
+    let mut lv = [[0u32; N]; 3];
+    levels(&sampler.params, lambda, groups * G, &mut lv);
+    let base = sampler.base_level();
+    let [w0, h0, _] = base.size();
+    let g = Geometry { base: sampler.params.base_level as u32, w0: w0 as u32, h0: h0 as u32, border: base.raw().2 as u32 };
     const INV: f32 = 1.0 / 255.0;
-    for i in 0..lanes {
-        out[0][i] = (even[i] & 0xff) as f32 * INV;
-        out[1][i] = (odd[i] & 0xff) as f32 * INV;
-        out[2][i] = (even[i] >> 16) as f32 * INV;
-        out[3][i] = (odd[i] >> 16) as f32 * INV;
+    for k in 0..groups {
+        let r = k * G..k * G + G;
+        let chunk = |a: &[u32; N]| -> [u32; G] { a[r.clone()].try_into().expect("a group") };
+        let (sg, tg): (&[f32; G], &[f32; G]) = (s[r.clone()].try_into().expect("a group"), t[r.clone()].try_into().expect("a group"));
+        let (first, second, weight) = (chunk(&lv[0]), chunk(&lv[1]), chunk(&lv[2]));
+        let (mut even, mut odd) = filter_group::<RS, RT>(sampler, g, sg, tg, &first);
+        if first != second {
+            let (e2, o2) = filter_group::<RS, RT>(sampler, g, sg, tg, &second);
+            for j in 0..G {
+                even[j] = lerp_pair(even[j], e2[j], weight[j]);
+                odd[j] = lerp_pair(odd[j], o2[j], weight[j]);
+            }
+        }
+        for j in 0..G {
+            out[0][k * G + j] = (even[j] & 0xff) as f32 * INV;
+            out[1][k * G + j] = (odd[j] & 0xff) as f32 * INV;
+            out[2][k * G + j] = (even[j] >> 16) as f32 * INV;
+            out[3][k * G + j] = (odd[j] >> 16) as f32 * INV;
+        }
     }
 }
 
@@ -360,10 +363,10 @@ mod tests {
                                     _ => -0.7 + k as f32 * 0.193,
                                 };
                             }
-                            let mut lv = SpanLevels::default();
-                            span_levels(p, &lambda, phase, len, &mut lv);
+                            let mut per_fragment = [0.0f32; N];
+                            spread_quads(&lambda, phase, &mut per_fragment);
                             let mut out = [[0.0f32; N]; 4];
-                            bilinear_span(&sampler, &s, &t, len, &lv, &mut out);
+                            bilinear_span(&sampler, &s, &t, len, Some(&per_fragment), &mut out);
                             let mut two = false;
                             for i in 0..len {
                                 let choice = choose_levels(p, lambda[(i + phase) >> 1]);

@@ -24,7 +24,7 @@
 
 use crate::fragment::SPAN_MAX;
 use crate::state::texture::TextureTarget;
-use crate::texture::bilinear::{self, SpanLevels, SpanTexels};
+use crate::texture::bilinear::{self, SpanTexels};
 use crate::texture::TexImage;
 
 /// GL_TEXTURE_WRAP_S/T/R.
@@ -619,10 +619,7 @@ impl Sampler {
             }
             return;
         }
-        let mut levels = SpanLevels::default();
-        levels.first.fill(self.params.base_level as u32);
-        levels.second.fill(self.params.base_level as u32);
-        bilinear::bilinear_span(self, s, t, len, &levels, out);
+        bilinear::bilinear_span(self, s, t, len, None, out);
     }
 
     /// Whether [`bilinear::bilinear_span`] may sample this texture: a 2D

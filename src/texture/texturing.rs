@@ -28,7 +28,7 @@ use crate::context::Context;
 use crate::fragment::{Span, LANES, SPAN_MAX};
 use crate::raster::triangle::Plane;
 use crate::state::texture::{TextureObject, TextureState, TextureTarget, TextureUnit, MAX_TEXTURE_UNITS};
-use crate::texture::bilinear::{self, SpanLevels, SpanTexels, QUADS_MAX};
+use crate::texture::bilinear::{self, SpanTexels, QUADS_MAX};
 use crate::texture::env::{combine_fragment, fixed_fragment, fixed_span, AlphaOp, CombineInputs, EnvOp, RgbOp, Source};
 use crate::texture::sample::{self, Filter, LevelChoice, MipFilter, Sampler, SamplerParams, Wrap};
 use crate::texture::texgen::TexGenDraw;
@@ -426,9 +426,9 @@ impl UnitStage {
             let first_quad = span.x >> 1;
             let quads = ((span.x + len - 1) >> 1) - first_quad + 1;
             span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, &mut lambdas);
-            let mut levels = SpanLevels::default();
-            bilinear::span_levels(p, &lambdas, span.x & 1, len, &mut levels);
-            return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, &levels, out);
+            let mut lambda = [0.0f32; SPAN_MAX];
+            bilinear::spread_quads(&lambdas, span.x & 1, &mut lambda);
+            return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, Some(&lambda), out);
         }
         let mut choice = LevelChoice::Magnify;
         let mut quad = usize::MAX;
@@ -473,10 +473,22 @@ fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, q
     let qy = (y & !1) as f64;
     // Corners: top left (qx, qy + 1), top right (qx + 1, qy + 1), bottom left (qx, qy).
     let (upper, lower) = (qy + 1.0 + 0.5, qy + 0.5);
+    // Pixel x of quad q's left column: 2·(first_quad + q), an integer
+    // summed exactly in f64 (usize → f64 conversions do not vectorize).
+    const STEPS: [f64; Q] = {
+        let mut s = [0.0; Q];
+        let mut q = 0;
+        while q < Q {
+            s[q] = (2 * q) as f64;
+            q += 1;
+        }
+        s
+    };
+    let left = (2 * first_quad) as f64;
     let mut st = [[[0.0f32; Q]; 2]; 3];
     for (corner, (dx, py)) in [(0.0, upper), (1.0, upper), (0.0, lower)].into_iter().enumerate() {
         for q in 0..n {
-            let px = (2 * (first_quad + q)) as f64 + dx + 0.5;
+            let px = (left + STEPS[q]) + dx + 0.5;
             let w = 1.0 / planes.inv_w.at(px, py);
             st[corner][0][q] = (p[0].at(px, py) * w) as f32;
             st[corner][1][q] = (p[1].at(px, py) * w) as f32;
