@@ -2,32 +2,39 @@
 //! texture sampling for 2D textures filtered LINEAR in llvmpipe's 8-bit
 //! fixed point (REPEAT or CLAMP_TO_EDGE, power-of-two levels).
 //!
-//! In: a span's s and t (q = 1), and per 2×2 quad λ (after bias and
-//! clamps) or none (one level). Out: the filtered texels as one array per
+//! In: a span's s and t (q = 1), and per fragment λ (after bias and clamps;
+//! the same for the two fragments of a 2×2 quad, [`spread_quads`]) or none
+//! (the base level alone). Out: the filtered texels as one array per
 //! channel ([`SpanTexels`]), the same numbers as [`Sampler::sample`] gives
 //! fragment by fragment (unit tests compare the two).
 //!
-//! The span is taken in passes so that all but the gather vectorize (eight
-//! fragments an instruction with AVX2):
-//! 1. the levels of every quad (λ → first level, second level, 8-bit weight,
-//!    [`span_levels`]), spread to its two fragments;
-//! 2. per level, the fixed-point coordinates of every fragment on both axes,
-//!    with the level's size taken per fragment (levels are complete:
-//!    size = max(base size >> (level − base), 1)), and the four texel indices;
-//! 3. the gather of four packed RGBA8 texels, per run of fragments on the
-//!    same level (the only scalar pass; the index is clamped into the
-//!    level so no bounds check is left in the loop);
+//! The span is taken in groups of 8 fragments (one AVX2 register of u32),
+//! each through these steps with its data in registers; all but the gather
+//! vectorize:
+//! 1. the levels from λ (first level, second level, 8-bit weight) in selects;
+//! 2. per level, the fixed-point coordinates on both axes with the level's
+//!    size taken per fragment (levels are complete: size = max(base size >>
+//!    (level − base), 1)), and the four texel indices;
+//! 3. the gather of four packed RGBA8 texels, from one level when the
+//!    group's fragments share it (λ changes slowly), else lane by lane. A
+//!    level of 2ᵏ texels is indexed through a mask, so no bounds check is
+//!    left (about 4 instructions a texel);
 //! 4. the lerps, two channels at a time in the 16-bit halves of a u32
 //!    (R, B and G, A): llvmpipe's a + ⌊(w·(b − a) + 128) / 256⌋ is
-//!    ⌊(a·(256 − w) + b·w + 128) / 256⌋, whose sums stay below 2¹⁶.
+//!    ⌊(a·(256 − w) + b·w + 128) / 256⌋, whose sums stay below 2¹⁶; then
+//!    the lerp between the two levels' results, the same way.
 //!
-//! Measured with callgrind on `bench/scenes/textured_trilinear.c` (about
-//! 3.2 M textured fragments, one thread): the sampling took 0.64 G
-//! instructions with the channel-by-channel i32 lerps per run of equal
-//! levels, see docs/TEXTURE.md for the figures of this version.
+//! Measured with callgrind (one thread, whole program) on
+//! `bench/scenes/textured_trilinear.c`, about 3.2 M textured fragments:
+//! 1234 M instructions before this file (channel-by-channel i32 lerps per
+//! run of fragments on equal levels, usize index products, a libm log2f for
+//! every quad), 641 M with the two-channel lanes and planar texels, 516 M
+//! with groups of 8 and masked gathers, 487 M with the levels per group.
+//! Of those, this file is about 85 instructions a fragment (most sample two
+//! levels), over a third of it the scalar gather of 8 texels.
 
 use crate::fragment::{LANES, SPAN_MAX};
-use crate::texture::sample::{floor_index, round_index, MipFilter, Sampler, SamplerParams, Wrap};
+use crate::texture::sample::{clamp_select, floor_index, round_index, MipFilter, Sampler, SamplerParams, Wrap};
 
 const N: usize = SPAN_MAX;
 
@@ -66,46 +73,36 @@ pub fn spread_quads(quad: &[f32; QUADS_MAX], phase: usize, out: &mut [f32; N]) {
     out.copy_from_slice(&pairs[phase..phase + N]);
 }
 
-/// Pass 1: every fragment's levels from its λ: [`crate::texture::sample::choose_levels`]
-/// with the weight quantized as [`Sampler::sample`] does (⌊fract(λ)·256⌋ in
-/// [0, 255]), in selects so the loops vectorize. `first`, `second` and
-/// `weight` for the first `lanes` fragments.
+/// Pass 1, for a group of fragments: their levels from their λ, as
+/// [`crate::texture::sample::choose_levels`] chooses them, with the weight
+/// quantized as [`Sampler::sample`] does (⌊fract(λ)·256⌋ in [0, 255]), in
+/// selects so the loops vectorize. First level, second level, weight.
 #[inline(always)]
 #[expect(clippy::neg_cmp_op_on_partial_ord, reason = "NaN must magnify")]
-fn levels(p: &SamplerParams, lambda: Option<&[f32; N]>, lanes: usize, out: &mut [[u32; N]; 3]) {
+fn levels(p: &SamplerParams, mip: MipFilter, lambda: &[f32; G]) -> [[u32; G]; 3] {
     let base = p.base_level as u32;
     let q = p.max_level as u32;
     let switch = p.switch_point();
     let span = (q - base) as f32;
-    let n = lanes.min(N);
-    let (lambda, mip) = match lambda {
-        Some(l) => (l, p.mip),
-        None => (&[0.0; N], MipFilter::None),
-    };
-    let [first, second, weight] = out;
+    let mut out = [[base; G], [base; G], [0; G]];
     match mip {
-        MipFilter::None => {
-            first[..n].fill(base);
-            second[..n].fill(base);
-            weight[..n].fill(0);
-        }
+        MipFilter::None => {}
         MipFilter::Nearest => {
-            for i in 0..n {
-                let l = lambda[i];
+            for j in 0..G {
+                let l = lambda[j];
                 // d = 0 if λ ≤ ½, else ⌈λ + ½⌉ − 1 = −⌊−(λ + ½)⌋ − 1, in [0, q − base].
                 let d = if l <= 0.5 { 0 } else { (-floor_index(-(l + 0.5)) - 1).max(0).min((q - base) as i32) };
                 let level = if !(l > switch) { base } else { base + d as u32 };
-                first[i] = level;
-                second[i] = level;
-                weight[i] = 0;
+                out[0][j] = level;
+                out[1][j] = level;
             }
         }
         MipFilter::Linear => {
-            for i in 0..n {
-                let l = lambda[i];
+            for j in 0..G {
+                let l = lambda[j];
                 let fl = floor_index(l);
                 let d1 = base.wrapping_add(fl as u32);
-                let w = floor_index(((l - fl as f32) * 256.0).max(0.0).min(255.0)) as u32;
+                let w = floor_index(clamp_select((l - fl as f32) * 256.0, 0.0, 255.0)) as u32;
                 let (a, b, w) = if !(l > switch) {
                     (base, base, 0)
                 } else if l >= span {
@@ -113,12 +110,13 @@ fn levels(p: &SamplerParams, lambda: Option<&[f32; N]>, lanes: usize, out: &mut 
                 } else {
                     (d1, d1 + 1, w)
                 };
-                first[i] = a;
-                second[i] = b;
-                weight[i] = w;
+                out[0][j] = a;
+                out[1][j] = b;
+                out[2][j] = w;
             }
         }
     }
+    out
 }
 
 /// [`crate::texture::sample::wrap_linear_fixed`] on one axis of size n (a
@@ -126,11 +124,10 @@ fn levels(p: &SamplerParams, lambda: Option<&[f32; N]>, lanes: usize, out: &mut 
 /// and rounding by magic numbers): texel indices i0, i1 and the 8-bit
 /// weight of i1.
 #[inline(always)]
-#[expect(clippy::manual_clamp, reason = "f32::clamp keeps NaN; max/min map it to the lower bound")]
 fn axis<const REPEAT: bool>(s: f32, n: u32) -> (u32, u32, u32) {
     let n = n as i32;
     let nf = n as f32;
-    let u = if REPEAT { (s - floor_index(s) as f32) * nf } else { s.max(-2.0 / nf).min(1.0 + 2.0 / nf) * nf };
+    let u = if REPEAT { (s - floor_index(s) as f32) * nf } else { clamp_select(s, -2.0 / nf, 1.0 + 2.0 / nf) * nf };
     let fixed = round_index(u * 256.0) - 128;
     let lo = fixed >> 8;
     let w = (fixed & 0xff) as u32;
@@ -214,8 +211,17 @@ fn filter_group<const RS: bool, const RT: bool>(
         // changes slowly), lane by lane.
         for j in 0..G {
             let tex = texels(sampler, level[j]);
-            for k in 0..4 {
-                q[k][j] = tex.get((idx[k][j] as usize).min(tex.len().saturating_sub(1))).map_or(0, |&c| u32::from_le_bytes(c));
+            let len = tex.len();
+            if len.is_power_of_two() {
+                let mask = len - 1;
+                let tex = &tex[..=mask];
+                for k in 0..4 {
+                    q[k][j] = u32::from_le_bytes(tex[idx[k][j] as usize & mask]);
+                }
+            } else if let Some(last) = len.checked_sub(1) {
+                for k in 0..4 {
+                    q[k][j] = u32::from_le_bytes(tex[(idx[k][j] as usize).min(last)]);
+                }
             }
         }
     }
@@ -248,17 +254,19 @@ pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, 
 #[inline(always)]
 fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: &mut SpanTexels) {
     let groups = len.div_ceil(G).min(N / G);
-    let mut lv = [[0u32; N]; 3];
-    levels(&sampler.params, lambda, groups * G, &mut lv);
+    let (lambda, mip) = match lambda {
+        Some(l) => (l, sampler.params.mip),
+        None => (&[0.0; N], MipFilter::None),
+    };
     let base = sampler.base_level();
     let [w0, h0, _] = base.size();
     let g = Geometry { base: sampler.params.base_level as u32, w0: w0 as u32, h0: h0 as u32, border: base.raw().2 as u32 };
     const INV: f32 = 1.0 / 255.0;
     for k in 0..groups {
         let r = k * G..k * G + G;
-        let chunk = |a: &[u32; N]| -> [u32; G] { a[r.clone()].try_into().expect("a group") };
-        let (sg, tg): (&[f32; G], &[f32; G]) = (s[r.clone()].try_into().expect("a group"), t[r.clone()].try_into().expect("a group"));
-        let (first, second, weight) = (chunk(&lv[0]), chunk(&lv[1]), chunk(&lv[2]));
+        let group = |a: &[f32; N]| -> [f32; G] { a[r.clone()].try_into().expect("a group") };
+        let (sg, tg) = (&group(s), &group(t));
+        let [first, second, weight] = levels(&sampler.params, mip, &group(lambda));
         let (mut even, mut odd) = filter_group::<RS, RT>(sampler, g, sg, tg, &first);
         if first != second {
             let (e2, o2) = filter_group::<RS, RT>(sampler, g, sg, tg, &second);

@@ -207,14 +207,27 @@ pub fn floor_i32(x: f32) -> i32 {
     i.saturating_sub(((i as f32) > x) as i32)
 }
 
+/// x clamped to [lo, hi] (lo < hi), NaN to lo, as two compare-selects:
+/// x86's maxps and minps exactly (f32::max and f32::min take three
+/// instructions each once vectorized, for their NaN rule). The same value
+/// as `x.max(lo).min(hi)` but maybe for the sign of a zero.
+#[inline(always)]
+pub(crate) fn clamp_select(x: f32, lo: f32, hi: f32) -> f32 {
+    let x = if x > lo { x } else { lo };
+    if x < hi {
+        x
+    } else {
+        hi
+    }
+}
+
 /// ⌊x⌋ as an integer for span loops that should vectorize: x is clamped to
 /// ±2²² (NaN to −2²²) and floored with the 1.5·2²³ magic number, all in
 /// f32 and bit casts (no saturating float-to-int conversion).
 #[inline(always)]
-#[expect(clippy::manual_clamp, reason = "f32::clamp keeps NaN; max/min map it to the lower bound")]
 pub fn floor_index(x: f32) -> i32 {
     const MAGIC: f32 = 12_582_912.0;
-    let xc = x.max(-4_194_304.0).min(4_194_304.0);
+    let xc = clamp_select(x, -4_194_304.0, 4_194_304.0);
     let r = (xc + MAGIC) - MAGIC;
     let f = r - if r > xc { 1.0 } else { 0.0 };
     (f + MAGIC).to_bits() as i32 - MAGIC.to_bits() as i32
@@ -355,10 +368,9 @@ fn wrap_index(i: i32, n: i32) -> i32 {
 /// x rounded half to even as an integer, for span loops: clamped to ±2²²
 /// (NaN to −2²²), the 1.5·2²³ magic number in f32, bit casts.
 #[inline(always)]
-#[expect(clippy::manual_clamp, reason = "f32::clamp keeps NaN; max/min map it to the lower bound")]
 pub(crate) fn round_index(x: f32) -> i32 {
     const MAGIC: f32 = 12_582_912.0;
-    let xc = x.max(-4_194_304.0).min(4_194_304.0);
+    let xc = clamp_select(x, -4_194_304.0, 4_194_304.0);
     (xc + MAGIC).to_bits() as i32 - MAGIC.to_bits() as i32
 }
 

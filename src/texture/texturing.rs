@@ -473,44 +473,52 @@ fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, q
     let qy = (y & !1) as f64;
     // Corners: top left (qx, qy + 1), top right (qx + 1, qy + 1), bottom left (qx, qy).
     let (upper, lower) = (qy + 1.0 + 0.5, qy + 0.5);
+    // Whole groups of LANES quads (no remainder loops), all three corners
+    // in one loop body.
+    const PADDED: usize = QUADS_MAX.div_ceil(LANES) * LANES;
     // Pixel x of quad q's left column: 2·(first_quad + q), an integer
     // summed exactly in f64 (usize → f64 conversions do not vectorize).
-    const STEPS: [f64; Q] = {
-        let mut s = [0.0; Q];
+    const STEPS: [f64; PADDED] = {
+        let mut s = [0.0; PADDED];
         let mut q = 0;
-        while q < Q {
+        while q < PADDED {
             s[q] = (2 * q) as f64;
             q += 1;
         }
         s
     };
     let left = (2 * first_quad) as f64;
-    let mut st = [[[0.0f32; Q]; 2]; 3];
-    for (corner, (dx, py)) in [(0.0, upper), (1.0, upper), (0.0, lower)].into_iter().enumerate() {
-        for q in 0..n {
-            let px = (left + STEPS[q]) + dx + 0.5;
-            let w = 1.0 / planes.inv_w.at(px, py);
-            st[corner][0][q] = (p[0].at(px, py) * w) as f32;
-            st[corner][1][q] = (p[1].at(px, py) * w) as f32;
-        }
-    }
     let size = stage.sampler.base_size;
-    let mut rho2 = [0.0f32; Q];
-    for q in 0..n {
-        let d = |a: usize, corner: usize| (st[corner][a][q] - st[0][a][q]) * size[a];
-        let (sx, tx, sy, ty) = (d(0, 1), d(1, 1), d(0, 2), d(1, 2));
-        rho2[q] = (sx * sx + tx * tx).max(sy * sy + ty * ty);
+    let at = |px: f64, py: f64| {
+        let w = 1.0 / planes.inv_w.at(px, py);
+        ((p[0].at(px, py) * w) as f32, (p[1].at(px, py) * w) as f32)
+    };
+    let mut rho2 = [0.0f32; PADDED];
+    for group in rho2.as_chunks_mut::<LANES>().0.iter_mut().enumerate().take(n.div_ceil(LANES)) {
+        let (g, chunk) = group;
+        for (j, r) in chunk.iter_mut().enumerate() {
+            let x = left + STEPS[g * LANES + j];
+            let tl = at(x + 0.0 + 0.5, upper);
+            let tr = at(x + 1.0 + 0.5, upper);
+            let bl = at(x + 0.0 + 0.5, lower);
+            let (sx, tx) = ((tr.0 - tl.0) * size[0], (tr.1 - tl.1) * size[1]);
+            let (sy, ty) = ((bl.0 - tl.0) * size[0], (bl.1 - tl.1) * size[1]);
+            *r = (sx * sx + tx * tx).max(sy * sy + ty * ty);
+        }
     }
     let params = &stage.sampler.params;
+    let mut lod = [0.0f32; PADDED];
+    let groups = n.div_ceil(LANES) * LANES;
     if exact {
-        for q in 0..n {
-            out[q] = sample::adjust_lod(params, sample::lod_from_rho2(rho2[q], true));
+        for q in 0..groups {
+            lod[q] = sample::adjust_lod(params, sample::lod_from_rho2(rho2[q], true));
         }
     } else {
-        for q in 0..n {
-            out[q] = sample::adjust_lod(params, sample::lod_from_rho2(rho2[q], false));
+        for (l, &r) in lod.iter_mut().zip(&rho2).take(groups) {
+            *l = sample::adjust_lod(params, sample::lod_from_rho2(r, false));
         }
     }
+    out[..n].copy_from_slice(&lod[..n]);
 }
 
 /// The texture and the state of unit `u`, for tests and queries.
