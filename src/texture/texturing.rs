@@ -448,8 +448,8 @@ impl UnitStage {
             } else {
                 self.sampler.sample(0, [c[0], c[1], c[2]], choice)
             };
-            for ch in 0..4 {
-                out[ch][i] = texel[ch];
+            for (plane, v) in out.iter_mut().zip(texel) {
+                plane[i] = v;
             }
         }
     }
