@@ -166,7 +166,7 @@ struct UnitStage {
     /// Some vertex has q ≠ 1: coordinates are divided by q per fragment.
     projective: bool,
     lod: LodMode,
-    /// The sampler takes the span path of `Sampler::bilinear_fixed_2d_levels`.
+    /// The sampler takes the span path of `bilinear::bilinear_span` (`Sampler::bilinear_levels_apply`).
     bilinear_levels: bool,
 }
 
