@@ -25,10 +25,11 @@
 use glam::Vec4;
 
 use crate::context::Context;
-use crate::fragment::{Span, SPAN_MAX};
+use crate::fragment::{Span, LANES, SPAN_MAX};
 use crate::raster::triangle::Plane;
 use crate::state::texture::{TextureObject, TextureState, TextureTarget, TextureUnit, MAX_TEXTURE_UNITS};
-use crate::texture::env::{combine_fragment, fixed_fragment, AlphaOp, CombineInputs, EnvOp, RgbOp, Source};
+use crate::texture::bilinear::{self, SpanTexels, QUADS_MAX};
+use crate::texture::env::{combine_fragment, fixed_fragment, fixed_span, AlphaOp, CombineInputs, EnvOp, RgbOp, Source};
 use crate::texture::sample::{self, Filter, LevelChoice, MipFilter, Sampler, SamplerParams, Wrap};
 use crate::texture::texgen::TexGenDraw;
 use crate::transform::VertexTransform;
@@ -184,7 +185,7 @@ struct UnitStage {
     /// Some vertex has q ≠ 1: coordinates are divided by q per fragment.
     projective: bool,
     lod: LodMode,
-    /// The sampler takes the span path of `Sampler::bilinear_fixed_2d_levels`.
+    /// The sampler takes the span path of `bilinear::bilinear_span` (`Sampler::bilinear_levels_apply`).
     bilinear_levels: bool,
 }
 
@@ -271,36 +272,35 @@ impl Texturing {
         if self.fast_nearest {
             return self.nearest(span);
         }
+        let len = span.len;
         if let [stage] = self.units.as_slice() {
             if let EnvOp::Fixed { rgb, alpha, color } = stage.env {
-                // One unit, a fixed mode: its texels need no buffer.
-                let mut texels = [[0.0f32; 4]; SPAN_MAX];
+                // One unit, a fixed mode: channel by channel over the span.
+                let mut texels = [[0.0f32; SPAN_MAX]; 4];
                 stage.sample_span(span, &mut texels);
-                for (i, texel) in texels.iter().enumerate().take(span.len) {
-                    let c = fixed_fragment(rgb, alpha, &color, span.color(i), *texel);
-                    span.set_color(i, c);
-                }
+                let lanes = len.div_ceil(LANES) * LANES;
+                let colour = span.attrs[attr::COLOR..].first_chunk_mut::<4>().expect("four colour attributes");
+                fixed_span(rgb, alpha, &color, colour, &texels, lanes);
                 return;
             }
         }
-        let len = span.len;
-        let mut texels = [[[0.0f32; 4]; SPAN_MAX]; MAX_TEXTURE_UNITS];
+        let mut texels = [[[0.0f32; SPAN_MAX]; 4]; MAX_TEXTURE_UNITS];
         for stage in &self.units {
             stage.sample_span(span, &mut texels[stage.unit]);
         }
+        let texel = |u: usize, i: usize| -> [f32; 4] { std::array::from_fn(|ch| texels[u][ch][i]) };
         let primary: Option<Box<[[f32; 4]; SPAN_MAX]>> = self.reads_primary.then(|| Box::new(std::array::from_fn(|i| span.color(i))));
         for stage in &self.units {
-            let t = &texels[stage.unit];
             match &stage.env {
                 EnvOp::Fixed { rgb, alpha, color } => {
-                    for (i, texel) in t.iter().enumerate().take(len) {
-                        let c = fixed_fragment(*rgb, *alpha, color, span.color(i), *texel);
+                    for i in 0..len {
+                        let c = fixed_fragment(*rgb, *alpha, color, span.color(i), texel(stage.unit, i));
                         span.set_color(i, c);
                     }
                 }
                 EnvOp::Combine(env) => {
                     for i in 0..len {
-                        let all: [[f32; 4]; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| texels[u][i]);
+                        let all: [[f32; 4]; MAX_TEXTURE_UNITS] = std::array::from_fn(|u| texel(u, i));
                         let previous = span.color(i);
                         let inputs = CombineInputs {
                             previous,
@@ -431,36 +431,27 @@ impl UnitStage {
     }
 
     /// The filtered texels of the span's fragments.
-    fn sample_span(&self, span: &Span, out: &mut [[f32; 4]; SPAN_MAX]) {
+    fn sample_span(&self, span: &Span, out: &mut SpanTexels) {
         let cube = self.sampler.target == TextureTarget::CubeMap;
         let p = &self.sampler.params;
+        let base = attr::TEX + 4 * self.unit;
+        let len = span.len;
         if self.lod == LodMode::None && !cube && !self.projective && self.sampler.dims == 2 && self.sampler.fixed_point && p.mag == Filter::Linear {
-            let base = attr::TEX + 4 * self.unit;
-            let len = span.len;
-            return self.sampler.bilinear_fixed_2d(&span.attrs[base][..len], &span.attrs[base + 1][..len], &mut out[..len]);
+            return self.sampler.bilinear_fixed_2d(&span.attrs[base], &span.attrs[base + 1], len, out);
         }
         if let (LodMode::PerQuad { exact }, false, true) = (self.lod, self.projective, self.bilinear_levels) {
             // λ once per 2×2 quad, then every fragment's levels in passes.
-            let base = attr::TEX + 4 * self.unit;
-            let len = span.len;
-            let mut lambdas = [0.0f32; SPAN_MAX / 2 + 1];
+            let mut lambdas = [0.0f32; QUADS_MAX];
             let first_quad = span.x >> 1;
             let quads = ((span.x + len - 1) >> 1) - first_quad + 1;
-            span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, &mut lambdas[..quads]);
-            let mut quad_picks = [sample::LevelPick::default(); SPAN_MAX / 2 + 1];
-            for (pick, &lambda) in quad_picks.iter_mut().zip(&lambdas[..quads]) {
-                *pick = sample::LevelPick::new(p, sample::choose_levels(p, lambda));
-            }
-            let mut picks = [sample::LevelPick::default(); SPAN_MAX];
-            for (i, slot) in picks.iter_mut().enumerate().take(len) {
-                *slot = quad_picks[((span.x + i) >> 1) - first_quad];
-            }
-            let (s, t) = (&span.attrs[base][..len], &span.attrs[base + 1][..len]);
-            return self.sampler.bilinear_fixed_2d_levels(s, t, &picks[..len], &mut out[..len]);
+            span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, &mut lambdas);
+            let mut lambda = [0.0f32; SPAN_MAX];
+            bilinear::spread_quads(&lambdas, span.x & 1, &mut lambda);
+            return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, Some(&lambda), out);
         }
         let mut choice = LevelChoice::Magnify;
         let mut quad = usize::MAX;
-        for (i, texel) in out.iter_mut().enumerate().take(span.len) {
+        for i in 0..len.min(SPAN_MAX) {
             if let LodMode::PerQuad { exact } = self.lod {
                 let x = span.x + i;
                 if x >> 1 != quad {
@@ -470,12 +461,15 @@ impl UnitStage {
                 }
             }
             let c = self.coords(span, i);
-            *texel = if cube {
+            let texel = if cube {
                 let (face, st) = sample::cube_face([c[0], c[1], c[2]]);
                 self.sampler.sample(face, [st[0], st[1], 0.0], choice)
             } else {
                 self.sampler.sample(0, [c[0], c[1], c[2]], choice)
             };
+            for (plane, v) in out.iter_mut().zip(texel) {
+                plane[i] = v;
+            }
         }
     }
 }
@@ -484,11 +478,12 @@ impl UnitStage {
 /// `first_quad ..` (quad q holds pixels 2q and 2q + 1) on row `y`, into
 /// `out`: only s and t are evaluated at the corners (r and q do not enter ρ),
 /// in passes over the quads so the f64 plane evaluations vectorize (AVX2
-/// too); the same numbers.
+/// too); the same numbers. The two log2s take separate loops (in one, the
+/// libm call ran for every quad whichever was asked for).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [f32]) {
-    const Q: usize = SPAN_MAX / 2 + 1;
-    let n = quads.min(Q).min(out.len());
+fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [f32; QUADS_MAX]) {
+    const Q: usize = QUADS_MAX;
+    let n = quads.min(Q);
     if !planes.valid {
         out[..n].fill(sample::adjust_lod(&stage.sampler.params, TexPlanes::NO_PLANES_LOD));
         return;
@@ -497,22 +492,52 @@ fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, q
     let qy = (y & !1) as f64;
     // Corners: top left (qx, qy + 1), top right (qx + 1, qy + 1), bottom left (qx, qy).
     let (upper, lower) = (qy + 1.0 + 0.5, qy + 0.5);
-    let mut st = [[[0.0f32; Q]; 2]; 3];
-    for (corner, (dx, py)) in [(0.0, upper), (1.0, upper), (0.0, lower)].into_iter().enumerate() {
-        for q in 0..n {
-            let px = (2 * (first_quad + q)) as f64 + dx + 0.5;
-            let w = 1.0 / planes.inv_w.at(px, py);
-            st[corner][0][q] = (p[0].at(px, py) * w) as f32;
-            st[corner][1][q] = (p[1].at(px, py) * w) as f32;
+    // Whole groups of LANES quads (no remainder loops), all three corners
+    // in one loop body.
+    const PADDED: usize = QUADS_MAX.div_ceil(LANES) * LANES;
+    // Pixel x of quad q's left column: 2·(first_quad + q), an integer
+    // summed exactly in f64 (usize → f64 conversions do not vectorize).
+    const STEPS: [f64; PADDED] = {
+        let mut s = [0.0; PADDED];
+        let mut q = 0;
+        while q < PADDED {
+            s[q] = (2 * q) as f64;
+            q += 1;
+        }
+        s
+    };
+    let left = (2 * first_quad) as f64;
+    let size = stage.sampler.base_size;
+    let at = |px: f64, py: f64| {
+        let w = 1.0 / planes.inv_w.at(px, py);
+        ((p[0].at(px, py) * w) as f32, (p[1].at(px, py) * w) as f32)
+    };
+    let mut rho2 = [0.0f32; PADDED];
+    for group in rho2.as_chunks_mut::<LANES>().0.iter_mut().enumerate().take(n.div_ceil(LANES)) {
+        let (g, chunk) = group;
+        for (j, r) in chunk.iter_mut().enumerate() {
+            let x = left + STEPS[g * LANES + j];
+            let tl = at(x + 0.0 + 0.5, upper);
+            let tr = at(x + 1.0 + 0.5, upper);
+            let bl = at(x + 0.0 + 0.5, lower);
+            let (sx, tx) = ((tr.0 - tl.0) * size[0], (tr.1 - tl.1) * size[1]);
+            let (sy, ty) = ((bl.0 - tl.0) * size[0], (bl.1 - tl.1) * size[1]);
+            *r = (sx * sx + tx * tx).max(sy * sy + ty * ty) * planes.rho2_scale;
         }
     }
-    let size = stage.sampler.base_size;
-    for q in 0..n {
-        let d = |a: usize, corner: usize| (st[corner][a][q] - st[0][a][q]) * size[a];
-        let (sx, tx, sy, ty) = (d(0, 1), d(1, 1), d(0, 2), d(1, 2));
-        let rho2 = (sx * sx + tx * tx).max(sy * sy + ty * ty) * planes.rho2_scale;
-        out[q] = sample::adjust_lod(&stage.sampler.params, sample::lod_from_rho2(rho2, exact));
+    let params = &stage.sampler.params;
+    let mut lod = [0.0f32; PADDED];
+    let groups = n.div_ceil(LANES) * LANES;
+    if exact {
+        for q in 0..groups {
+            lod[q] = sample::adjust_lod(params, sample::lod_from_rho2(rho2[q], true));
+        }
+    } else {
+        for (l, &r) in lod.iter_mut().zip(&rho2).take(groups) {
+            *l = sample::adjust_lod(params, sample::lod_from_rho2(r, false));
+        }
     }
+    out[..n].copy_from_slice(&lod[..n]);
 }
 
 /// The texture and the state of unit `u`, for tests and queries.
@@ -551,9 +576,9 @@ mod tests {
             planes.coords[6] = Plane { c: f(10), dx: f(11), dy: f(12) };
             let (x, y) = (k as usize % 37, k as usize % 23);
             for exact in [true, false] {
-                let mut lambdas = [0.0f32; 3];
+                let mut lambdas = [0.0f32; QUADS_MAX];
                 span_quad_lods_2d(&stage, &planes, x >> 1, 3, y, exact, &mut lambdas);
-                for (q, lambda) in lambdas.iter().enumerate() {
+                for (q, lambda) in lambdas.iter().take(3).enumerate() {
                     assert_eq!(lambda.to_bits(), stage.quad_lod(&planes, x + 2 * q, y, exact).to_bits());
                 }
             }
@@ -578,8 +603,8 @@ mod tests {
         // Without planes (points, pixel rectangles) ρ is 1: λ = 0.
         planes.valid = false;
         assert_eq!(stage.quad_lod(&planes, 5, 7, true), 0.0);
-        let mut lambdas = [1.0f32; 2];
+        let mut lambdas = [1.0f32; QUADS_MAX];
         span_quad_lods_2d(&stage, &planes, 2, 2, 7, true, &mut lambdas);
-        assert_eq!(lambdas, [0.0; 2]);
+        assert_eq!(lambdas[..2], [0.0; 2]);
     }
 }

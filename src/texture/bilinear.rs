@@ -1,0 +1,402 @@
+//! 8-bit bilinear and trilinear filtering of whole spans: the fast path of
+//! texture sampling for 2D textures filtered LINEAR in llvmpipe's 8-bit
+//! fixed point (REPEAT or CLAMP_TO_EDGE, power-of-two levels).
+//!
+//! In: a span's s and t (q = 1), and per fragment λ (after bias and clamps;
+//! the same for the two fragments of a 2×2 quad, [`spread_quads`]) or none
+//! (the base level alone). Out: the filtered texels as one array per
+//! channel ([`SpanTexels`]), the same numbers as [`Sampler::sample`] gives
+//! fragment by fragment (unit tests compare the two).
+//!
+//! The span is taken in groups of 8 fragments (one AVX2 register of u32),
+//! each through these steps with its data in registers; all but the gather
+//! vectorize:
+//! 1. the levels from λ (first level, second level, 8-bit weight) in selects;
+//! 2. per level, the fixed-point coordinates on both axes with the level's
+//!    size taken per fragment (levels are complete: size = max(base size >>
+//!    (level − base), 1)), and the four texel indices;
+//! 3. the gather of four packed RGBA8 texels, from one level when the
+//!    group's fragments share it (λ changes slowly), else lane by lane. A
+//!    level of 2ᵏ texels is indexed through a mask, so no bounds check is
+//!    left (about 4 instructions a texel);
+//! 4. the lerps, two channels at a time in the 16-bit halves of a u32
+//!    (R, B and G, A): llvmpipe's a + ⌊(w·(b − a) + 128) / 256⌋ is
+//!    ⌊(a·(256 − w) + b·w + 128) / 256⌋, whose sums stay below 2¹⁶; then
+//!    the lerp between the two levels' results, the same way.
+//!
+//! Measured with callgrind (one thread, whole program) on
+//! `bench/scenes/textured_trilinear.c`, about 3.2 M textured fragments:
+//! 1234 M instructions before this file (channel-by-channel i32 lerps per
+//! run of fragments on equal levels, usize index products, a libm log2f for
+//! every quad), 641 M with the two-channel lanes and planar texels, 516 M
+//! with groups of 8 and masked gathers, 487 M with the levels per group.
+//! Of those, this file is about 85 instructions a fragment (most sample two
+//! levels), over a third of it the scalar gather of 8 texels.
+
+use crate::fragment::{LANES, SPAN_MAX};
+use crate::texture::sample::{clamp_select, floor_index, round_index, MipFilter, Sampler, SamplerParams, Wrap};
+
+const N: usize = SPAN_MAX;
+
+/// Fragments taken together: one AVX2 register of f32 or u32.
+const G: usize = LANES;
+
+/// One quad more than half a span: a span may start on a quad's right pixel.
+pub const QUADS_MAX: usize = SPAN_MAX / 2 + 1;
+
+/// The texels of a span, one array per channel (R, G, B, A), in [0, 1].
+pub type SpanTexels = [[f32; N]; 4];
+
+/// The even (R, B) and odd (G, A) channels of packed RGBA8 texels.
+const LO: u32 = 0x00ff_00ff;
+
+/// llvmpipe's 8-bit lerp on the two channels in bits 0–7 and 16–23 of `a`
+/// and `b`, weight `w` in [0, 255]: ⌊(a·(256 − w) + b·w + 128) / 256⌋ per
+/// channel, which equals a + ⌊(w·(b − a) + 128) / 256⌋ (a is an integer) and
+/// never carries into the other half (at most 255·256 + 128 < 2¹⁶).
+#[inline(always)]
+fn lerp_pair(a: u32, b: u32, w: u32) -> u32 {
+    ((a * (256 - w) + b * w + 0x0080_0080) >> 8) & LO
+}
+
+/// Per-fragment λ from the λ of a span's quads (`quad[k]` for quad k of the
+/// span): fragment i is in quad (i + phase) / 2, `phase` being 1 when the
+/// span starts on the right pixel of its first quad.
+#[inline(always)]
+pub fn spread_quads(quad: &[f32; QUADS_MAX], phase: usize, out: &mut [f32; N]) {
+    let mut pairs = [0.0f32; 2 * QUADS_MAX];
+    for (k, &l) in quad.iter().enumerate() {
+        pairs[2 * k] = l;
+        pairs[2 * k + 1] = l;
+    }
+    let phase = phase & 1;
+    out.copy_from_slice(&pairs[phase..phase + N]);
+}
+
+/// Pass 1, for a group of fragments: their levels from their λ, as
+/// [`crate::texture::sample::choose_levels`] chooses them, with the weight
+/// quantized as [`Sampler::sample`] does (⌊fract(λ)·256⌋ in [0, 255]), in
+/// selects so the loops vectorize. First level, second level, weight.
+#[inline(always)]
+#[expect(clippy::neg_cmp_op_on_partial_ord, reason = "NaN must magnify")]
+fn levels(p: &SamplerParams, mip: MipFilter, lambda: &[f32; G]) -> [[u32; G]; 3] {
+    let base = p.base_level as u32;
+    let q = p.max_level as u32;
+    let switch = p.switch_point();
+    let span = (q - base) as f32;
+    let mut out = [[base; G], [base; G], [0; G]];
+    match mip {
+        MipFilter::None => {}
+        MipFilter::Nearest => {
+            for j in 0..G {
+                let l = lambda[j];
+                // d = 0 if λ ≤ ½, else ⌈λ + ½⌉ − 1 = −⌊−(λ + ½)⌋ − 1, in [0, q − base].
+                let d = if l <= 0.5 { 0 } else { (-floor_index(-(l + 0.5)) - 1).max(0).min((q - base) as i32) };
+                let level = if !(l > switch) { base } else { base + d as u32 };
+                out[0][j] = level;
+                out[1][j] = level;
+            }
+        }
+        MipFilter::Linear => {
+            for j in 0..G {
+                let l = lambda[j];
+                let fl = floor_index(l);
+                let d1 = base.wrapping_add(fl as u32);
+                let w = floor_index(clamp_select((l - fl as f32) * 256.0, 0.0, 255.0)) as u32;
+                let (a, b, w) = if !(l > switch) {
+                    (base, base, 0)
+                } else if l >= span {
+                    (q, q, 0)
+                } else {
+                    (d1, d1 + 1, w)
+                };
+                out[0][j] = a;
+                out[1][j] = b;
+                out[2][j] = w;
+            }
+        }
+    }
+    out
+}
+
+/// [`crate::texture::sample::wrap_linear_fixed`] on one axis of size n (a
+/// power of two), with the arithmetic of the span loop it replaced (⌊s⌋
+/// and rounding by magic numbers): texel indices i0, i1 and the 8-bit
+/// weight of i1.
+#[inline(always)]
+fn axis<const REPEAT: bool>(s: f32, n: u32) -> (u32, u32, u32) {
+    let n = n as i32;
+    let nf = n as f32;
+    let u = if REPEAT { (s - floor_index(s) as f32) * nf } else { clamp_select(s, -2.0 / nf, 1.0 + 2.0 / nf) * nf };
+    let fixed = round_index(u * 256.0) - 128;
+    let lo = fixed >> 8;
+    let w = (fixed & 0xff) as u32;
+    if REPEAT {
+        ((lo & (n - 1)) as u32, ((lo + 1) & (n - 1)) as u32, w)
+    } else {
+        (lo.max(0).min(n - 1) as u32, (lo + 1).max(0).min(n - 1) as u32, w)
+    }
+}
+
+/// The base level's size and border: a level's size is max(base size >>
+/// (level − base), 1) ([`Sampler::bilinear_levels_apply`] checked it).
+#[derive(Copy, Clone)]
+struct Geometry {
+    base: u32,
+    w0: u32,
+    h0: u32,
+    border: u32,
+}
+
+/// The stored texels of `level` (none if it is missing: then zeros).
+#[inline(always)]
+fn texels(sampler: &Sampler, level: u32) -> &[[u8; 4]] {
+    sampler.level(0, level as usize).map_or(&[], |lv| lv.raw().0)
+}
+
+/// The texels at `idx` of one level, into `out`. A level of 2ᵏ texels (no
+/// border) is indexed through a mask, so the compiler drops the bounds
+/// checks (the indices are in range by construction); others are clamped.
+#[inline(always)]
+fn gather(tex: &[[u8; 4]], idx: &[[u32; G]; 4], out: &mut [[u32; G]; 4]) {
+    let len = tex.len();
+    if len.is_power_of_two() {
+        let mask = len - 1;
+        let tex = &tex[..=mask];
+        for k in 0..4 {
+            for j in 0..G {
+                out[k][j] = u32::from_le_bytes(tex[idx[k][j] as usize & mask]);
+            }
+        }
+    } else if let Some(last) = len.checked_sub(1) {
+        for k in 0..4 {
+            for j in 0..G {
+                out[k][j] = u32::from_le_bytes(tex[(idx[k][j] as usize).min(last)]);
+            }
+        }
+    }
+}
+
+/// Passes 2–4 for a group of fragments, each on its level `level[j]`:
+/// the bilinear result as even and odd channel pairs.
+#[inline(always)]
+fn filter_group<const RS: bool, const RT: bool>(
+    sampler: &Sampler,
+    g: Geometry,
+    s: &[f32; G],
+    t: &[f32; G],
+    level: &[u32; G],
+) -> ([u32; G], [u32; G]) {
+    let mut idx = [[0u32; G]; 4];
+    let (mut fx, mut fy) = ([0u32; G], [0u32; G]);
+    let b = g.border;
+    for j in 0..G {
+        let shift = level[j].wrapping_sub(g.base);
+        let w = g.w0.wrapping_shr(shift).max(1);
+        let h = g.h0.wrapping_shr(shift).max(1);
+        let (x0, x1, wx) = axis::<RS>(s[j], w);
+        let (y0, y1, wy) = axis::<RT>(t[j], h);
+        // Stored index (y + b)·row + x + b, row = level width + 2·border.
+        let row = w + 2 * b;
+        let (r0, r1) = ((y0 + b) * row + b, (y1 + b) * row + b);
+        (idx[0][j], idx[1][j], idx[2][j], idx[3][j]) = (r0 + x0, r0 + x1, r1 + x0, r1 + x1);
+        (fx[j], fy[j]) = (wx, wy);
+    }
+    // The gather: the only scalar pass.
+    let mut q = [[0u32; G]; 4];
+    if level.iter().all(|&l| l == level[0]) {
+        gather(texels(sampler, level[0]), &idx, &mut q);
+    } else {
+        // Fragments on other levels than their neighbours' (rare: λ
+        // changes slowly), lane by lane.
+        for j in 0..G {
+            let tex = texels(sampler, level[j]);
+            let len = tex.len();
+            if len.is_power_of_two() {
+                let mask = len - 1;
+                let tex = &tex[..=mask];
+                for k in 0..4 {
+                    q[k][j] = u32::from_le_bytes(tex[idx[k][j] as usize & mask]);
+                }
+            } else if let Some(last) = len.checked_sub(1) {
+                for k in 0..4 {
+                    q[k][j] = u32::from_le_bytes(tex[(idx[k][j] as usize).min(last)]);
+                }
+            }
+        }
+    }
+    let (mut even, mut odd) = ([0u32; G], [0u32; G]);
+    for j in 0..G {
+        let (a, bb, c, d) = (q[0][j], q[1][j], q[2][j], q[3][j]);
+        let (wx, wy) = (fx[j], fy[j]);
+        even[j] = lerp_pair(lerp_pair(a & LO, bb & LO, wx), lerp_pair(c & LO, d & LO, wx), wy);
+        odd[j] = lerp_pair(lerp_pair((a >> 8) & LO, (bb >> 8) & LO, wx), lerp_pair((c >> 8) & LO, (d >> 8) & LO, wx), wy);
+    }
+    (even, odd)
+}
+
+/// The filtered texels of the first `len` fragments of a span: with `lambda`
+/// (per fragment, after bias and clamps) the levels it selects, lerped by
+/// the 8-bit weight; without, the base level alone. Only when
+/// [`Sampler::bilinear_levels_apply`].
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: &mut SpanTexels) {
+    let wrap = sampler.params.wrap;
+    match (wrap[0] == Wrap::Repeat, wrap[1] == Wrap::Repeat) {
+        (true, true) => span::<true, true>(sampler, s, t, len, lambda, out),
+        (true, false) => span::<true, false>(sampler, s, t, len, lambda, out),
+        (false, true) => span::<false, true>(sampler, s, t, len, lambda, out),
+        (false, false) => span::<false, false>(sampler, s, t, len, lambda, out),
+    }
+}
+
+/// [`bilinear_span`] for one pair of wraps (REPEAT or CLAMP_TO_EDGE on s, t).
+#[inline(always)]
+fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: &mut SpanTexels) {
+    let groups = len.div_ceil(G).min(N / G);
+    let (lambda, mip) = match lambda {
+        Some(l) => (l, sampler.params.mip),
+        None => (&[0.0; N], MipFilter::None),
+    };
+    let base = sampler.base_level();
+    let [w0, h0, _] = base.size();
+    let g = Geometry { base: sampler.params.base_level as u32, w0: w0 as u32, h0: h0 as u32, border: base.raw().2 as u32 };
+    const INV: f32 = 1.0 / 255.0;
+    for k in 0..groups {
+        let r = k * G..k * G + G;
+        let group = |a: &[f32; N]| -> [f32; G] { a[r.clone()].try_into().expect("a group") };
+        let (sg, tg) = (&group(s), &group(t));
+        let [first, second, weight] = levels(&sampler.params, mip, &group(lambda));
+        let (mut even, mut odd) = filter_group::<RS, RT>(sampler, g, sg, tg, &first);
+        if first != second {
+            let (e2, o2) = filter_group::<RS, RT>(sampler, g, sg, tg, &second);
+            for j in 0..G {
+                even[j] = lerp_pair(even[j], e2[j], weight[j]);
+                odd[j] = lerp_pair(odd[j], o2[j], weight[j]);
+            }
+        }
+        for j in 0..G {
+            out[0][k * G + j] = (even[j] & 0xff) as f32 * INV;
+            out[1][k * G + j] = (odd[j] & 0xff) as f32 * INV;
+            out[2][k * G + j] = (even[j] >> 16) as f32 * INV;
+            out[3][k * G + j] = (odd[j] >> 16) as f32 * INV;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::texture::TextureTarget;
+    use crate::texture::sample::{choose_levels, Filter, LevelChoice};
+    use crate::texture::{BaseFormat, TexImage};
+
+    fn image(w: usize, h: usize, texels: Vec<[u8; 4]>) -> TexImage {
+        TexImage::new(w, h, 1, 0, 0, BaseFormat::Rgba, texels)
+    }
+
+    /// `out`'s fragment `i` as [`Sampler::sample`] gives it.
+    fn texel(out: &SpanTexels, i: usize) -> [f32; 4] {
+        std::array::from_fn(|ch| out[ch][i])
+    }
+
+    #[test]
+    fn the_span_bilinear_equals_the_per_fragment_one() {
+        let texels: Vec<[u8; 4]> = (0..64u32).map(|i| [(i * 37 % 256) as u8, (i * 11 % 256) as u8, (255 - i * 3) as u8, (i * 90 % 256) as u8]).collect();
+        let faces = vec![vec![Some(TexImage::new(8, 8, 1, 0, 0, BaseFormat::Rgba, texels))]];
+        for wrap in [Wrap::Repeat, Wrap::ClampToEdge] {
+            let params = SamplerParams { min: Filter::Linear, mag: Filter::Linear, mip: MipFilter::None, wrap: [wrap; 3], ..SamplerParams::default() };
+            let sampler = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
+            let s: Vec<f32> = (0..64).map(|i| -1.3 + i as f32 * 0.0571).chain([f32::NAN, 1e30, -1e30, 0.0]).collect();
+            let t: Vec<f32> = (0..68).map(|i| 2.1 - i as f32 * 0.043).collect();
+            for (start, len) in [(0, 34), (34, 34), (3, 5), (10, 64)] {
+                let (mut sa, mut ta) = ([0.0f32; N], [0.0f32; N]);
+                let len = len.min(s.len() - start);
+                sa[..len].copy_from_slice(&s[start..start + len]);
+                ta[..len].copy_from_slice(&t[start..start + len]);
+                let mut out = [[0.0f32; N]; 4];
+                sampler.bilinear_fixed_2d(&sa, &ta, len, &mut out);
+                for k in 0..len {
+                    if sa[k].is_finite() && sa[k].abs() < 1e6 {
+                        assert_eq!(texel(&out, k), sampler.sample(0, [sa[k], ta[k], 0.0], LevelChoice::Magnify), "{wrap:?} s={} t={}", sa[k], ta[k]);
+                    }
+                    assert!(texel(&out, k).iter().all(|c| (0.0..=1.0).contains(c)));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_span_path_over_levels_equals_the_per_fragment_one() {
+        // A 16 × 8 texture with all its levels (16×8 … 1×1), texels from a hash.
+        let hash = |i: usize, l: usize| {
+            let h = (i as u32 + 1).wrapping_mul(2_654_435_761).wrapping_add(l as u32 * 97);
+            [(h >> 24) as u8, (h >> 16) as u8, (h >> 8) as u8, h as u8]
+        };
+        let mut levels = vec![];
+        let (mut w, mut h) = (16, 8);
+        for l in 0.. {
+            levels.push(Some(image(w, h, (0..w * h).map(|i| hash(i, l)).collect())));
+            if w == 1 && h == 1 {
+                break;
+            }
+            (w, h) = ((w / 2).max(1), (h / 2).max(1));
+        }
+        let faces = vec![levels];
+        for wrap in [[Wrap::Repeat; 3], [Wrap::ClampToEdge; 3], [Wrap::Repeat, Wrap::ClampToEdge, Wrap::Repeat]] {
+            for mip in [MipFilter::None, MipFilter::Nearest, MipFilter::Linear] {
+                for (base_level, max_level) in [(0, 1000), (1, 3)] {
+                    let params = SamplerParams { min: Filter::Linear, mag: Filter::Linear, mip, wrap, base_level, max_level, ..SamplerParams::default() };
+                    let sampler = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
+                    assert!(sampler.bilinear_levels_apply());
+                    let p = &sampler.params;
+                    for phase in [0, 1] {
+                        for len in [64, 63, 7, 1] {
+                            let mut s = [0.0f32; N];
+                            let mut t = [0.0f32; N];
+                            for i in 0..N {
+                                s[i] = -1.3 + i as f32 * 0.0571;
+                                t[i] = 2.1 - i as f32 * 0.043;
+                            }
+                            // λ from below the switch to beyond the last level, fractions included,
+                            // and the odd ones.
+                            let mut lambda = [0.0f32; QUADS_MAX];
+                            for (k, l) in lambda.iter_mut().enumerate() {
+                                *l = match k {
+                                    0 => f32::NAN,
+                                    1 => f32::INFINITY,
+                                    2 => f32::NEG_INFINITY,
+                                    3 => 0.5,
+                                    4 => 1e30,
+                                    _ => -0.7 + k as f32 * 0.193,
+                                };
+                            }
+                            let mut per_fragment = [0.0f32; N];
+                            spread_quads(&lambda, phase, &mut per_fragment);
+                            let mut out = [[0.0f32; N]; 4];
+                            bilinear_span(&sampler, &s, &t, len, Some(&per_fragment), &mut out);
+                            let mut two = false;
+                            for i in 0..len {
+                                let choice = choose_levels(p, lambda[(i + phase) >> 1]);
+                                two |= matches!(choice, LevelChoice::Two(_, _, w) if w > 0.1);
+                                let want = sampler.sample(0, [s[i], t[i], 0.0], choice);
+                                assert_eq!(texel(&out, i), want, "{wrap:?} {mip:?} {choice:?} s={} t={}", s[i], t[i]);
+                            }
+                            assert!(two || mip != MipFilter::Linear || len < 20);
+                        }
+                    }
+                }
+            }
+        }
+        // A nearest magnification filter is not this path's.
+        let params = SamplerParams { min: Filter::Linear, mag: Filter::Nearest, ..SamplerParams::default() };
+        assert!(!Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap().bilinear_levels_apply());
+        // Nor levels of the wrong size.
+        let mut odd = faces.clone();
+        odd[0][2] = Some(image(3, 2, vec![[0; 4]; 6]));
+        let params = SamplerParams { min: Filter::Linear, mag: Filter::Linear, mip: MipFilter::Linear, ..SamplerParams::default() };
+        assert!(!Sampler::new(TextureTarget::Tex2D, params, &odd).unwrap().bilinear_levels_apply());
+        let params = SamplerParams { mip: MipFilter::None, ..params };
+        assert!(Sampler::new(TextureTarget::Tex2D, params, &odd).unwrap().bilinear_levels_apply());
+    }
+}
