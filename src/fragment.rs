@@ -533,32 +533,18 @@ pub fn write_plain_rgba(fb: &mut FramebufferRow, span: &Span) {
 #[inline(always)]
 fn write_rgba_direct(fb: &mut FramebufferRow, span: &Span) {
     let len = span.len;
-    let row = fb.color_span(span.x, len);
     let c = attr::COLOR;
     let (r, g, b, a) = (&span.attrs[c], &span.attrs[c + 1], &span.attrs[c + 2], &span.attrs[c + 3]);
     if len <= LANES {
         // One group (nearly every span of small triangles): its words in an
         // array of one group, where zeroing the whole span's array was 8
         // vector stores a span.
-        let mut words = [0u32; LANES];
-        for (i, w) in words.iter_mut().enumerate() {
-            *w = quantize_channel(r[i]) as u32;
-        }
-        for (i, w) in words.iter_mut().enumerate() {
-            *w |= (quantize_channel(g[i]) as u32) << 8;
-        }
-        for (i, w) in words.iter_mut().enumerate() {
-            *w |= (quantize_channel(b[i]) as u32) << 16;
-        }
-        for (i, w) in words.iter_mut().enumerate() {
-            *w |= (quantize_channel(a[i]) as u32) << 24;
-        }
-        for ((px, &new), &alive) in row.chunks_exact_mut(4).zip(&words).zip(&span.alive) {
-            let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
-            px.copy_from_slice(&(if alive { new } else { old }).to_le_bytes());
-        }
+        let group = |c: &[f32; SPAN_MAX]| -> [f32; LANES] { *c.first_chunk().expect("SPAN_MAX ≥ LANES") };
+        let rgba = [group(r), group(g), group(b), group(a)];
+        write_rgba_group(fb, span.x, len, &span.alive, &rgba);
         return;
     }
+    let row = fb.color_span(span.x, len);
     // One channel at a time (see `lanes_update`).
     let mut words = [0u32; SPAN_MAX];
     let groups = len.div_ceil(LANES);
@@ -567,6 +553,34 @@ fn write_rgba_direct(fb: &mut FramebufferRow, span: &Span) {
     lanes_update(&mut words, groups, |i, w| w | (quantize_channel(b[i]) as u32) << 16);
     lanes_update(&mut words, groups, |i, w| w | (quantize_channel(a[i]) as u32) << 24);
     for ((px, &new), &alive) in row.chunks_exact_mut(4).zip(&words).zip(&span.alive) {
+        let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+        px.copy_from_slice(&(if alive { new } else { old }).to_le_bytes());
+    }
+}
+
+/// [`write_plain_rgba`] of a span of at most [`LANES`] fragments from
+/// column `x`, its colour given as one group of lanes per channel (the
+/// small-triangle path hands them over in registers). The pixels are
+/// stored one by one: for spans of one to three fragments that is cheaper
+/// than a masked vector of eight (tori_8lights: ~35 instructions a span
+/// more, measured).
+#[inline(always)]
+pub fn write_rgba_group(fb: &mut FramebufferRow, x: usize, len: usize, alive: &[bool; SPAN_MAX], rgba: &[[f32; LANES]; 4]) {
+    let mut words = [0u32; LANES];
+    for (w, &r) in words.iter_mut().zip(&rgba[0]) {
+        *w = quantize_channel(r) as u32;
+    }
+    for (w, &g) in words.iter_mut().zip(&rgba[1]) {
+        *w |= (quantize_channel(g) as u32) << 8;
+    }
+    for (w, &b) in words.iter_mut().zip(&rgba[2]) {
+        *w |= (quantize_channel(b) as u32) << 16;
+    }
+    for (w, &a) in words.iter_mut().zip(&rgba[3]) {
+        *w |= (quantize_channel(a) as u32) << 24;
+    }
+    let row = fb.color_span(x, len);
+    for ((px, &new), &alive) in row.chunks_exact_mut(4).zip(&words).zip(alive) {
         let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
         px.copy_from_slice(&(if alive { new } else { old }).to_le_bytes());
     }

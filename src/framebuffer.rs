@@ -262,7 +262,7 @@ const NOT_OWNED: u32 = u32::MAX;
 
 /// One band's memory: the colour bytes of its rows, depth and stencil
 /// values from row `first_row`.
-struct Band<'a> {
+pub struct Band<'a> {
     color: &'a mut [u8],
     /// Where row `first_row` starts in `color`, and the step from a row to
     /// the next one up (negative for top-down memory).
@@ -386,6 +386,52 @@ impl<'a> FramebufferView<'a> {
         }
         let color_start = band.color_row0.wrapping_add_signed(in_band as isize * band.color_pitch);
         Some(FramebufferRow { band, start: in_band * self.width, color_start, format: self.layout.format })
+    }
+}
+
+/// The rows a primitive may write, looked up once for all of them: when
+/// they lie in one band the view owns, that band, so each row is an offset
+/// computation (the view's lookup per row, through its band table, was ~20
+/// instructions, a tenth of a row of a tiny triangle); otherwise the view.
+pub enum ViewRows<'r, 'a> {
+    Band { band: &'r mut Band<'a>, width: usize, format: ColorFormat },
+    View(&'r mut FramebufferView<'a>),
+}
+
+impl<'a> FramebufferView<'a> {
+    /// The rows `lo..=hi` (`lo` ≤ `hi`) as [`ViewRows`].
+    #[inline]
+    pub fn rows(&mut self, lo: usize, hi: usize) -> ViewRows<'_, 'a> {
+        let band = lo >> self.band_shift;
+        let slot = match self.slot.get(band) {
+            Some(&slot) if hi >> self.band_shift == band => slot as usize,
+            _ => usize::MAX,
+        };
+        // The band's rows start at or below `lo` (its index is lo's band).
+        let whole = self.bands.get(slot).is_some_and(|b| hi.wrapping_sub(b.first_row) < b.rows);
+        if !whole {
+            return ViewRows::View(self);
+        }
+        let (width, format) = (self.width, self.layout.format);
+        ViewRows::Band { band: &mut self.bands[slot], width, format }
+    }
+}
+
+impl<'a> ViewRows<'_, 'a> {
+    /// Row `y`'s memory, as [`FramebufferView::row`] gives it.
+    #[inline(always)]
+    pub fn row(&mut self, y: usize) -> Option<FramebufferRow<'_, 'a>> {
+        match self {
+            ViewRows::Band { band, width, format } => {
+                let in_band = y.wrapping_sub(band.first_row);
+                if in_band >= band.rows {
+                    return None;
+                }
+                let color_start = band.color_row0.wrapping_add_signed(in_band as isize * band.color_pitch);
+                Some(FramebufferRow { start: in_band * *width, color_start, format: *format, band })
+            }
+            ViewRows::View(view) => view.row(y),
+        }
     }
 }
 

@@ -115,6 +115,13 @@ pub struct RasterTarget<'a> {
     /// (no alpha or stencil test): triangles run it as soon as a span's depths
     /// are known and skip the attributes of spans that fail whole.
     pub early_depth: Option<crate::fragment::DepthTest>,
+    /// `interpolated` in a fixed array (entries past its length are 0), so
+    /// the small-triangle path gathers the vertices' attributes with no
+    /// copy of the list and no bounds check per triangle.
+    pub slots: [u8; attr::COUNT],
+    /// `ops.only_writes_rgba(&fb)`, decided once: `ops` and `fb` do not
+    /// change after construction.
+    pub plain_rgba: bool,
 }
 
 impl<'a> RasterTarget<'a> {
@@ -130,6 +137,11 @@ impl<'a> RasterTarget<'a> {
         span.tex_planes.valid = false;
         let (mut interpolated, mut constant) = (Vec::new(), Vec::new());
         varyings.indices(&mut interpolated, &mut constant);
+        let mut slots = [0u8; attr::COUNT];
+        for (s, &k) in slots.iter_mut().zip(&interpolated) {
+            *s = k as u8;
+        }
+        let plain_rgba = ops.only_writes_rgba(&fb);
         Self {
             fb,
             ops,
@@ -142,6 +154,8 @@ impl<'a> RasterTarget<'a> {
             polygon: triangle::PolygonFill::default(),
             rows_visited: 0,
             early_depth: ops.depth.filter(|_| ops.alpha.is_none() && ops.stencil.is_none()),
+            slots,
+            plain_rgba,
         }
     }
 

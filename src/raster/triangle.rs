@@ -400,59 +400,110 @@ impl Context {
 /// Rasterizes one triangle. The attributes the target's varyings name are
 /// interpolated; the constant ones (flat colours) are taken from `v[0]`.
 /// Compiled for baseline x86-64 and AVX2, like `FragmentOps::process`.
+///
+/// The coverage setup (snapping, edges, the rows and columns of the
+/// bounding box) is done here; the rest in one of two functions of their
+/// own, so that the small triangles' path, most triangles of detailed
+/// meshes, has its own registers and a small stack frame, not those of
+/// the edge walk and its 64-fragment spans.
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
+    /// The coverage setup, then the small path with `M` lanes of planes
+    /// (none when `M` is 0) or the edge walk with `N`.
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    fn path<const M: usize, const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
+        let Some(t) = Coverage::new(target, v) else { return };
+        if M > 0 && t.small {
+            small::<M>(target, &t)
+        } else {
+            scan_path::<N>(target, &t)
+        }
+    }
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    fn scan_path<const N: usize>(target: &mut RasterTarget, t: &Coverage) {
+        scan::<N>(target, t)
+    }
     if target.polygon.smooth {
         return rasterize_smooth(target, v);
     }
     // The planes of the interpolated attributes, packed, in arrays of a
     // size fixed per draw (their loops run over all of it, branch-free):
     // smooth colour alone needs 4, colour, separate specular and fog or a
-    // texture unit at most 8 (tori_8lights: 8), Phong shading more.
-    let n = target.interpolated.len();
-    if n <= 4 {
-        scan::<4>(target, v)
-    } else if n <= FEW_PLANES {
-        scan::<FEW_PLANES>(target, v)
-    } else {
-        scan::<{ attr::COUNT }>(target, v)
+    // texture unit at most 8 (tori_8lights: 8), Phong shading more. The
+    // small path's lanes hold depth and 1/w too (`SmallPlanes`).
+    match target.interpolated.len() {
+        0..=4 => path::<8, 4>(target, v),
+        5..=6 => path::<8, FEW_PLANES>(target, v),
+        7..=8 => path::<12, FEW_PLANES>(target, v),
+        9..=10 => path::<12, { attr::COUNT }>(target, v),
+        _ => path::<0, { attr::COUNT }>(target, v),
     }
 }
 
 /// Packed attribute planes a triangle of an ordinary draw needs at most.
 const FEW_PLANES: usize = 8;
 
+/// What decides a triangle's pixels: its vertices in counter-clockwise
+/// order, its edges, and the rows and columns (within the target's bounds)
+/// whose centres its bounding box holds.
+#[derive(Copy, Clone)]
+struct Coverage<'v> {
+    /// The vertices, counter-clockwise.
+    w: [&'v WindowVertex; 3],
+    /// The provoking vertex, for the constant attributes.
+    first: &'v WindowVertex,
+    edges: [Edge; 3],
+    row_lo: i64,
+    row_hi: i64,
+    col_lo: i64,
+    col_hi: i64,
+    /// At most 8 columns and [`SMALL_EXTENT`] in extent: [`SmallRows`] may scan it.
+    small: bool,
+}
+
+impl<'v> Coverage<'v> {
+    /// `None` when the triangle covers no pixel centre this target may
+    /// write for certain (zero area, outside the bounds or the view's rows).
+    #[inline(always)]
+    fn new(target: &RasterTarget, v: [&'v WindowVertex; 3]) -> Option<Self> {
+        // Setup is written out vertex by vertex, without `array::map` closures:
+        // they are not inlined here and cost a call per vertex, which small
+        // triangles feel (tiny_triangles: ~240 instructions a triangle).
+        let [sa, sb, sc] = snap3(v);
+        let area2 = (sb.0 - sa.0) * (sc.1 - sa.1) - (sc.0 - sa.0) * (sb.1 - sa.1);
+        if area2 == 0 {
+            return None;
+        }
+        // Make the triangle counter-clockwise; attribute planes don't care.
+        let (w, s) = if area2 > 0 { ([v[0], v[1], v[2]], [sa, sb, sc]) } else { ([v[0], v[2], v[1]], [sa, sc, sb]) };
+        let edges = [Edge::new(s[0], s[1]), Edge::new(s[1], s[2]), Edge::new(s[2], s[0])];
+
+        let bounds = target.bounds;
+        let (min_y, max_y) = (s[0].1.min(s[1].1).min(s[2].1), s[0].1.max(s[1].1).max(s[2].1));
+        let (min_x, max_x) = (s[0].0.min(s[1].0).min(s[2].0), s[0].0.max(s[1].0).max(s[2].0));
+        let unit = 1i64 << crate::state::SUBPIXEL_BITS;
+        // Rows and columns whose centre lies within the bounding box.
+        let row_lo = div_ceil(min_y, unit).max(bounds.y as i64);
+        let row_hi = div_floor(max_y, unit).min((bounds.y + bounds.height) as i64 - 1);
+        let col_lo = div_ceil(min_x, unit).max(bounds.x as i64);
+        let col_hi = div_floor(max_x, unit).min((bounds.x + bounds.width) as i64 - 1);
+        if row_lo > row_hi || col_lo > col_hi {
+            return None;
+        }
+        if !target.fb.owns_any_row(row_lo as usize, row_hi as usize) {
+            return None;
+        }
+        let small = col_hi - col_lo < 8 && max_x - min_x <= SMALL_EXTENT && max_y - min_y <= SMALL_EXTENT;
+        Some(Coverage { w, first: v[0], edges, row_lo, row_hi, col_lo, col_hi, small })
+    }
+}
+
 /// [`rasterize`] with room for `N` interpolated attributes' planes.
 #[inline(always)]
-fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
-    // Setup is written out vertex by vertex, without `array::map` closures:
-    // they are not inlined here and cost a call per vertex, which small
-    // triangles feel (tiny_triangles: ~240 instructions a triangle).
-    let [sa, sb, sc] = snap3(v);
-    let area2 = (sb.0 - sa.0) * (sc.1 - sa.1) - (sc.0 - sa.0) * (sb.1 - sa.1);
-    if area2 == 0 {
-        return;
-    }
-    // Make the triangle counter-clockwise; attribute planes don't care.
-    let (w, s) = if area2 > 0 { ([v[0], v[1], v[2]], [sa, sb, sc]) } else { ([v[0], v[2], v[1]], [sa, sc, sb]) };
-    let edges = [Edge::new(s[0], s[1]), Edge::new(s[1], s[2]), Edge::new(s[2], s[0])];
-
-    let bounds = target.bounds;
-    let (min_y, max_y) = (s[0].1.min(s[1].1).min(s[2].1), s[0].1.max(s[1].1).max(s[2].1));
-    let (min_x, max_x) = (s[0].0.min(s[1].0).min(s[2].0), s[0].0.max(s[1].0).max(s[2].0));
-    let unit = 1i64 << crate::state::SUBPIXEL_BITS;
-    // Rows and columns whose centre lies within the bounding box.
-    let row_lo = div_ceil(min_y, unit).max(bounds.y as i64);
-    let row_hi = div_floor(max_y, unit).min((bounds.y + bounds.height) as i64 - 1);
-    let col_lo = div_ceil(min_x, unit).max(bounds.x as i64);
-    let col_hi = div_floor(max_x, unit).min((bounds.x + bounds.width) as i64 - 1);
-    if row_lo > row_hi || col_lo > col_hi {
-        return;
-    }
-    if !target.fb.owns_any_row(row_lo as usize, row_hi as usize) {
-        return;
-    }
-
+fn scan<const N: usize>(target: &mut RasterTarget, t: &Coverage) {
+    let Coverage { w, first, edges, row_lo, row_hi, col_lo, col_hi, small } = *t;
     // Attribute planes over the unsnapped positions.
     let pos = [(w[0].x as f64, w[0].y as f64), (w[1].x as f64, w[1].y as f64), (w[2].x as f64, w[2].y as f64)];
     let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
@@ -474,7 +525,6 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         target.span.tex_planes.set(&inv_w, &by_attr);
     }
     let depth_bits = target.fb.depth_bits;
-    let first = v[0];
     // A stipple kills fragments after the span is filled: no early test then.
     let early_depth = target.early_depth.filter(|_| target.polygon.stipple.is_none());
     // Spans that, after fill_span, only need their colour stored skip the
@@ -507,14 +557,15 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     // A triangle at most 8 columns wide (and not tall) has its rows'
     // coverage computed in lanes, with no division; others walk their edges.
     // (Two loops: one loop choosing per row made the walk's rows spill.)
-    if col_hi - col_lo < 8 && max_x - min_x <= SMALL_EXTENT && max_y - min_y <= SMALL_EXTENT {
+    if small {
         let mut rows = SmallRows::new(&edges, row_lo, col_lo, col_hi);
+        let mut memory = fb.rows(row_lo as usize, row_hi as usize);
         for y in row_lo..=row_hi {
             let mask = rows.next_row();
             if mask == 0 {
                 continue;
             }
-            let Some(mut row) = fb.row(y as usize) else { continue };
+            let Some(mut row) = memory.row(y as usize) else { continue };
             let (lo, hi) = (col_lo + mask.trailing_zeros() as i64, col_lo + 31 - mask.leading_zeros() as i64);
             spans.row(span, &mut row, y, lo, hi);
         }
@@ -533,13 +584,14 @@ fn scan<const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         EdgeWalk::new(&edges[1], row_lo, more_rows),
         EdgeWalk::new(&edges[2], row_lo, more_rows),
     ];
+    let mut memory = fb.rows(row_lo as usize, row_hi as usize);
     for y in row_lo..=row_hi {
         let (mut lo, mut hi) = (col_lo, col_hi);
         for w in &mut walks {
             (lo, hi) = w.clip(lo, hi);
             w.next_row();
         }
-        let Some(mut row) = fb.row(y as usize) else { continue };
+        let Some(mut row) = memory.row(y as usize) else { continue };
         spans.row(span, &mut row, y, lo, hi);
     }
 }
@@ -651,6 +703,182 @@ impl SmallRows {
     }
 }
 
+/// Lanes of [`SmallPlanes`]: depth, 1/w, then the interpolated attributes.
+const DEPTH: usize = 0;
+const INV_W: usize = 1;
+const ATTRS: usize = 2;
+
+/// The planes of a small triangle: its depth, 1/w and interpolated
+/// attributes (each divided by w) in one set of `M` lanes, set up and
+/// evaluated together in vector lanes. Per lane the arithmetic of
+/// [`Plane::through`] and [`Plane::at`] (and of [`AttrPlanes`]), so the
+/// values are the bits the edge-walk path computes.
+struct SmallPlanes<const M: usize> {
+    c: [f64; M],
+    dx: [f64; M],
+    dy: [f64; M],
+    /// `dx` in f32: the step from fragment to fragment along a row.
+    dx32: [f32; M],
+}
+
+impl<const M: usize> SmallPlanes<M> {
+    /// The planes through the three vertices (`p`: their positions) of
+    /// depth, 1/w and `attrs[slots[j]]·(1/w)`; lanes past the draw's
+    /// attributes repeat attribute `slots[j]` = 0, computed and never read.
+    #[inline(always)]
+    fn through(slots: &[u8; attr::COUNT], w: [&WindowVertex; 3], p: [(f64, f64); 3], inv_area2: f64) -> Self {
+        let mut a = [[0.0f64; M]; 3];
+        for (a, w) in a.iter_mut().zip(w) {
+            let iw = w.inv_w as f64;
+            a[DEPTH] = w.z as f64;
+            a[INV_W] = iw;
+            for j in ATTRS..M {
+                let k = (slots[j - ATTRS] as usize).min(attr::COUNT - 1);
+                a[j] = w.attrs[k] as f64 * iw;
+            }
+        }
+        let (e1x, e1y) = (p[1].0 - p[0].0, p[1].1 - p[0].1);
+        let (e2x, e2y) = (p[2].0 - p[0].0, p[2].1 - p[0].1);
+        let mut planes = SmallPlanes { c: [0.0; M], dx: [0.0; M], dy: [0.0; M], dx32: [0.0; M] };
+        for j in 0..M {
+            let v0 = a[0][j];
+            let (d1, d2) = (a[1][j] - v0, a[2][j] - v0);
+            let dx = (d1 * e2y - d2 * e1y) * inv_area2;
+            let dy = (d2 * e1x - d1 * e2x) * inv_area2;
+            planes.c[j] = v0 - dx * p[0].0 - dy * p[0].1;
+            planes.dx[j] = dx;
+            planes.dy[j] = dy;
+            planes.dx32[j] = dx as f32;
+        }
+        planes
+    }
+
+    /// Every plane at (x, y), in f64 (as [`Plane::at`]).
+    #[inline(always)]
+    fn at(&self, x: f64, y: f64) -> [f64; M] {
+        let mut out = [0.0f64; M];
+        for j in 0..M {
+            out[j] = self.c[j] + self.dx[j] * x + self.dy[j] * y;
+        }
+        out
+    }
+}
+
+/// The texture-coordinate planes for λ, from a small triangle's planes
+/// (out of line: rare, and its table of planes would enlarge the small
+/// path's stack frame).
+#[inline(never)]
+fn set_small_tex_planes<const M: usize>(span: &mut Span, planes: &SmallPlanes<M>, slots: &[u8; attr::COUNT], n: usize) {
+    let plane = |j: usize| Plane { c: planes.c[j], dx: planes.dx[j], dy: planes.dy[j] };
+    let mut by_attr = [Plane::ZERO; attr::COUNT];
+    for j in 0..n.min(M - ATTRS) {
+        by_attr[slots[j] as usize] = plane(ATTRS + j);
+    }
+    span.tex_planes.set(&plane(INV_W), &by_attr);
+}
+
+/// A small triangle ([`Coverage::small`]) with at most `M` − 2 interpolated
+/// attributes: each row's coverage from [`SmallRows`], its one span (at
+/// most 8 fragments, one group of lanes) filled from [`SmallPlanes`] and
+/// handed on. The fragments are those [`scan`] makes: the same values at
+/// the same places (each span's values from its first fragment's centre,
+/// stepped along the row).
+#[inline(always)]
+fn small<const M: usize>(target: &mut RasterTarget, t: &Coverage) {
+    let Coverage { w, first, edges, row_lo, row_hi, col_lo, col_hi, .. } = *t;
+    let pos = [(w[0].x as f64, w[0].y as f64), (w[1].x as f64, w[1].y as f64), (w[2].x as f64, w[2].y as f64)];
+    let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
+    if float_area2 == 0.0 || !float_area2.is_finite() {
+        return;
+    }
+    let planes = SmallPlanes::<M>::through(&target.slots, w, pos, 1.0 / float_area2);
+    let n = target.interpolated.len().min(M - ATTRS);
+    if target.varyings.tex_lod {
+        set_small_tex_planes(&mut target.span, &planes, &target.slots, n);
+    }
+    // w = 1 at all three vertices (orthographic views): no divide per fragment.
+    let perspective = !(w[0].inv_w == 1.0 && w[1].inv_w == 1.0 && w[2].inv_w == 1.0);
+    let depth_bits = target.fb.depth_bits;
+    let stipple = target.polygon.stipple.as_ref();
+    // A stipple kills fragments after the span is filled: no early test then.
+    let early_depth = target.early_depth.filter(|_| stipple.is_none());
+    let direct_write =
+        target.plain_rgba && target.texturing.is_none() && stipple.is_none() && (target.ops.depth.is_none() || early_depth.is_some());
+    // Only depth tests read a fragment's depth.
+    let needs_depth = target.ops.depth.is_some();
+
+    target.rows_visited += (row_hi - row_lo + 1) as u64;
+    let (span, fb) = (&mut *target.span, &mut target.fb);
+    let (slots, constant, ops, texturing) = (&target.slots, &target.constant, &target.ops, target.texturing.as_ref());
+    let mut rows = SmallRows::new(&edges, row_lo, col_lo, col_hi);
+    let mut memory = fb.rows(row_lo as usize, row_hi as usize);
+    for y in row_lo..=row_hi {
+        let mask = rows.next_row();
+        if mask == 0 {
+            continue;
+        }
+        let Some(mut row) = memory.row(y as usize) else { continue };
+        // A row of a triangle is one run of columns.
+        let lo = col_lo + mask.trailing_zeros() as i64;
+        let len = (32 - mask.leading_zeros() - mask.trailing_zeros()) as usize;
+        span.reset(lo as usize, y as usize, len);
+        let at = planes.at(lo as f64 + 0.5, y as f64 + 0.5);
+        if needs_depth {
+            // black_box: as in `fill_span` (there against hoisting); here
+            // without it the eight lanes were vectorized in pieces, partly
+            // scalar (~80 instructions, not ~20).
+            let (z0, dz) = (at[DEPTH], std::hint::black_box(planes.dx[DEPTH]));
+            let z = |i: usize| (z0 + STEPS_F64[i] * dz) as f32;
+            // The depth size decided outside the loop, so it is branch-free.
+            // (`lanes` over the one group, as `fill_span`: as a loop it is
+            // vectorized whole; unrolled as eight lanes, in pieces.)
+            let groups = len.div_ceil(LANES);
+            if depth_bits <= 24 {
+                lanes(&mut span.depth, groups, |i| quantize_depth(z(i), depth_bits));
+            } else {
+                lanes(&mut span.depth, groups, |i| quantize_depth(z(i), depth_bits));
+            }
+            if let Some(test) = early_depth {
+                crate::fragment::depth_test(row.depth_span(lo as usize, len), span, test);
+                span.depth_tested = true;
+                if !span.any_alive() {
+                    span.len = 0;
+                    continue;
+                }
+            }
+        }
+        if perspective {
+            let (iw0, diw) = (at[INV_W] as f32, planes.dx32[INV_W]);
+            let mut w = [0.0f32; LANES];
+            for (i, w) in w.iter_mut().enumerate() {
+                *w = 1.0 / (iw0 + STEPS_F32[i] * diw);
+            }
+            for j in 0..n {
+                let (a, da) = (at[ATTRS + j] as f32, planes.dx32[ATTRS + j]);
+                first_lanes(&mut span.attrs[slots[j] as usize], |i| (a + STEPS_F32[i] * da) * w[i]);
+            }
+        } else {
+            for j in 0..n {
+                let (a, da) = (at[ATTRS + j] as f32, planes.dx32[ATTRS + j]);
+                first_lanes(&mut span.attrs[slots[j] as usize], |i| a + STEPS_F32[i] * da);
+            }
+        }
+        for &k in constant {
+            let value = first.attrs[k];
+            first_lanes(&mut span.attrs[k], |_| value);
+        }
+        if direct_write {
+            crate::fragment::write_plain_rgba(&mut row, span);
+        } else {
+            if let Some(rows) = stipple {
+                stipple_span(span, rows);
+            }
+            ops.process_row(&mut row, span, texturing);
+        }
+        span.len = 0;
+    }
+}
+
 /// 0, 1, 2, ... : the fragment offsets within a span, as floats.
 const STEPS_F32: [f32; SPAN_MAX] = {
     let mut steps = [0.0f32; SPAN_MAX];
@@ -755,8 +983,8 @@ fn fill_span<const N: usize>(
 
 /// `out[i] = f(i)` for the first [`LANES`] entries: [`lanes`] for one group.
 #[inline(always)]
-fn first_lanes(out: &mut [f32; SPAN_MAX], f: impl Fn(usize) -> f32) {
-    let group: &mut [f32; LANES] = out.first_chunk_mut().expect("SPAN_MAX ≥ LANES");
+fn first_lanes<T: Copy>(out: &mut [T; SPAN_MAX], f: impl Fn(usize) -> T) {
+    let group: &mut [T; LANES] = out.first_chunk_mut().expect("SPAN_MAX ≥ LANES");
     for (i, o) in group.iter_mut().enumerate() {
         *o = f(i);
     }
