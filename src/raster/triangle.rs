@@ -417,13 +417,13 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         if M > 0 && t.small {
             small::<M>(target, &t)
         } else {
-            scan_path::<N>(target, &t)
+            scan_path::<N>(target, t)
         }
     }
     #[multiversion::inherit_target]
     #[inline(never)]
-    fn scan_path<const N: usize>(target: &mut RasterTarget, t: &Coverage) {
-        scan::<N>(target, t)
+    fn scan_path<const N: usize>(target: &mut RasterTarget, t: Coverage) {
+        scan::<N>(target, &t)
     }
     if target.polygon.smooth {
         return rasterize_smooth(target, v);
@@ -544,7 +544,6 @@ fn scan<const N: usize>(target: &mut RasterTarget, t: &Coverage) {
         depth_bits,
         early_depth,
         perspective,
-        direct_write,
         constant: &target.constant,
         ops: &target.ops,
         texturing: target.texturing.as_ref(),
@@ -567,7 +566,7 @@ fn scan<const N: usize>(target: &mut RasterTarget, t: &Coverage) {
             }
             let Some(mut row) = memory.row(y as usize) else { continue };
             let (lo, hi) = (col_lo + mask.trailing_zeros() as i64, col_lo + 31 - mask.leading_zeros() as i64);
-            spans.row(span, &mut row, y, lo, hi);
+            spans.row(span, &mut row, y, lo, hi, direct_write);
         }
         return;
     }
@@ -592,7 +591,7 @@ fn scan<const N: usize>(target: &mut RasterTarget, t: &Coverage) {
             w.next_row();
         }
         let Some(mut row) = memory.row(y as usize) else { continue };
-        spans.row(span, &mut row, y, lo, hi);
+        spans.row(span, &mut row, y, lo, hi, direct_write);
     }
 }
 
@@ -607,8 +606,6 @@ struct SpanSource<'a, const N: usize> {
     depth_bits: u32,
     early_depth: Option<DepthTest>,
     perspective: bool,
-    /// The spans need only their colour stored (`FragmentOps::only_writes_rgba`).
-    direct_write: bool,
     /// The target's constant attributes, fragment operations, texturing
     /// and stipple (borrowed apart from its span and framebuffer).
     constant: &'a [usize],
@@ -619,9 +616,19 @@ struct SpanSource<'a, const N: usize> {
 
 impl<const N: usize> SpanSource<'_, N> {
     /// The spans of columns lo ..= hi of row y (whose memory is `row`),
-    /// filled and handed on.
+    /// filled and handed on; `direct`: they only need their colour stored
+    /// (`FragmentOps::only_writes_rgba`), decided once a row, not a span.
     #[inline(always)]
-    fn row(&self, span: &mut Span, row: &mut FramebufferRow, y: i64, lo: i64, hi: i64) {
+    fn row(&self, span: &mut Span, row: &mut FramebufferRow, y: i64, lo: i64, hi: i64, direct: bool) {
+        if direct {
+            self.row_spans::<true>(span, row, y, lo, hi)
+        } else {
+            self.row_spans::<false>(span, row, y, lo, hi)
+        }
+    }
+
+    #[inline(always)]
+    fn row_spans<const DIRECT: bool>(&self, span: &mut Span, row: &mut FramebufferRow, y: i64, lo: i64, hi: i64) {
         let py = y as f64 + 0.5;
         let mut x = lo;
         while x <= hi {
@@ -631,7 +638,7 @@ impl<const N: usize> SpanSource<'_, N> {
             let any_alive = fill_span(span, row, self.constant, self.first, self.depth, self.inv_w, self.planes, px, py, len, bits, early, persp);
             x += len as i64;
             if any_alive {
-                if self.direct_write {
+                if DIRECT {
                     crate::fragment::write_plain_rgba(row, span);
                 } else {
                     if let Some(rows) = self.stipple {
