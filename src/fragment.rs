@@ -559,11 +559,10 @@ fn write_rgba_direct(fb: &mut FramebufferRow, span: &Span) {
 }
 
 /// [`write_plain_rgba`] of a span of at most [`LANES`] fragments from
-/// column `x`, its colour given as one group of lanes per channel (the
-/// small-triangle path hands them over in registers). The pixels are
-/// stored one by one: for spans of one to three fragments that is cheaper
-/// than a masked vector of eight (tori_8lights: ~35 instructions a span
-/// more, measured).
+/// column `x`, its colour given as one group of lanes per channel. The
+/// pixels are stored one by one: for spans of one to three fragments that
+/// is cheaper than a masked vector of eight (tori_8lights: ~35
+/// instructions a span more, measured).
 #[inline(always)]
 pub fn write_rgba_group(fb: &mut FramebufferRow, x: usize, len: usize, alive: &[bool; SPAN_MAX], rgba: &[[f32; LANES]; 4]) {
     let mut words = [0u32; LANES];

@@ -17,6 +17,19 @@
 //! columns at once, in f32 lanes that hold them exactly ([`SmallRows`]). Attributes are planes through the unsnapped
 //! positions, evaluated at pixel centres; colours are interpolated
 //! perspective-correctly (both as llvmpipe).
+//!
+//! Such a small triangle with at most 10 interpolated attributes (most
+//! triangles of detailed meshes) takes a path of its own ([`small`]): a
+//! function apart from the edge walk's, so that its registers and stack
+//! frame are its own, with the planes of depth, 1/w and the attributes set
+//! up and evaluated together in one set of f64 lanes ([`SmallPlanes`]) and
+//! one span of at most 8 fragments a row. Its fragments are bit for bit
+//! the ones the general path makes: per lane the same arithmetic, and
+//! each span's values from its first fragment's centre, stepped along the
+//! row. Measured (callgrind, 1 thread, the rasterizer with its inlined
+//! fragment stages): tiny_triangles (2-pixel triangles) ~1130 → ~950
+//! instructions a triangle; tori_8lights (~4 pixels, fog, separate
+//! specular) ~2010 → ~1930 (~550 of them `process_span`).
 
 use super::{snap3, RasterTarget, WindowVertex};
 use crate::context::Context;
