@@ -32,9 +32,22 @@ const VIEW_PLANES: [Vec4; 6] = [
     Vec4::new(0.0, 0.0, -1.0, 1.0),
 ];
 
-/// Bit i of the index moved to bit 2i (three bits): the x, y, z of a vector
-/// compare to the outcode bits of their view planes.
-const SPREAD_BITS: [u32; 8] = [0, 1, 4, 5, 16, 17, 20, 21];
+/// The view-volume outcode of the x, y, z lanes outside from below (bits
+/// 0–2 of the index: planes 0, 2, 4) and from above (bits 3–5: planes 1,
+/// 3, 5): one look-up for two vector compares.
+const VIEW_OUTCODES: [u32; 64] = {
+    let mut table = [0u32; 64];
+    let mut i = 0;
+    while i < 64 {
+        let mut lane = 0;
+        while lane < 3 {
+            table[i] |= ((i as u32 >> lane) & 1) << (2 * lane) | ((i as u32 >> (lane + 3)) & 1) << (2 * lane + 1);
+            lane += 1;
+        }
+        i += 1;
+    }
+    table
+};
 
 /// Outcode bits of the view volume's planes.
 const VIEW_PLANE_BITS: u32 = 0x3f;
@@ -223,9 +236,9 @@ impl ClipPlanes {
         // The six view-volume distances as two vector compares: w + c has
         // planes 0, 2, 4 (x, y, z from below), w − c planes 1, 3, 5.
         let (c, w) = (v.clip, glam::Vec4::splat(v.clip.w));
-        let inside_low = (w + c).cmpge(glam::Vec4::ZERO).bitmask();
-        let inside_high = (w - c).cmpge(glam::Vec4::ZERO).bitmask();
-        let mut code = SPREAD_BITS[(!inside_low & 7) as usize] | SPREAD_BITS[(!inside_high & 7) as usize] << 1;
+        let outside_low = !(w + c).cmpge(glam::Vec4::ZERO).bitmask() & 7;
+        let outside_high = !(w - c).cmpge(glam::Vec4::ZERO).bitmask() & 7;
+        let mut code = VIEW_OUTCODES[(outside_low | outside_high << 3) as usize];
         for (k, plane) in self.user.iter().enumerate() {
             code |= ((!(plane.dot(v.eye) >= 0.0)) as u32) << (6 + k);
         }

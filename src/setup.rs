@@ -14,6 +14,11 @@
 //! the rasterizer without copying its vertices (unless flat shading or a back
 //! face's colours need the copy). In the tiny-triangles benchmark this took
 //! setup from about 1400 to about 500 instructions a triangle (callgrind).
+//! The projection pass runs the perspective divide and viewport in vector
+//! lanes (`transform::WindowTransform`) and copies a constant attribute
+//! prefix inline: ~120 → ~85 instructions a vertex.
+
+use glam::Vec4;
 
 use crate::clip::ClipPlanes;
 use crate::context::Context;
@@ -22,7 +27,7 @@ use crate::error::{GlError, GlResult};
 use crate::primitive::PrimitiveSink;
 use crate::raster::{line, point, triangle, RasterTarget, WindowVertex};
 use crate::state::{Viewport, MAX_LINE_WIDTH, MAX_POINT_SIZE};
-use crate::transform::to_window;
+use crate::transform::WindowTransform;
 use crate::vertex::{attr, ClipVertex};
 
 /// The state of this stage for one draw, read once from the context.
@@ -88,14 +93,6 @@ impl LiveAttrs {
             LiveAttrs::Colours
         }
     }
-}
-
-/// The first `N` attributes of `src` into `dst`. A function of its own for
-/// each length: inlined, the compiler merged the lengths of the
-/// `LiveAttrs` cases into one memcpy call of variable size.
-#[inline(never)]
-fn copy_prefix<const N: usize>(dst: &mut [f32; attr::COUNT], src: &[f32; attr::COUNT]) {
-    dst[..N].copy_from_slice(&src[..N]);
 }
 
 /// Ends of the [`LiveAttrs`] prefixes.
@@ -265,6 +262,8 @@ impl TriangleList {
 /// Turns assembled primitives into rasterizer calls for one draw.
 pub struct Setup<'v, 't, 'fb> {
     pub state: SetupState,
+    /// The perspective divide and viewport.
+    window: WindowTransform,
     pub vertices: &'v [ClipVertex],
     /// Per vertex: bit k set when outside clip plane k.
     pub outcodes: Vec<u32>,
@@ -272,7 +271,7 @@ pub struct Setup<'v, 't, 'fb> {
     projected: Vec<Option<WindowVertex>>,
     pub output: SetupOutput<'t, 'fb>,
     polygon: Vec<ClipVertex>,
-    window: Vec<WindowVertex>,
+    window_polygon: Vec<WindowVertex>,
     /// Per vertex of a recording setup: its back-face copy in the list's
     /// `made` (two-sided lighting), or [`NOT_MADE`]; empty until needed.
     back_made: Vec<u32>,
@@ -294,58 +293,109 @@ pub struct SetupBuffers {
 /// A vertex with no back-face copy yet (`Setup::back_made`).
 const NOT_MADE: u32 = u32::MAX;
 
+/// Bit k set when `v` is outside clip plane k; all bits for a vertex
+/// with a non-finite position.
+#[inline(always)]
+fn vertex_outcode(planes: &ClipPlanes, v: &ClipVertex) -> u32 {
+    // x − x is 0 exactly for finite x (NaN for ±∞ and NaN), and a sum
+    // with a NaN is NaN: one vector compare for both positions.
+    if ((v.clip - v.clip) + (v.eye - v.eye)).cmpeq(Vec4::ZERO).all() {
+        planes.outcode(v)
+    } else {
+        u32::MAX
+    }
+}
+
+/// Window x, y, z and 1/w of clip position `clip`, if it has them (w > 0,
+/// finite x, y and 1/w).
+#[inline(always)]
+fn window_position(window: &WindowTransform, clip: Vec4) -> Option<Vec4> {
+    if !(clip.w > 0.0) {
+        return None;
+    }
+    let p = window.apply(clip);
+    // Lanes x, y and w (1/w) finite; z is clamped.
+    ((p - p).cmpeq(Vec4::ZERO).bitmask() & 0b1011 == 0b1011).then_some(p)
+}
+
+/// One pass over a draw's vertices: each one's outcode and, inside the clip
+/// volume, its window form with the first `N` attributes, written straight
+/// into its slot (returning the 176-byte vertex and moving it in costs a
+/// memcpy call per vertex). Slots of vertices outside become `None`.
+fn project<const N: usize>(
+    planes: &ClipPlanes,
+    window: &WindowTransform,
+    vertices: &[ClipVertex],
+    outcodes: &mut [u32],
+    projected: &mut [Option<WindowVertex>],
+) {
+    for ((v, code), slot) in vertices.iter().zip(outcodes.iter_mut()).zip(projected.iter_mut()) {
+        *code = vertex_outcode(planes, v);
+        let p = if *code == 0 { window_position(window, v.clip) } else { None };
+        match (p, slot.as_mut()) {
+            (None, _) => *slot = None,
+            (Some(p), Some(w)) => {
+                (w.x, w.y, w.z, w.inv_w) = (p.x, p.y, p.z, p.w);
+                w.attrs[..N].copy_from_slice(&v.attrs[..N]);
+                w.edge_flag = v.edge_flag;
+            }
+            (Some(p), None) => {
+                *slot = Some(WindowVertex { x: p.x, y: p.y, z: p.z, inv_w: p.w, attrs: v.attrs, edge_flag: v.edge_flag })
+            }
+        }
+    }
+}
+
 impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
         let SetupBuffers { mut outcodes, mut projected, mut back_made } = buffers;
         back_made.clear();
-        outcodes.clear();
-        // Overwritten in place below (the array only grows): see
-        // `window_vertex_into`. Read only by the copy-free fill path.
+        // Both arrays are overwritten in place (they only grow): see
+        // `project`. `projected` is read only by the copy-free fill path.
+        if outcodes.len() < vertices.len() {
+            outcodes.resize(vertices.len(), 0);
+        }
+        outcodes.truncate(vertices.len());
         let projecting = state.copy_free_fill;
         let projected_len = if projecting { vertices.len() } else { 0 };
         if projected.len() < projected_len {
             projected.resize(projected_len, None);
         }
         projected.truncate(projected_len);
+        let window = WindowTransform::new(&state.viewport, state.depth_range);
+        if projecting {
+            // The attribute prefix is a constant of each loop: copied inline.
+            let project = match state.live_attrs {
+                LiveAttrs::Colours => project::<COLOURS_END>,
+                LiveAttrs::Textures => project::<TEXTURES_END>,
+                LiveAttrs::All => project::<{ attr::COUNT }>,
+            };
+            project(&state.planes, &window, vertices, &mut outcodes, &mut projected);
+        } else {
+            for (v, code) in vertices.iter().zip(outcodes.iter_mut()) {
+                *code = vertex_outcode(&state.planes, v);
+            }
+        }
         let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple {
             euclidean: state.line_smooth,
             ..line::Stipple::new(factor, pattern)
         });
         let draw_point: point::PointFn = if state.point_smooth { point::rasterize_smooth } else { point::rasterize };
         let draw_segment: line::LineFn = if state.line_smooth { line::rasterize_smooth } else { line::rasterize };
-        let mut setup = Self {
+        Self {
             state,
+            window,
             vertices,
-            outcodes: Vec::new(),
+            outcodes,
             output,
-            projected: Vec::new(),
+            projected,
             polygon: Vec::new(),
-            window: Vec::new(),
+            window_polygon: Vec::new(),
             back_made,
             stipple,
             draw_point,
             draw_segment,
-        };
-        // One pass: each vertex's outcode and, inside the volume, its window form.
-        if projecting {
-            for (i, v) in vertices.iter().enumerate() {
-                let code = setup.vertex_outcode(v);
-                outcodes.push(code);
-                let slot = &mut projected[i];
-                if code == 0 {
-                    setup.window_vertex_into(v, slot);
-                } else {
-                    *slot = None;
-                }
-            }
-        } else {
-            for v in vertices {
-                outcodes.push(setup.vertex_outcode(v));
-            }
         }
-        setup.outcodes = outcodes;
-        setup.projected = projected;
-        setup
     }
 
     /// Ends the setup: a recording setup's projected vertices go to the list
@@ -359,52 +409,15 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         SetupBuffers { outcodes: self.outcodes, projected, back_made: self.back_made }
     }
 
-    /// Bit k set when `v` is outside clip plane k; all bits for a vertex
-    /// with a non-finite position.
-    #[inline(always)]
-    fn vertex_outcode(&self, v: &ClipVertex) -> u32 {
-        // x − x is 0 exactly for finite x (NaN for ±∞ and NaN): one vector
-        // compare for each position.
-        let finite = |p: glam::Vec4| (p - p).cmpeq(glam::Vec4::ZERO).all();
-        if finite(v.clip) && finite(v.eye) {
-            self.state.planes.outcode(v)
-        } else {
-            u32::MAX
-        }
-    }
-
     /// Window x, y, z and 1/w of `v`, if it has them (w > 0, finite results).
     #[inline(always)]
     fn window_position(&self, v: &ClipVertex) -> Option<(f32, f32, f32, f32)> {
-        if !(v.clip.w > 0.0) {
-            return None;
-        }
-        let (x, y, z, inv_w) = to_window(v.clip, &self.state.viewport, self.state.depth_range);
-        (x.is_finite() && y.is_finite() && inv_w.is_finite()).then_some((x, y, z, inv_w))
+        window_position(&self.window, v.clip).map(|p| (p.x, p.y, p.z, p.w))
     }
 
     fn window_vertex(&self, v: &ClipVertex) -> Option<WindowVertex> {
         let (x, y, z, inv_w) = self.window_position(v)?;
         Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag })
-    }
-
-    /// `window_vertex` written straight into `slot`: returning the 176-byte
-    /// vertex and moving it in costs a memcpy call per vertex.
-    #[inline(always)]
-    fn window_vertex_into(&self, v: &ClipVertex, slot: &mut Option<WindowVertex>) {
-        match (self.window_position(v), slot.as_mut()) {
-            (None, _) => *slot = None,
-            (Some((x, y, z, inv_w)), Some(w)) => {
-                (w.x, w.y, w.z, w.inv_w) = (x, y, z, inv_w);
-                match self.state.live_attrs {
-                    LiveAttrs::Colours => copy_prefix::<COLOURS_END>(&mut w.attrs, &v.attrs),
-                    LiveAttrs::Textures => copy_prefix::<TEXTURES_END>(&mut w.attrs, &v.attrs),
-                    LiveAttrs::All => w.attrs = v.attrs,
-                }
-                w.edge_flag = v.edge_flag;
-            }
-            (Some((x, y, z, inv_w)), None) => *slot = Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag }),
-        }
     }
 
     /// Copies the provoking vertex's colours when shading is flat.
@@ -588,13 +601,13 @@ impl Setup<'_, '_, '_> {
         if polygon.len() < 3 {
             return;
         }
-        let mut window = std::mem::take(&mut self.window);
+        let mut window = std::mem::take(&mut self.window_polygon);
         window.clear();
         for v in polygon {
             match self.window_vertex(v) {
                 Some(w) => window.push(w),
                 None => {
-                    self.window = window;
+                    self.window_polygon = window;
                     return;
                 }
             }
@@ -649,7 +662,7 @@ impl Setup<'_, '_, '_> {
                 }
             }
         }
-        self.window = window;
+        self.window_polygon = window;
     }
 }
 

@@ -90,6 +90,35 @@ pub fn to_window(clip: Vec4, viewport: &Viewport, depth_range: (f64, f64)) -> (f
     (x, y, z.clamp(0.0, 1.0), inv_w)
 }
 
+/// [`to_window`] for one draw's viewport and depth range, in vector lanes:
+/// the same values (each lane does the same f32 operations in the same
+/// order), where the scalar form cost setup ~25 instructions a vertex.
+#[derive(Copy, Clone, Debug)]
+pub struct WindowTransform {
+    scale: Vec4,
+    offset: Vec4,
+}
+
+impl WindowTransform {
+    pub fn new(viewport: &Viewport, depth_range: (f64, f64)) -> Self {
+        let half_w = viewport.width as f32 * 0.5;
+        let half_h = viewport.height as f32 * 0.5;
+        let (n, f) = (depth_range.0 as f32, depth_range.1 as f32);
+        Self {
+            scale: Vec4::new(half_w, half_h, (f - n) * 0.5, 0.0),
+            offset: Vec4::new(viewport.x as f32 + half_w, viewport.y as f32 + half_h, (n + f) * 0.5, 0.0),
+        }
+    }
+
+    /// Window (x, y, z, 1/w) of a clip-space position, z clamped to [0, 1].
+    #[inline(always)]
+    pub fn apply(&self, clip: Vec4) -> Vec4 {
+        let inv_w = 1.0 / clip.w;
+        let p = clip * inv_w * self.scale + self.offset;
+        Vec4::new(p.x, p.y, p.z.clamp(0.0, 1.0), inv_w)
+    }
+}
+
 impl Context {
     /// glMatrixMode.
     pub fn matrix_mode(&mut self, mode: MatrixMode) -> GlResult {
@@ -220,6 +249,30 @@ mod tests {
         // A plane x + y = c scaled by 2 in x has normal (1/2, 1, 0).
         assert!((n - Vec3::new(0.5, 1.0, 0.0)).length() < 1e-6);
         assert_eq!(normal_matrix(&DMat4::ZERO), Mat3::ZERO);
+    }
+
+    #[test]
+    fn window_transform_matches_to_window() {
+        let mut bits = 0x9e37_79b9u32;
+        let mut next = || {
+            bits ^= bits << 13;
+            bits ^= bits >> 17;
+            bits ^= bits << 5;
+            (bits % 2_000_001) as f32 / 1000.0 - 1000.0
+        };
+        for (vp, range) in [
+            (Viewport { x: 0, y: 0, width: 512, height: 512 }, (0.0, 1.0)),
+            (Viewport { x: -7, y: 13, width: 333, height: 91 }, (0.25, 0.6)),
+            (Viewport { x: 5, y: 0, width: 1, height: 4096 }, (1.0, 0.0)),
+        ] {
+            let xf = WindowTransform::new(&vp, range);
+            for _ in 0..5000 {
+                let clip = Vec4::new(next(), next(), next(), next());
+                let (x, y, z, inv_w) = to_window(clip, &vp, range);
+                let p = xf.apply(clip);
+                assert_eq!(p.to_array().map(f32::to_bits), [x, y, z, inv_w].map(f32::to_bits), "{clip:?}");
+            }
+        }
     }
 
     #[test]
