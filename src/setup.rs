@@ -12,7 +12,10 @@
 //! Vertices inside the clip volume are projected once per draw, not once per
 //! triangle that uses them; a filled triangle that needs no clipping goes to
 //! the rasterizer without copying its vertices (unless flat shading or a back
-//! face's colours need the copy). In the tiny-triangles benchmark this took
+//! face's colours need the copy: back-colour copies are made once per vertex
+//! and shared by its back faces). What a triangle of either facing becomes
+//! (culled, drawn, drawn with back colours, flat) is decided once per draw
+//! (`FaceAction`), and only the unclipped filled case is inlined. In the tiny-triangles benchmark this took
 //! setup from about 1400 to about 500 instructions a triangle (callgrind).
 //! The projection pass runs the perspective divide and viewport in vector
 //! lanes (`transform::WindowTransform`) and copies a constant attribute
@@ -272,9 +275,13 @@ pub struct Setup<'v, 't, 'fb> {
     pub output: SetupOutput<'t, 'fb>,
     polygon: Vec<ClipVertex>,
     window_polygon: Vec<WindowVertex>,
-    /// Per vertex of a recording setup: its back-face copy in the list's
-    /// `made` (two-sided lighting), or [`NOT_MADE`]; empty until needed.
+    /// Per vertex: its back-face copy (two-sided lighting) in the list's
+    /// `made` when recording, else in `back_copies`, or [`NOT_MADE`];
+    /// empty until needed.
     back_made: Vec<u32>,
+    back_copies: Vec<WindowVertex>,
+    /// [`FaceAction::by_sign`].
+    facing: [FaceAction; 2],
     stipple: Option<line::Stipple>,
     /// The point and line rasterizers of this draw (aliased or smooth), chosen once.
     draw_point: point::PointFn,
@@ -288,10 +295,43 @@ pub struct SetupBuffers {
     outcodes: Vec<u32>,
     projected: Vec<Option<WindowVertex>>,
     back_made: Vec<u32>,
+    back_copies: Vec<WindowVertex>,
 }
 
 /// A vertex with no back-face copy yet (`Setup::back_made`).
 const NOT_MADE: u32 = u32::MAX;
+
+/// What a filled, unclipped triangle of one facing becomes, decided once per
+/// draw (`Setup::facing`).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+enum FaceAction {
+    Cull,
+    /// Drawn from the projected vertices as they are.
+    Draw,
+    /// Drawn with the vertices' back colours (two-sided lighting).
+    Back,
+    /// Drawn with copies that take the provoking vertex's colours (front
+    /// or back ones).
+    Flat { back: bool },
+}
+
+impl FaceAction {
+    /// The actions for a triangle with twice its signed area ≤ 0 and > 0.
+    fn by_sign(state: &SetupState) -> [FaceAction; 2] {
+        let action = |front: bool| {
+            let culled = if front { state.cull.0 } else { state.cull.1 };
+            let back = !front && state.two_sided;
+            match (culled, state.flat, back) {
+                (true, _, _) => FaceAction::Cull,
+                (false, true, back) => FaceAction::Flat { back },
+                (false, false, true) => FaceAction::Back,
+                (false, false, false) => FaceAction::Draw,
+            }
+        };
+        let ccw = state.front_face == FrontFace::Ccw;
+        [action(!ccw), action(ccw)]
+    }
+}
 
 /// Bit k set when `v` is outside clip plane k; all bits for a vertex
 /// with a non-finite position.
@@ -348,8 +388,9 @@ fn project<const N: usize>(
 
 impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
-        let SetupBuffers { mut outcodes, mut projected, mut back_made } = buffers;
+        let SetupBuffers { mut outcodes, mut projected, mut back_made, mut back_copies } = buffers;
         back_made.clear();
+        back_copies.clear();
         // Both arrays are overwritten in place (they only grow): see
         // `project`. `projected` is read only by the copy-free fill path.
         if outcodes.len() < vertices.len() {
@@ -363,6 +404,7 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         }
         projected.truncate(projected_len);
         let window = WindowTransform::new(&state.viewport, state.depth_range);
+        let facing = FaceAction::by_sign(&state);
         if projecting {
             // The attribute prefix is a constant of each loop: copied inline.
             let project = match state.live_attrs {
@@ -392,6 +434,8 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             polygon: Vec::new(),
             window_polygon: Vec::new(),
             back_made,
+            back_copies,
+            facing,
             stipple,
             draw_point,
             draw_segment,
@@ -406,7 +450,7 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         if let SetupOutput::Record(list) = self.output {
             std::mem::swap(&mut list.projected, &mut projected);
         }
-        SetupBuffers { outcodes: self.outcodes, projected, back_made: self.back_made }
+        SetupBuffers { outcodes: self.outcodes, projected, back_made: self.back_made, back_copies: self.back_copies }
     }
 
     /// Window x, y, z and 1/w of `v`, if it has them (w > 0, finite results).
@@ -477,13 +521,31 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         self.draw_line(&wa, &wb);
     }
 
+    #[inline]
     fn triangle(&mut self, v: [usize; 3], provoking: usize, boundary: [bool; 3]) {
         let codes = v.map(|i| self.outcodes[i]);
-        if codes[0] & codes[1] & codes[2] != 0 || codes.contains(&u32::MAX) {
-            return;
-        }
         if codes[0] | codes[1] | codes[2] == 0 && self.state.copy_free_fill {
             self.filled_triangle(v, provoking);
+        } else {
+            self.general_triangle(v, codes, provoking, boundary);
+        }
+    }
+}
+
+impl Setup<'_, '_, '_> {
+    /// The derived size of point `v` (point parameters).
+    #[inline]
+    fn point_size_of(&self, v: usize) -> f32 {
+        match &self.state.point_attenuation {
+            None => self.state.point_size,
+            Some(a) => a.size(self.vertices[v].eye),
+        }
+    }
+
+    /// A triangle that needs clipping, or is drawn unfilled or offset.
+    #[inline(never)]
+    fn general_triangle(&mut self, v: [usize; 3], codes: [u32; 3], provoking: usize, boundary: [bool; 3]) {
+        if codes[0] & codes[1] & codes[2] != 0 || codes.contains(&u32::MAX) {
             return;
         }
         let mut polygon = std::mem::take(&mut self.polygon);
@@ -509,70 +571,78 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         self.draw_polygon(&polygon, &points);
         self.polygon = polygon;
     }
-}
-
-impl Setup<'_, '_, '_> {
-    /// The derived size of point `v` (point parameters).
-    #[inline]
-    fn point_size_of(&self, v: usize) -> f32 {
-        match &self.state.point_attenuation {
-            None => self.state.point_size,
-            Some(a) => a.size(self.vertices[v].eye),
-        }
-    }
 
     /// A filled triangle wholly inside the clip volume, from the projected vertices.
+    #[inline(always)]
     fn filled_triangle(&mut self, v: [usize; 3], provoking: usize) {
         let (Some(a), Some(b), Some(c)) = (&self.projected[v[0]], &self.projected[v[1]], &self.projected[v[2]]) else {
             return;
         };
         let area2 = signed_area2(a, b, c);
-        let front = (area2 > 0.0) == (self.state.front_face == FrontFace::Ccw);
-        let culled = if front { self.state.cull.0 } else { self.state.cull.1 };
-        if culled {
-            return;
-        }
-        let back_colours = !front && self.state.two_sided;
-        if !self.state.flat && !back_colours {
-            match &mut self.output {
+        match self.facing[(area2 > 0.0) as usize] {
+            FaceAction::Cull => {}
+            FaceAction::Draw => match &mut self.output {
                 SetupOutput::Raster(target) => triangle::rasterize(target, [a, b, c]),
                 SetupOutput::Record(list) => {
                     list.tris.push(v.map(|i| i as u32));
                     list.area += 0.5 * area2.abs();
                 }
-            }
-            return;
+            },
+            FaceAction::Back => self.back_triangle(v, area2),
+            FaceAction::Flat { back } => self.flat_triangle(v, provoking, back),
         }
-        if let (false, SetupOutput::Record(list)) = (self.state.flat, &mut self.output) {
-            // A back face of a two-sided draw being recorded: each vertex's
-            // back-colour copy is made once per run and shared by all its
-            // back faces (a mesh vertex has up to six), not copied per triangle.
-            if self.back_made.is_empty() {
-                self.back_made.resize(self.projected.len(), NOT_MADE);
-            }
-            let mut tri = [0u32; 3];
-            for (k, w) in [a, b, c].into_iter().enumerate() {
-                let made = &mut self.back_made[v[k]];
-                if *made == NOT_MADE {
-                    *made = list.made.len() as u32 | TriangleList::MADE;
-                    let mut back = *w;
-                    back.show_back_colours();
-                    list.made.push(back);
-                }
-                tri[k] = *made;
-            }
-            list.tris.push(tri);
-            list.area += 0.5 * area2.abs();
-            return;
+    }
+
+    /// A back face of a two-sided, smooth draw: each vertex's back-colour
+    /// copy is made once per run and shared by all its back faces (a mesh
+    /// vertex has up to six), not copied per triangle.
+    #[inline(never)]
+    fn back_triangle(&mut self, v: [usize; 3], area2: f64) {
+        if self.back_made.is_empty() {
+            self.back_made.resize(self.projected.len(), NOT_MADE);
         }
+        // Recorded: into the list's made vertices; rasterized now: here.
+        let (made, mark) = match &mut self.output {
+            SetupOutput::Record(list) => (&mut list.made, TriangleList::MADE),
+            SetupOutput::Raster(_) => (&mut self.back_copies, 0),
+        };
+        let mut tri = [0u32; 3];
+        for k in 0..3 {
+            let slot = &mut self.back_made[v[k]];
+            if *slot == NOT_MADE {
+                let Some(w) = &self.projected[v[k]] else { return };
+                *slot = made.len() as u32 | mark;
+                let mut back = *w;
+                back.show_back_colours();
+                made.push(back);
+            }
+            tri[k] = *slot;
+        }
+        match &mut self.output {
+            SetupOutput::Record(list) => {
+                list.tris.push(tri);
+                list.area += 0.5 * area2.abs();
+            }
+            SetupOutput::Raster(target) => {
+                let w = &self.back_copies;
+                triangle::rasterize(target, [&w[tri[0] as usize], &w[tri[1] as usize], &w[tri[2] as usize]]);
+            }
+        }
+    }
+
+    /// A flat-shaded triangle: copies with the provoking vertex's colours
+    /// (the back face's, when `back`).
+    #[inline(never)]
+    fn flat_triangle(&mut self, v: [usize; 3], provoking: usize, back: bool) {
+        let (Some(a), Some(b), Some(c)) = (&self.projected[v[0]], &self.projected[v[1]], &self.projected[v[2]]) else {
+            return;
+        };
         let mut w = [*a, *b, *c];
-        if self.state.flat {
-            let p = self.vertices[provoking].attrs;
-            for w in &mut w {
-                w.attrs[FLAT_ATTRS].copy_from_slice(&p[FLAT_ATTRS]);
-            }
+        let p = self.vertices[provoking].attrs;
+        for w in &mut w {
+            w.attrs[FLAT_ATTRS].copy_from_slice(&p[FLAT_ATTRS]);
         }
-        if back_colours {
+        if back {
             for w in &mut w {
                 w.show_back_colours();
             }
