@@ -101,7 +101,13 @@ impl Context {
     /// glVertex: outside glBegin/glEnd it does nothing (the spec leaves it undefined).
     #[inline]
     pub fn vertex(&mut self, position: Vec4) -> GlResult {
-        self.push_vertex(SubmittedVertex { position, attribs: self.current });
+        // The open primitive first, then the vertex (fewer moves a glVertex).
+        if let Some(open) = self.open_primitive.as_mut() {
+            open.vertices.push(SubmittedVertex { position, attribs: self.current });
+            if open.vertices.len() >= RUN_VERTICES && run_split(open.mode).is_some() {
+                self.draw_open_run();
+            }
+        }
         Ok(())
     }
 
