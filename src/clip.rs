@@ -245,6 +245,19 @@ impl ClipPlanes {
         code
     }
 
+    /// [`outcode`](Self::outcode), or all bits for a vertex with a
+    /// non-finite clip or eye position.
+    #[inline(always)]
+    pub fn checked_outcode(&self, v: &ClipVertex) -> u32 {
+        // x − x is 0 exactly for finite x (NaN for ±∞ and NaN), and a sum
+        // with a NaN is NaN: one vector compare for both positions.
+        if ((v.clip - v.clip) + (v.eye - v.eye)).cmpeq(Vec4::ZERO).all() {
+            self.outcode(v)
+        } else {
+            u32::MAX
+        }
+    }
+
     /// Clips the convex polygon `poly` in place. Edge flags follow the edges:
     /// the part of an original edge keeps its flag; an edge made by a clip
     /// plane gets `clip_edge_flag`.

@@ -202,7 +202,9 @@ impl Context {
     /// Transforms, lights, sets up and rasterizes (or records) one run of a draw.
     fn draw_run(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], mesh_row: bool) {
         let mut processed = std::mem::take(&mut self.clip_pool);
-        self.process_vertices(vertices, &mut processed);
+        let mut buffers = std::mem::take(&mut self.setup_buffers);
+        self.process_vertices(vertices, &mut processed, buffers.outcodes_for(vertices.len()));
+        self.setup_buffers = buffers;
         self.draw_processed(mode, &processed, mesh_row);
         self.clip_pool = processed;
     }
@@ -351,11 +353,14 @@ impl Context {
         }
     }
 
-    /// Transform and lighting of a batch, into `processed` (cleared first).
-    fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>) {
+    /// Transform and lighting of a batch, into `processed` (cleared first),
+    /// and each vertex's clip outcode (`ClipPlanes::checked_outcode`) into
+    /// `outcodes`, while its positions are at hand.
+    fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>, outcodes: &mut [u32]) {
         let xf = VertexTransform::new(self);
         let coords = crate::texture::texturing::CoordSetup::for_draw(self, &xf);
         let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
+        let planes = crate::clip::ClipPlanes { user: self.enabled_clip_planes() };
         // Every field is overwritten in place: a ClipVertex built on the
         // stack and moved in (or a zero one cloned in) costs a 192-byte
         // memcpy call a vertex, a third of the time of a draw whose vertices
@@ -364,9 +369,11 @@ impl Context {
             processed.resize(vertices.len(), ClipVertex::ZERO);
         }
         processed.truncate(vertices.len());
-        for (v, out) in vertices.iter().zip(processed.iter_mut()) {
+        for ((v, out), code) in vertices.iter().zip(processed.iter_mut()).zip(outcodes.iter_mut()) {
             let eye = xf.eye(v.position);
-            out.attrs = [0.0; attr::COUNT];
+            // The colours before the fog coordinate are all written by
+            // `shade_vertices`; the rest is zero unless written below.
+            out.attrs[attr::FOG..].fill(0.0);
             out.clip = xf.clip(v.position);
             out.eye = eye;
             out.edge_flag = v.attribs.edge_flag;
@@ -374,6 +381,7 @@ impl Context {
             if let Some(coords) = &coords {
                 coords.apply(&xf, v, eye, out);
             }
+            *code = planes.checked_outcode(out);
         }
         self.shade_vertices(&xf, vertices, processed);
     }

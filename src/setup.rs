@@ -292,10 +292,25 @@ pub struct Setup<'v, 't, 'fb> {
 /// (`Setup::new` takes them, `Setup::finish` gives them back).
 #[derive(Default)]
 pub struct SetupBuffers {
+    /// Per vertex of the draw: `ClipPlanes::checked_outcode`, written by the
+    /// transform (`Context::process_vertices`, which has the positions at
+    /// hand) into [`SetupBuffers::outcodes_for`].
     outcodes: Vec<u32>,
     projected: Vec<Option<WindowVertex>>,
     back_made: Vec<u32>,
     back_copies: Vec<WindowVertex>,
+}
+
+impl SetupBuffers {
+    /// The outcodes of the next setup's `n` vertices, to be written (stale
+    /// values until then: the array only grows).
+    pub fn outcodes_for(&mut self, n: usize) -> &mut [u32] {
+        if self.outcodes.len() < n {
+            self.outcodes.resize(n, 0);
+        }
+        self.outcodes.truncate(n);
+        &mut self.outcodes
+    }
 }
 
 /// A vertex with no back-face copy yet (`Setup::back_made`).
@@ -311,8 +326,9 @@ enum FaceAction {
     /// Drawn with the vertices' back colours (two-sided lighting).
     Back,
     /// Drawn with copies that take the provoking vertex's colours (front
-    /// or back ones).
-    Flat { back: bool },
+    /// or back ones; fieldless variants make the match one jump).
+    FlatFront,
+    FlatBack,
 }
 
 impl FaceAction {
@@ -323,26 +339,14 @@ impl FaceAction {
             let back = !front && state.two_sided;
             match (culled, state.flat, back) {
                 (true, _, _) => FaceAction::Cull,
-                (false, true, back) => FaceAction::Flat { back },
+                (false, true, false) => FaceAction::FlatFront,
+                (false, true, true) => FaceAction::FlatBack,
                 (false, false, true) => FaceAction::Back,
                 (false, false, false) => FaceAction::Draw,
             }
         };
         let ccw = state.front_face == FrontFace::Ccw;
         [action(!ccw), action(ccw)]
-    }
-}
-
-/// Bit k set when `v` is outside clip plane k; all bits for a vertex
-/// with a non-finite position.
-#[inline(always)]
-fn vertex_outcode(planes: &ClipPlanes, v: &ClipVertex) -> u32 {
-    // x − x is 0 exactly for finite x (NaN for ±∞ and NaN), and a sum
-    // with a NaN is NaN: one vector compare for both positions.
-    if ((v.clip - v.clip) + (v.eye - v.eye)).cmpeq(Vec4::ZERO).all() {
-        planes.outcode(v)
-    } else {
-        u32::MAX
     }
 }
 
@@ -358,20 +362,13 @@ fn window_position(window: &WindowTransform, clip: Vec4) -> Option<Vec4> {
     ((p - p).cmpeq(Vec4::ZERO).bitmask() & 0b1011 == 0b1011).then_some(p)
 }
 
-/// One pass over a draw's vertices: each one's outcode and, inside the clip
-/// volume, its window form with the first `N` attributes, written straight
-/// into its slot (returning the 176-byte vertex and moving it in costs a
-/// memcpy call per vertex). Slots of vertices outside become `None`.
-fn project<const N: usize>(
-    planes: &ClipPlanes,
-    window: &WindowTransform,
-    vertices: &[ClipVertex],
-    outcodes: &mut [u32],
-    projected: &mut [Option<WindowVertex>],
-) {
-    for ((v, code), slot) in vertices.iter().zip(outcodes.iter_mut()).zip(projected.iter_mut()) {
-        *code = vertex_outcode(planes, v);
-        let p = if *code == 0 { window_position(window, v.clip) } else { None };
+/// One pass over a draw's vertices: for those inside the clip volume
+/// (`outcodes`), the window form with the first `N` attributes, written
+/// straight into its slot (returning the 176-byte vertex and moving it in
+/// costs a memcpy call per vertex). Slots of vertices outside become `None`.
+fn project<const N: usize>(window: &WindowTransform, vertices: &[ClipVertex], outcodes: &[u32], projected: &mut [Option<WindowVertex>]) {
+    for ((v, &code), slot) in vertices.iter().zip(outcodes).zip(projected.iter_mut()) {
+        let p = if code == 0 { window_position(window, v.clip) } else { None };
         match (p, slot.as_mut()) {
             (None, _) => *slot = None,
             (Some(p), Some(w)) => {
@@ -388,15 +385,12 @@ fn project<const N: usize>(
 
 impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
-        let SetupBuffers { mut outcodes, mut projected, mut back_made, mut back_copies } = buffers;
+        let SetupBuffers { outcodes, mut projected, mut back_made, mut back_copies } = buffers;
+        assert_eq!(outcodes.len(), vertices.len(), "outcodes come with the vertices (SetupBuffers::outcodes_for)");
         back_made.clear();
         back_copies.clear();
-        // Both arrays are overwritten in place (they only grow): see
-        // `project`. `projected` is read only by the copy-free fill path.
-        if outcodes.len() < vertices.len() {
-            outcodes.resize(vertices.len(), 0);
-        }
-        outcodes.truncate(vertices.len());
+        // Overwritten in place (it only grows): see `project`. Read only by
+        // the copy-free fill path.
         let projecting = state.copy_free_fill;
         let projected_len = if projecting { vertices.len() } else { 0 };
         if projected.len() < projected_len {
@@ -412,11 +406,7 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
                 LiveAttrs::Textures => project::<TEXTURES_END>,
                 LiveAttrs::All => project::<{ attr::COUNT }>,
             };
-            project(&state.planes, &window, vertices, &mut outcodes, &mut projected);
-        } else {
-            for (v, code) in vertices.iter().zip(outcodes.iter_mut()) {
-                *code = vertex_outcode(&state.planes, v);
-            }
+            project(&window, vertices, &outcodes, &mut projected);
         }
         let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple {
             euclidean: state.line_smooth,
@@ -589,7 +579,8 @@ impl Setup<'_, '_, '_> {
                 }
             },
             FaceAction::Back => self.back_triangle(v, area2),
-            FaceAction::Flat { back } => self.flat_triangle(v, provoking, back),
+            FaceAction::FlatFront => self.flat_triangle(v, provoking, false),
+            FaceAction::FlatBack => self.flat_triangle(v, provoking, true),
         }
     }
 
