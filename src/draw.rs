@@ -203,13 +203,14 @@ impl Context {
     fn draw_run(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], mesh_row: bool) {
         let mut processed = std::mem::take(&mut self.clip_pool);
         let mut buffers = std::mem::take(&mut self.setup_buffers);
-        self.process_vertices(vertices, &mut processed, buffers.outcodes_for(vertices.len()));
+        let any_outside = self.process_vertices(vertices, &mut processed, buffers.outcodes_for(vertices.len()));
         self.setup_buffers = buffers;
-        self.draw_processed(mode, &processed, mesh_row);
+        self.draw_processed(mode, &processed, mesh_row, any_outside);
         self.clip_pool = processed;
     }
 
-    fn draw_processed(&mut self, mode: PrimitiveMode, processed: &[ClipVertex], mesh_row: bool) {
+    /// `any_outside`: some vertex has a non-zero outcode.
+    fn draw_processed(&mut self, mode: PrimitiveMode, processed: &[ClipVertex], mesh_row: bool, any_outside: bool) {
         if !self.render_mode_draws() {
             self.record_primitives(mode, processed);
             return;
@@ -237,9 +238,8 @@ impl Context {
         // With a raster worker, filled triangles are set up here and
         // rasterized there while this thread goes on with the next draws.
         let batched = makes_only_triangles && bands::max_threads() > 1;
+        let diagonal = if any_outside || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
         let assemble = |setup: &mut Setup| {
-            let clipped = setup.outcodes.iter().any(|&c| c != 0);
-            let diagonal = if clipped || unfilled || stippled { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
             if mesh_row {
                 primitive::assemble_mesh_row(processed.len(), setup);
             } else {
@@ -355,8 +355,8 @@ impl Context {
 
     /// Transform and lighting of a batch, into `processed` (cleared first),
     /// and each vertex's clip outcode (`ClipPlanes::checked_outcode`) into
-    /// `outcodes`, while its positions are at hand.
-    fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>, outcodes: &mut [u32]) {
+    /// `outcodes`, while its positions are at hand; whether any is non-zero.
+    fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>, outcodes: &mut [u32]) -> bool {
         let xf = VertexTransform::new(self);
         let coords = crate::texture::texturing::CoordSetup::for_draw(self, &xf);
         let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
@@ -369,21 +369,9 @@ impl Context {
             processed.resize(vertices.len(), ClipVertex::ZERO);
         }
         processed.truncate(vertices.len());
-        for ((v, out), code) in vertices.iter().zip(processed.iter_mut()).zip(outcodes.iter_mut()) {
-            let eye = xf.eye(v.position);
-            // The colours before the fog coordinate are all written by
-            // `shade_vertices`; the rest is zero unless written below.
-            out.attrs[attr::FOG..].fill(0.0);
-            out.clip = xf.clip(v.position);
-            out.eye = eye;
-            out.edge_flag = v.attribs.edge_flag;
-            out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
-            if let Some(coords) = &coords {
-                coords.apply(&xf, v, eye, out);
-            }
-            *code = planes.checked_outcode(out);
-        }
+        let any_outside = transform_vertices(&xf, coords.as_ref(), fog_from_coord, &planes, vertices, processed, outcodes);
         self.shade_vertices(&xf, vertices, processed);
+        any_outside
     }
 
     /// The per-fragment operations of the next draw.
@@ -402,6 +390,55 @@ impl Context {
         }
         intersect(full, self.fragment.scissor)
     }
+}
+
+/// The transform loop of `Context::process_vertices`: positions, fog
+/// coordinate, texture coordinates and outcode of each vertex; whether any
+/// outcode is non-zero. Functions of their own, one without texture
+/// coordinates: inlined into the draw, or with the texture coordinates'
+/// code in it, the loop kept its matrices and counters on the stack.
+fn transform_vertices(
+    xf: &VertexTransform,
+    coords: Option<&crate::texture::texturing::CoordSetup>,
+    fog_from_coord: bool,
+    planes: &crate::clip::ClipPlanes,
+    vertices: &[SubmittedVertex],
+    processed: &mut [ClipVertex],
+    outcodes: &mut [u32],
+) -> bool {
+    match coords {
+        None => transform_loop::<false>(xf, None, fog_from_coord, planes, vertices, processed, outcodes),
+        Some(_) => transform_loop::<true>(xf, coords, fog_from_coord, planes, vertices, processed, outcodes),
+    }
+}
+
+#[inline(never)]
+fn transform_loop<const TEX: bool>(
+    xf: &VertexTransform,
+    coords: Option<&crate::texture::texturing::CoordSetup>,
+    fog_from_coord: bool,
+    planes: &crate::clip::ClipPlanes,
+    vertices: &[SubmittedVertex],
+    processed: &mut [ClipVertex],
+    outcodes: &mut [u32],
+) -> bool {
+    let mut any_outside = 0;
+    for ((v, out), code) in vertices.iter().zip(processed.iter_mut()).zip(outcodes.iter_mut()) {
+        let eye = xf.eye(v.position);
+        // The colours before the fog coordinate are all written by
+        // `shade_vertices`; the rest is zero unless written below.
+        out.attrs[attr::FOG..].fill(0.0);
+        out.clip = xf.clip(v.position);
+        out.eye = eye;
+        out.edge_flag = v.attribs.edge_flag;
+        out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
+        if let (true, Some(coords)) = (TEX, coords) {
+            coords.apply(xf, v, eye, out);
+        }
+        *code = planes.checked_outcode(out);
+        any_outside |= *code;
+    }
+    any_outside != 0
 }
 
 /// Most vertices one pass through the pipeline takes: longer draws (a long
