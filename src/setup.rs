@@ -366,14 +366,28 @@ fn window_position(window: &WindowTransform, clip: Vec4) -> Option<Vec4> {
 /// (`outcodes`), the window form with the first `N` attributes, written
 /// straight into its slot (returning the 176-byte vertex and moving it in
 /// costs a memcpy call per vertex). Slots of vertices outside become `None`.
-fn project<const N: usize>(window: &WindowTransform, vertices: &[ClipVertex], outcodes: &[u32], projected: &mut [Option<WindowVertex>]) {
+/// With `FRONT`, the back colours are left out of the copy: only two-sided
+/// draws read them (`WindowVertex::show_back_colours`).
+fn project<const N: usize, const FRONT: bool>(
+    window: &WindowTransform,
+    vertices: &[ClipVertex],
+    outcodes: &[u32],
+    projected: &mut [Option<WindowVertex>],
+) {
     for ((v, &code), slot) in vertices.iter().zip(outcodes).zip(projected.iter_mut()) {
         let p = if code == 0 { window_position(window, v.clip) } else { None };
         match (p, slot.as_mut()) {
             (None, _) => *slot = None,
             (Some(p), Some(w)) => {
                 (w.x, w.y, w.z, w.inv_w) = (p.x, p.y, p.z, p.w);
-                w.attrs[..N].copy_from_slice(&v.attrs[..N]);
+                if FRONT {
+                    const { assert!(attr::COLOR + 4 == attr::BACK_COLOR && attr::BACK_SPECULAR + 4 == attr::FOG) };
+                    w.attrs[attr::COLOR..attr::COLOR + 4].copy_from_slice(&v.attrs[attr::COLOR..attr::COLOR + 4]);
+                    w.attrs[attr::SPECULAR..attr::SPECULAR + 4].copy_from_slice(&v.attrs[attr::SPECULAR..attr::SPECULAR + 4]);
+                    w.attrs[attr::FOG..N].copy_from_slice(&v.attrs[attr::FOG..N]);
+                } else {
+                    w.attrs[..N].copy_from_slice(&v.attrs[..N]);
+                }
                 w.edge_flag = v.edge_flag;
             }
             (Some(p), None) => {
@@ -401,10 +415,12 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         let facing = FaceAction::by_sign(&state);
         if projecting {
             // The attribute prefix is a constant of each loop: copied inline.
-            let project = match state.live_attrs {
-                LiveAttrs::Colours => project::<COLOURS_END>,
-                LiveAttrs::Textures => project::<TEXTURES_END>,
-                LiveAttrs::All => project::<{ attr::COUNT }>,
+            let project = match (state.live_attrs, state.two_sided) {
+                (LiveAttrs::Colours, false) => project::<COLOURS_END, true>,
+                (LiveAttrs::Colours, true) => project::<COLOURS_END, false>,
+                (LiveAttrs::Textures, false) => project::<TEXTURES_END, true>,
+                (LiveAttrs::Textures, true) => project::<TEXTURES_END, false>,
+                (LiveAttrs::All, _) => project::<{ attr::COUNT }, false>,
             };
             project(&window, vertices, &outcodes, &mut projected);
         }
