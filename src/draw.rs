@@ -123,7 +123,13 @@ impl Context {
     /// glVertex: outside glBegin/glEnd it does nothing (the spec leaves it undefined).
     #[inline]
     pub fn vertex(&mut self, position: Vec4) -> GlResult {
-        self.push_vertex(SubmittedVertex { position, attribs: self.current });
+        // The open primitive first, then the vertex (fewer moves a glVertex).
+        if let Some(open) = self.open_primitive.as_mut() {
+            open.vertices.push(SubmittedVertex { position, attribs: self.current });
+            if open.vertices.len() >= RUN_VERTICES && run_split(open.mode).is_some() {
+                self.draw_open_run();
+            }
+        }
         Ok(())
     }
 
@@ -224,12 +230,15 @@ impl Context {
     /// Transforms, lights, sets up and rasterizes (or records) one run of a draw.
     fn draw_run(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], assembly: Assembly) {
         let mut processed = std::mem::take(&mut self.clip_pool);
-        self.process_vertices(vertices, &mut processed);
-        self.draw_processed(mode, &processed, assembly);
+        let mut buffers = std::mem::take(&mut self.setup_buffers);
+        let any_outside = self.process_vertices(vertices, &mut processed, buffers.outcodes_for(vertices.len()));
+        self.setup_buffers = buffers;
+        self.draw_processed(mode, &processed, assembly, any_outside);
         self.clip_pool = processed;
     }
 
-    fn draw_processed(&mut self, mode: PrimitiveMode, processed: &[ClipVertex], assembly: Assembly) {
+    /// `any_outside`: some vertex has a non-zero outcode.
+    fn draw_processed(&mut self, mode: PrimitiveMode, processed: &[ClipVertex], assembly: Assembly, any_outside: bool) {
         if !self.render_mode_draws() {
             self.record_primitives(mode, processed);
             return;
@@ -257,10 +266,9 @@ impl Context {
         // With a raster worker, filled triangles are set up here and
         // rasterized there while this thread goes on with the next draws.
         let batched = makes_only_triangles && bands::max_threads() > 1;
+        let v1v3 = any_outside || unfilled || stippled || assembly == Assembly::QuadsOnV1V3;
+        let diagonal = if v1v3 { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
         let assemble = |setup: &mut Setup| {
-            let clipped = setup.outcodes.iter().any(|&c| c != 0);
-            let v1v3 = clipped || unfilled || stippled || assembly == Assembly::QuadsOnV1V3;
-            let diagonal = if v1v3 { QuadDiagonal::V1V3 } else { QuadDiagonal::V0V2 };
             if assembly == Assembly::MeshRow {
                 primitive::assemble_mesh_row(processed.len(), setup);
             } else {
@@ -374,11 +382,14 @@ impl Context {
         }
     }
 
-    /// Transform and lighting of a batch, into `processed` (cleared first).
-    fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>) {
+    /// Transform and lighting of a batch, into `processed` (cleared first),
+    /// and each vertex's clip outcode (`ClipPlanes::checked_outcode`) into
+    /// `outcodes`, while its positions are at hand; whether any is non-zero.
+    fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>, outcodes: &mut [u32]) -> bool {
         let xf = VertexTransform::new(self);
         let coords = crate::texture::texturing::CoordSetup::for_draw(self, &xf);
         let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
+        let planes = crate::clip::ClipPlanes { user: self.enabled_clip_planes() };
         // Every field is overwritten in place: a ClipVertex built on the
         // stack and moved in (or a zero one cloned in) costs a 192-byte
         // memcpy call a vertex, a third of the time of a draw whose vertices
@@ -387,18 +398,9 @@ impl Context {
             processed.resize(vertices.len(), ClipVertex::ZERO);
         }
         processed.truncate(vertices.len());
-        for (v, out) in vertices.iter().zip(processed.iter_mut()) {
-            let eye = xf.eye(v.position);
-            out.attrs = [0.0; attr::COUNT];
-            out.clip = xf.clip(v.position);
-            out.eye = eye;
-            out.edge_flag = v.attribs.edge_flag;
-            out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
-            if let Some(coords) = &coords {
-                coords.apply(&xf, v, eye, out);
-            }
-        }
+        let any_outside = transform_vertices(&xf, coords.as_ref(), fog_from_coord, &planes, vertices, processed, outcodes);
         self.shade_vertices(&xf, vertices, processed);
+        any_outside
     }
 
     /// The per-fragment operations of the next draw.
@@ -417,6 +419,55 @@ impl Context {
         }
         intersect(full, self.fragment.scissor)
     }
+}
+
+/// The transform loop of `Context::process_vertices`: positions, fog
+/// coordinate, texture coordinates and outcode of each vertex; whether any
+/// outcode is non-zero. Functions of their own, one without texture
+/// coordinates: inlined into the draw, or with the texture coordinates'
+/// code in it, the loop kept its matrices and counters on the stack.
+fn transform_vertices(
+    xf: &VertexTransform,
+    coords: Option<&crate::texture::texturing::CoordSetup>,
+    fog_from_coord: bool,
+    planes: &crate::clip::ClipPlanes,
+    vertices: &[SubmittedVertex],
+    processed: &mut [ClipVertex],
+    outcodes: &mut [u32],
+) -> bool {
+    match coords {
+        None => transform_loop::<false>(xf, None, fog_from_coord, planes, vertices, processed, outcodes),
+        Some(_) => transform_loop::<true>(xf, coords, fog_from_coord, planes, vertices, processed, outcodes),
+    }
+}
+
+#[inline(never)]
+fn transform_loop<const TEX: bool>(
+    xf: &VertexTransform,
+    coords: Option<&crate::texture::texturing::CoordSetup>,
+    fog_from_coord: bool,
+    planes: &crate::clip::ClipPlanes,
+    vertices: &[SubmittedVertex],
+    processed: &mut [ClipVertex],
+    outcodes: &mut [u32],
+) -> bool {
+    let mut any_outside = 0;
+    for ((v, out), code) in vertices.iter().zip(processed.iter_mut()).zip(outcodes.iter_mut()) {
+        let eye = xf.eye(v.position);
+        // The colours before the fog coordinate are all written by
+        // `shade_vertices`; the rest is zero unless written below.
+        out.attrs[attr::FOG..].fill(0.0);
+        out.clip = xf.clip(v.position);
+        out.eye = eye;
+        out.edge_flag = v.attribs.edge_flag;
+        out.attrs[attr::FOG] = if fog_from_coord { v.attribs.fog_coord } else { eye.z.abs() };
+        if let (true, Some(coords)) = (TEX, coords) {
+            coords.apply(xf, v, eye, out);
+        }
+        *code = planes.checked_outcode(out);
+        any_outside |= *code;
+    }
+    any_outside != 0
 }
 
 /// Most vertices one pass through the pipeline takes: longer draws (a long

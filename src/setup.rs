@@ -12,8 +12,16 @@
 //! Vertices inside the clip volume are projected once per draw, not once per
 //! triangle that uses them; a filled triangle that needs no clipping goes to
 //! the rasterizer without copying its vertices (unless flat shading or a back
-//! face's colours need the copy). In the tiny-triangles benchmark this took
+//! face's colours need the copy: back-colour copies are made once per vertex
+//! and shared by its back faces). What a triangle of either facing becomes
+//! (culled, drawn, drawn with back colours, flat) is decided once per draw
+//! (`FaceAction`), and only the unclipped filled case is inlined. In the tiny-triangles benchmark this took
 //! setup from about 1400 to about 500 instructions a triangle (callgrind).
+//! The projection pass runs the perspective divide and viewport in vector
+//! lanes (`transform::WindowTransform`) and copies a constant attribute
+//! prefix inline: ~120 → ~85 instructions a vertex.
+
+use glam::Vec4;
 
 use crate::clip::ClipPlanes;
 use crate::context::Context;
@@ -22,7 +30,7 @@ use crate::error::{GlError, GlResult};
 use crate::primitive::PrimitiveSink;
 use crate::raster::{line, point, triangle, RasterTarget, WindowVertex};
 use crate::state::{Viewport, MAX_LINE_WIDTH, MAX_POINT_SIZE};
-use crate::transform::to_window;
+use crate::transform::WindowTransform;
 use crate::vertex::{attr, ClipVertex};
 
 /// The state of this stage for one draw, read once from the context.
@@ -88,14 +96,6 @@ impl LiveAttrs {
             LiveAttrs::Colours
         }
     }
-}
-
-/// The first `N` attributes of `src` into `dst`. A function of its own for
-/// each length: inlined, the compiler merged the lengths of the
-/// `LiveAttrs` cases into one memcpy call of variable size.
-#[inline(never)]
-fn copy_prefix<const N: usize>(dst: &mut [f32; attr::COUNT], src: &[f32; attr::COUNT]) {
-    dst[..N].copy_from_slice(&src[..N]);
 }
 
 /// Ends of the [`LiveAttrs`] prefixes.
@@ -265,6 +265,8 @@ impl TriangleList {
 /// Turns assembled primitives into rasterizer calls for one draw.
 pub struct Setup<'v, 't, 'fb> {
     pub state: SetupState,
+    /// The perspective divide and viewport.
+    window: WindowTransform,
     pub vertices: &'v [ClipVertex],
     /// Per vertex: bit k set when outside clip plane k.
     pub outcodes: Vec<u32>,
@@ -272,10 +274,14 @@ pub struct Setup<'v, 't, 'fb> {
     projected: Vec<Option<WindowVertex>>,
     pub output: SetupOutput<'t, 'fb>,
     polygon: Vec<ClipVertex>,
-    window: Vec<WindowVertex>,
-    /// Per vertex of a recording setup: its back-face copy in the list's
-    /// `made` (two-sided lighting), or [`NOT_MADE`]; empty until needed.
+    window_polygon: Vec<WindowVertex>,
+    /// Per vertex: its back-face copy (two-sided lighting) in the list's
+    /// `made` when recording, else in `back_copies`, or [`NOT_MADE`];
+    /// empty until needed.
     back_made: Vec<u32>,
+    back_copies: Vec<WindowVertex>,
+    /// [`FaceAction::by_sign`].
+    facing: [FaceAction; 2],
     stipple: Option<line::Stipple>,
     /// The point and line rasterizers of this draw (aliased or smooth), chosen once.
     draw_point: point::PointFn,
@@ -286,66 +292,160 @@ pub struct Setup<'v, 't, 'fb> {
 /// (`Setup::new` takes them, `Setup::finish` gives them back).
 #[derive(Default)]
 pub struct SetupBuffers {
+    /// Per vertex of the draw: `ClipPlanes::checked_outcode`, written by the
+    /// transform (`Context::process_vertices`, which has the positions at
+    /// hand) into [`SetupBuffers::outcodes_for`].
     outcodes: Vec<u32>,
     projected: Vec<Option<WindowVertex>>,
     back_made: Vec<u32>,
+    back_copies: Vec<WindowVertex>,
+}
+
+impl SetupBuffers {
+    /// The outcodes of the next setup's `n` vertices, to be written (stale
+    /// values until then: the array only grows).
+    pub fn outcodes_for(&mut self, n: usize) -> &mut [u32] {
+        if self.outcodes.len() < n {
+            self.outcodes.resize(n, 0);
+        }
+        self.outcodes.truncate(n);
+        &mut self.outcodes
+    }
 }
 
 /// A vertex with no back-face copy yet (`Setup::back_made`).
 const NOT_MADE: u32 = u32::MAX;
 
+/// What a filled, unclipped triangle of one facing becomes, decided once per
+/// draw (`Setup::facing`).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+enum FaceAction {
+    Cull,
+    /// Drawn from the projected vertices as they are.
+    Draw,
+    /// Drawn with the vertices' back colours (two-sided lighting).
+    Back,
+    /// Drawn with copies that take the provoking vertex's colours (front
+    /// or back ones; fieldless variants make the match one jump).
+    FlatFront,
+    FlatBack,
+}
+
+impl FaceAction {
+    /// The actions for a triangle with twice its signed area ≤ 0 and > 0.
+    fn by_sign(state: &SetupState) -> [FaceAction; 2] {
+        let action = |front: bool| {
+            let culled = if front { state.cull.0 } else { state.cull.1 };
+            let back = !front && state.two_sided;
+            match (culled, state.flat, back) {
+                (true, _, _) => FaceAction::Cull,
+                (false, true, false) => FaceAction::FlatFront,
+                (false, true, true) => FaceAction::FlatBack,
+                (false, false, true) => FaceAction::Back,
+                (false, false, false) => FaceAction::Draw,
+            }
+        };
+        let ccw = state.front_face == FrontFace::Ccw;
+        [action(!ccw), action(ccw)]
+    }
+}
+
+/// Window x, y, z and 1/w of clip position `clip`, if it has them (w > 0,
+/// finite x, y and 1/w).
+#[inline(always)]
+fn window_position(window: &WindowTransform, clip: Vec4) -> Option<Vec4> {
+    if !(clip.w > 0.0) {
+        return None;
+    }
+    let p = window.apply(clip);
+    // Lanes x, y and w (1/w) finite; z is clamped.
+    ((p - p).cmpeq(Vec4::ZERO).bitmask() & 0b1011 == 0b1011).then_some(p)
+}
+
+/// One pass over a draw's vertices: for those inside the clip volume
+/// (`outcodes`), the window form with the first `N` attributes, written
+/// straight into its slot (returning the 176-byte vertex and moving it in
+/// costs a memcpy call per vertex). Slots of vertices outside become `None`.
+/// With `FRONT`, the back colours are left out of the copy: only two-sided
+/// draws read them (`WindowVertex::show_back_colours`).
+fn project<const N: usize, const FRONT: bool>(
+    window: &WindowTransform,
+    vertices: &[ClipVertex],
+    outcodes: &[u32],
+    projected: &mut [Option<WindowVertex>],
+) {
+    for ((v, &code), slot) in vertices.iter().zip(outcodes).zip(projected.iter_mut()) {
+        let p = if code == 0 { window_position(window, v.clip) } else { None };
+        match (p, slot.as_mut()) {
+            (None, _) => *slot = None,
+            (Some(p), Some(w)) => {
+                (w.x, w.y, w.z, w.inv_w) = (p.x, p.y, p.z, p.w);
+                if FRONT {
+                    const { assert!(attr::COLOR + 4 == attr::BACK_COLOR && attr::BACK_SPECULAR + 4 == attr::FOG) };
+                    w.attrs[attr::COLOR..attr::COLOR + 4].copy_from_slice(&v.attrs[attr::COLOR..attr::COLOR + 4]);
+                    w.attrs[attr::SPECULAR..attr::SPECULAR + 4].copy_from_slice(&v.attrs[attr::SPECULAR..attr::SPECULAR + 4]);
+                    w.attrs[attr::FOG..N].copy_from_slice(&v.attrs[attr::FOG..N]);
+                } else {
+                    w.attrs[..N].copy_from_slice(&v.attrs[..N]);
+                }
+                w.edge_flag = v.edge_flag;
+            }
+            (Some(p), None) => {
+                *slot = Some(WindowVertex { x: p.x, y: p.y, z: p.z, inv_w: p.w, attrs: v.attrs, edge_flag: v.edge_flag })
+            }
+        }
+    }
+}
+
 impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
     pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
-        let SetupBuffers { mut outcodes, mut projected, mut back_made } = buffers;
+        let SetupBuffers { outcodes, mut projected, mut back_made, mut back_copies } = buffers;
+        assert_eq!(outcodes.len(), vertices.len(), "outcodes come with the vertices (SetupBuffers::outcodes_for)");
         back_made.clear();
-        outcodes.clear();
-        // Overwritten in place below (the array only grows): see
-        // `window_vertex_into`. Read only by the copy-free fill path.
+        back_copies.clear();
+        // Overwritten in place (it only grows): see `project`. Read only by
+        // the copy-free fill path.
         let projecting = state.copy_free_fill;
         let projected_len = if projecting { vertices.len() } else { 0 };
         if projected.len() < projected_len {
             projected.resize(projected_len, None);
         }
         projected.truncate(projected_len);
+        let window = WindowTransform::new(&state.viewport, state.depth_range);
+        let facing = FaceAction::by_sign(&state);
+        if projecting {
+            // The attribute prefix is a constant of each loop: copied inline.
+            let project = match (state.live_attrs, state.two_sided) {
+                (LiveAttrs::Colours, false) => project::<COLOURS_END, true>,
+                (LiveAttrs::Colours, true) => project::<COLOURS_END, false>,
+                (LiveAttrs::Textures, false) => project::<TEXTURES_END, true>,
+                (LiveAttrs::Textures, true) => project::<TEXTURES_END, false>,
+                (LiveAttrs::All, _) => project::<{ attr::COUNT }, false>,
+            };
+            project(&window, vertices, &outcodes, &mut projected);
+        }
         let stipple = state.line_stipple.map(|(factor, pattern)| line::Stipple {
             euclidean: state.line_smooth,
             ..line::Stipple::new(factor, pattern)
         });
         let draw_point: point::PointFn = if state.point_smooth { point::rasterize_smooth } else { point::rasterize };
         let draw_segment: line::LineFn = if state.line_smooth { line::rasterize_smooth } else { line::rasterize };
-        let mut setup = Self {
+        Self {
             state,
+            window,
             vertices,
-            outcodes: Vec::new(),
+            outcodes,
             output,
-            projected: Vec::new(),
+            projected,
             polygon: Vec::new(),
-            window: Vec::new(),
+            window_polygon: Vec::new(),
             back_made,
+            back_copies,
+            facing,
             stipple,
             draw_point,
             draw_segment,
-        };
-        // One pass: each vertex's outcode and, inside the volume, its window form.
-        if projecting {
-            for (i, v) in vertices.iter().enumerate() {
-                let code = setup.vertex_outcode(v);
-                outcodes.push(code);
-                let slot = &mut projected[i];
-                if code == 0 {
-                    setup.window_vertex_into(v, slot);
-                } else {
-                    *slot = None;
-                }
-            }
-        } else {
-            for v in vertices {
-                outcodes.push(setup.vertex_outcode(v));
-            }
         }
-        setup.outcodes = outcodes;
-        setup.projected = projected;
-        setup
     }
 
     /// Ends the setup: a recording setup's projected vertices go to the list
@@ -356,55 +456,18 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         if let SetupOutput::Record(list) = self.output {
             std::mem::swap(&mut list.projected, &mut projected);
         }
-        SetupBuffers { outcodes: self.outcodes, projected, back_made: self.back_made }
-    }
-
-    /// Bit k set when `v` is outside clip plane k; all bits for a vertex
-    /// with a non-finite position.
-    #[inline(always)]
-    fn vertex_outcode(&self, v: &ClipVertex) -> u32 {
-        // x − x is 0 exactly for finite x (NaN for ±∞ and NaN): one vector
-        // compare for each position.
-        let finite = |p: glam::Vec4| (p - p).cmpeq(glam::Vec4::ZERO).all();
-        if finite(v.clip) && finite(v.eye) {
-            self.state.planes.outcode(v)
-        } else {
-            u32::MAX
-        }
+        SetupBuffers { outcodes: self.outcodes, projected, back_made: self.back_made, back_copies: self.back_copies }
     }
 
     /// Window x, y, z and 1/w of `v`, if it has them (w > 0, finite results).
     #[inline(always)]
     fn window_position(&self, v: &ClipVertex) -> Option<(f32, f32, f32, f32)> {
-        if !(v.clip.w > 0.0) {
-            return None;
-        }
-        let (x, y, z, inv_w) = to_window(v.clip, &self.state.viewport, self.state.depth_range);
-        (x.is_finite() && y.is_finite() && inv_w.is_finite()).then_some((x, y, z, inv_w))
+        window_position(&self.window, v.clip).map(|p| (p.x, p.y, p.z, p.w))
     }
 
     fn window_vertex(&self, v: &ClipVertex) -> Option<WindowVertex> {
         let (x, y, z, inv_w) = self.window_position(v)?;
         Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag })
-    }
-
-    /// `window_vertex` written straight into `slot`: returning the 176-byte
-    /// vertex and moving it in costs a memcpy call per vertex.
-    #[inline(always)]
-    fn window_vertex_into(&self, v: &ClipVertex, slot: &mut Option<WindowVertex>) {
-        match (self.window_position(v), slot.as_mut()) {
-            (None, _) => *slot = None,
-            (Some((x, y, z, inv_w)), Some(w)) => {
-                (w.x, w.y, w.z, w.inv_w) = (x, y, z, inv_w);
-                match self.state.live_attrs {
-                    LiveAttrs::Colours => copy_prefix::<COLOURS_END>(&mut w.attrs, &v.attrs),
-                    LiveAttrs::Textures => copy_prefix::<TEXTURES_END>(&mut w.attrs, &v.attrs),
-                    LiveAttrs::All => w.attrs = v.attrs,
-                }
-                w.edge_flag = v.edge_flag;
-            }
-            (Some((x, y, z, inv_w)), None) => *slot = Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag }),
-        }
     }
 
     /// Copies the provoking vertex's colours when shading is flat.
@@ -464,13 +527,31 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         self.draw_line(&wa, &wb);
     }
 
+    #[inline]
     fn triangle(&mut self, v: [usize; 3], provoking: usize, boundary: [bool; 3]) {
         let codes = v.map(|i| self.outcodes[i]);
-        if codes[0] & codes[1] & codes[2] != 0 || codes.contains(&u32::MAX) {
-            return;
-        }
         if codes[0] | codes[1] | codes[2] == 0 && self.state.copy_free_fill {
             self.filled_triangle(v, provoking);
+        } else {
+            self.general_triangle(v, codes, provoking, boundary);
+        }
+    }
+}
+
+impl Setup<'_, '_, '_> {
+    /// The derived size of point `v` (point parameters).
+    #[inline]
+    fn point_size_of(&self, v: usize) -> f32 {
+        match &self.state.point_attenuation {
+            None => self.state.point_size,
+            Some(a) => a.size(self.vertices[v].eye),
+        }
+    }
+
+    /// A triangle that needs clipping, or is drawn unfilled or offset.
+    #[inline(never)]
+    fn general_triangle(&mut self, v: [usize; 3], codes: [u32; 3], provoking: usize, boundary: [bool; 3]) {
+        if codes[0] & codes[1] & codes[2] != 0 || codes.contains(&u32::MAX) {
             return;
         }
         let mut polygon = std::mem::take(&mut self.polygon);
@@ -496,70 +577,79 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         self.draw_polygon(&polygon, &points);
         self.polygon = polygon;
     }
-}
-
-impl Setup<'_, '_, '_> {
-    /// The derived size of point `v` (point parameters).
-    #[inline]
-    fn point_size_of(&self, v: usize) -> f32 {
-        match &self.state.point_attenuation {
-            None => self.state.point_size,
-            Some(a) => a.size(self.vertices[v].eye),
-        }
-    }
 
     /// A filled triangle wholly inside the clip volume, from the projected vertices.
+    #[inline(always)]
     fn filled_triangle(&mut self, v: [usize; 3], provoking: usize) {
         let (Some(a), Some(b), Some(c)) = (&self.projected[v[0]], &self.projected[v[1]], &self.projected[v[2]]) else {
             return;
         };
         let area2 = signed_area2(a, b, c);
-        let front = (area2 > 0.0) == (self.state.front_face == FrontFace::Ccw);
-        let culled = if front { self.state.cull.0 } else { self.state.cull.1 };
-        if culled {
-            return;
-        }
-        let back_colours = !front && self.state.two_sided;
-        if !self.state.flat && !back_colours {
-            match &mut self.output {
+        match self.facing[(area2 > 0.0) as usize] {
+            FaceAction::Cull => {}
+            FaceAction::Draw => match &mut self.output {
                 SetupOutput::Raster(target) => triangle::rasterize(target, [a, b, c]),
                 SetupOutput::Record(list) => {
                     list.tris.push(v.map(|i| i as u32));
                     list.area += 0.5 * area2.abs();
                 }
-            }
-            return;
+            },
+            FaceAction::Back => self.back_triangle(v, area2),
+            FaceAction::FlatFront => self.flat_triangle(v, provoking, false),
+            FaceAction::FlatBack => self.flat_triangle(v, provoking, true),
         }
-        if let (false, SetupOutput::Record(list)) = (self.state.flat, &mut self.output) {
-            // A back face of a two-sided draw being recorded: each vertex's
-            // back-colour copy is made once per run and shared by all its
-            // back faces (a mesh vertex has up to six), not copied per triangle.
-            if self.back_made.is_empty() {
-                self.back_made.resize(self.projected.len(), NOT_MADE);
-            }
-            let mut tri = [0u32; 3];
-            for (k, w) in [a, b, c].into_iter().enumerate() {
-                let made = &mut self.back_made[v[k]];
-                if *made == NOT_MADE {
-                    *made = list.made.len() as u32 | TriangleList::MADE;
-                    let mut back = *w;
-                    back.show_back_colours();
-                    list.made.push(back);
-                }
-                tri[k] = *made;
-            }
-            list.tris.push(tri);
-            list.area += 0.5 * area2.abs();
-            return;
+    }
+
+    /// A back face of a two-sided, smooth draw: each vertex's back-colour
+    /// copy is made once per run and shared by all its back faces (a mesh
+    /// vertex has up to six), not copied per triangle.
+    #[inline(never)]
+    fn back_triangle(&mut self, v: [usize; 3], area2: f64) {
+        if self.back_made.is_empty() {
+            self.back_made.resize(self.projected.len(), NOT_MADE);
         }
+        // Recorded: into the list's made vertices; rasterized now: here.
+        let (made, mark) = match &mut self.output {
+            SetupOutput::Record(list) => (&mut list.made, TriangleList::MADE),
+            SetupOutput::Raster(_) => (&mut self.back_copies, 0),
+        };
+        let mut tri = [0u32; 3];
+        for k in 0..3 {
+            let slot = &mut self.back_made[v[k]];
+            if *slot == NOT_MADE {
+                let Some(w) = &self.projected[v[k]] else { return };
+                *slot = made.len() as u32 | mark;
+                let mut back = *w;
+                back.show_back_colours();
+                made.push(back);
+            }
+            tri[k] = *slot;
+        }
+        match &mut self.output {
+            SetupOutput::Record(list) => {
+                list.tris.push(tri);
+                list.area += 0.5 * area2.abs();
+            }
+            SetupOutput::Raster(target) => {
+                let w = &self.back_copies;
+                triangle::rasterize(target, [&w[tri[0] as usize], &w[tri[1] as usize], &w[tri[2] as usize]]);
+            }
+        }
+    }
+
+    /// A flat-shaded triangle: copies with the provoking vertex's colours
+    /// (the back face's, when `back`).
+    #[inline(never)]
+    fn flat_triangle(&mut self, v: [usize; 3], provoking: usize, back: bool) {
+        let (Some(a), Some(b), Some(c)) = (&self.projected[v[0]], &self.projected[v[1]], &self.projected[v[2]]) else {
+            return;
+        };
         let mut w = [*a, *b, *c];
-        if self.state.flat {
-            let p = self.vertices[provoking].attrs;
-            for w in &mut w {
-                w.attrs[FLAT_ATTRS].copy_from_slice(&p[FLAT_ATTRS]);
-            }
+        let p = self.vertices[provoking].attrs;
+        for w in &mut w {
+            w.attrs[FLAT_ATTRS].copy_from_slice(&p[FLAT_ATTRS]);
         }
-        if back_colours {
+        if back {
             for w in &mut w {
                 w.show_back_colours();
             }
@@ -588,13 +678,13 @@ impl Setup<'_, '_, '_> {
         if polygon.len() < 3 {
             return;
         }
-        let mut window = std::mem::take(&mut self.window);
+        let mut window = std::mem::take(&mut self.window_polygon);
         window.clear();
         for v in polygon {
             match self.window_vertex(v) {
                 Some(w) => window.push(w),
                 None => {
-                    self.window = window;
+                    self.window_polygon = window;
                     return;
                 }
             }
@@ -649,7 +739,7 @@ impl Setup<'_, '_, '_> {
                 }
             }
         }
-        self.window = window;
+        self.window_polygon = window;
     }
 }
 
