@@ -248,6 +248,7 @@ impl ClipPlanes {
     /// [`outcode`](Self::outcode), or all bits for a vertex with a
     /// non-finite clip or eye position.
     #[inline(always)]
+    #[allow(clippy::eq_op)] // x − x on purpose: see below
     pub fn checked_outcode(&self, v: &ClipVertex) -> u32 {
         // x − x is 0 exactly for finite x (NaN for ±∞ and NaN), and a sum
         // with a NaN is NaN: one vector compare for both positions.

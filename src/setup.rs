@@ -353,6 +353,7 @@ impl FaceAction {
 /// Window x, y, z and 1/w of clip position `clip`, if it has them (w > 0,
 /// finite x, y and 1/w).
 #[inline(always)]
+#[allow(clippy::eq_op)] // p − p is 0 exactly where p is finite
 fn window_position(window: &WindowTransform, clip: Vec4) -> Option<Vec4> {
     if !(clip.w > 0.0) {
         return None;

@@ -38,6 +38,7 @@ const L7: f32 = 0.412_198_6;
 const L9: f32 = 0.320_598_9;
 
 /// (ln 2)^j / j!: 2^r = Σ E_j r^j.
+#[allow(clippy::approx_constant)] // written like the other coefficients
 const E1: f32 = 0.693_147_2;
 const E2: f32 = 0.240_226_5;
 const E3: f32 = 0.055_504_11;
