@@ -99,8 +99,7 @@ impl Accum {
 /// alpha, read as 255), `terms[b]` the stored term of the 8-bit value b.
 #[inline]
 fn accumulate<const BPP: usize, const LOAD: bool>(row: &mut [[i16; 4]], pixels: &[u8], channels: [usize; 4], terms: &[i32; 256]) {
-    for (acc, px) in row.iter_mut().zip(pixels.chunks_exact(BPP)) {
-        let px: &[u8; BPP] = px.try_into().expect("chunks of BPP");
+    for (acc, px) in row.iter_mut().zip(pixels.as_chunks::<BPP>().0) {
         for c in 0..4 {
             let byte = if channels[c] < BPP { px[channels[c]] } else { 255 };
             let base = if LOAD { 0 } else { acc[c] as i32 };
@@ -157,8 +156,7 @@ fn give_back_in_order(values: &[i16], bytes: &mut [u8], scale: f32) {
 /// its byte `write[c]` of the pixel (`usize::MAX`: not written).
 #[inline]
 fn give_back<const BPP: usize>(row: &[[i16; 4]], pixels: &mut [u8], write: [usize; 4], scale: f32) {
-    for (acc, px) in row.iter().zip(pixels.chunks_exact_mut(BPP)) {
-        let px: &mut [u8; BPP] = px.try_into().expect("chunks of BPP");
+    for (acc, px) in row.iter().zip(pixels.as_chunks_mut::<BPP>().0) {
         for c in 0..4 {
             if write[c] < BPP {
                 px[write[c]] = quantize_channel(acc[c] as f32 * scale);
