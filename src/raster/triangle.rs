@@ -50,6 +50,29 @@ pub struct Plane {
     pub dy: f64,
 }
 
+/// Lane by lane, the planes through values `v[k][j]` at the three positions
+/// `p` (`inv_area2` is 1 / (2·signed area)): their value at the origin, their
+/// x and y steps, and the x step rounded to f32 ([`Plane::through`]'s
+/// arithmetic, in lanes).
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn plane_lanes<const N: usize>(p: [(f64, f64); 3], v: [[f64; N]; 3], inv_area2: f64) -> ([f64; N], [f64; N], [f64; N], [f32; N]) {
+    let (e1x, e1y) = (p[1].0 - p[0].0, p[1].1 - p[0].1);
+    let (e2x, e2y) = (p[2].0 - p[0].0, p[2].1 - p[0].1);
+    let (mut c, mut dxs, mut dys, mut dx32) = ([0.0; N], [0.0; N], [0.0; N], [0.0f32; N]);
+    for j in 0..N {
+        let v0 = v[0][j];
+        let (d1, d2) = (v[1][j] - v0, v[2][j] - v0);
+        let dx = (d1 * e2y - d2 * e1y) * inv_area2;
+        let dy = (d2 * e1x - d1 * e2x) * inv_area2;
+        c[j] = v0 - dx * p[0].0 - dy * p[0].1;
+        dxs[j] = dx;
+        dys[j] = dy;
+        dx32[j] = dx as f32;
+    }
+    (c, dxs, dys, dx32)
+}
+
 impl Plane {
     pub const ZERO: Plane = Plane { c: 0.0, dx: 0.0, dy: 0.0 };
 
@@ -107,20 +130,9 @@ impl<const N: usize> AttrPlanes<N> {
             a[1][j] = w[1].attrs[k];
             a[2][j] = w[2].attrs[k];
         }
-        let (e1x, e1y) = (p[1].0 - p[0].0, p[1].1 - p[0].1);
-        let (e2x, e2y) = (p[2].0 - p[0].0, p[2].1 - p[0].1);
-        let mut planes = AttrPlanes { c: [0.0; N], dx: [0.0; N], dy: [0.0; N], dx32: [0.0; N], slot, n };
-        for j in 0..N {
-            let v0 = a[0][j] as f64 * iw[0];
-            let (d1, d2) = (a[1][j] as f64 * iw[1] - v0, a[2][j] as f64 * iw[2] - v0);
-            let dx = (d1 * e2y - d2 * e1y) * inv_area2;
-            let dy = (d2 * e1x - d1 * e2x) * inv_area2;
-            planes.c[j] = v0 - dx * p[0].0 - dy * p[0].1;
-            planes.dx[j] = dx;
-            planes.dy[j] = dy;
-            planes.dx32[j] = dx as f32;
-        }
-        planes
+        let v: [[f64; N]; 3] = std::array::from_fn(|k| std::array::from_fn(|j| a[k][j] as f64 * iw[k]));
+        let (c, dx, dy, dx32) = plane_lanes(p, v, inv_area2);
+        AttrPlanes { c, dx, dy, dx32, slot, n }
     }
 
     /// Every plane at (x, y), rounded to f32 (as [`Plane::at`]).
@@ -757,20 +769,8 @@ impl<const M: usize> SmallPlanes<M> {
                 a[j] = w.attrs[k] as f64 * iw;
             }
         }
-        let (e1x, e1y) = (p[1].0 - p[0].0, p[1].1 - p[0].1);
-        let (e2x, e2y) = (p[2].0 - p[0].0, p[2].1 - p[0].1);
-        let mut planes = SmallPlanes { c: [0.0; M], dx: [0.0; M], dy: [0.0; M], dx32: [0.0; M] };
-        for j in 0..M {
-            let v0 = a[0][j];
-            let (d1, d2) = (a[1][j] - v0, a[2][j] - v0);
-            let dx = (d1 * e2y - d2 * e1y) * inv_area2;
-            let dy = (d2 * e1x - d1 * e2x) * inv_area2;
-            planes.c[j] = v0 - dx * p[0].0 - dy * p[0].1;
-            planes.dx[j] = dx;
-            planes.dy[j] = dy;
-            planes.dx32[j] = dx as f32;
-        }
-        planes
+        let (c, dx, dy, dx32) = plane_lanes(p, a, inv_area2);
+        SmallPlanes { c, dx, dy, dx32 }
     }
 
     /// Every plane at (x, y), in f64 (as [`Plane::at`]).
