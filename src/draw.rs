@@ -258,6 +258,7 @@ impl Context {
             (varyings.tex, varyings.tex_lod) = t.varyings();
         }
         setup_state.live_attrs = crate::setup::LiveAttrs::for_varyings(&varyings);
+        setup_state.packed_layout = crate::setup::PackedLayout::for_varyings(&varyings);
         let unfilled = setup_state.polygon_mode != (PolygonMode::Fill, PolygonMode::Fill);
         let stippled = self.enabled.contains(Capability::PolygonStipple);
         let polygon_fill = crate::raster::triangle::PolygonFill::for_draw(self);

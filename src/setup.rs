@@ -70,6 +70,9 @@ pub struct SetupState {
     /// The part of the attribute array the rasterizers read, for the copies
     /// into projected vertices (the draw narrows it from `All`).
     pub live_attrs: LiveAttrs,
+    /// What a recorded draw's triangle list keeps of each vertex (the draw
+    /// narrows it from `ALL`).
+    pub packed_layout: PackedLayout,
 }
 
 /// How much of a vertex's attribute array (`vertex::attr`) a draw's
@@ -139,6 +142,7 @@ impl SetupState {
             point_mode: r.polygon_mode_front == PolygonMode::Point || r.polygon_mode_back == PolygonMode::Point,
             copy_free_fill: false,
             live_attrs: LiveAttrs::All,
+            packed_layout: PackedLayout::ALL,
         };
         state.copy_free_fill = fill_only && !state.offset.fill;
         state
@@ -214,49 +218,218 @@ fn signed_area2(a: &WindowVertex, b: &WindowVertex, c: &WindowVertex) -> f64 {
 /// projected vertices by index (the common, copy-free case) and the vertices
 /// setup had to make (clipped, flat-shaded, back-facing, offset) by index
 /// into `made`, marked with [`TriangleList::MADE`].
+///
+/// A list is made on the calling thread and rasterized on others, so what
+/// crosses between cores is kept small: when setup ends, the vertices go
+/// into `packed` with only the attributes the draw's rasterizers read
+/// ([`PackedLayout`]: 32 bytes a vertex for a smooth, untextured draw
+/// instead of a 180-byte `WindowVertex`), and are unpacked one triangle at a
+/// time where they are rasterized.
 #[derive(Default)]
 pub struct TriangleList {
     pub tris: Vec<[u32; 3]>,
+    /// The vertices setup made, until they are packed (`Setup::finish`).
     pub made: Vec<WindowVertex>,
-    /// `Setup`'s projected vertices, taken when setup ends.
-    pub projected: Vec<Option<WindowVertex>>,
+    /// Per vertex, `layout.stride()` chunks: x, y, z, 1/w, then the
+    /// layout's attribute chunks; the projected vertices first (by draw
+    /// index; those outside the clip volume hold zeros), then the made ones
+    /// from `made_base` on.
+    packed: Vec<[f32; 4]>,
+    layout: PackedLayout,
+    made_base: u32,
     /// The triangles' summed area in pixels (before scissor and depth test):
     /// what rasterizing them on several threads has to pay for.
     pub area: f64,
+}
+
+/// Which attributes a triangle list keeps per vertex: runs of four floats of
+/// the attribute array, each starting at one of `starts` (a run may reach
+/// past the attribute it is for: the extra floats are the vertex's own and
+/// unpack into their own slots).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct PackedLayout {
+    starts: [u8; PackedLayout::MAX_RUNS],
+    runs: u8,
+}
+
+impl Default for PackedLayout {
+    fn default() -> Self {
+        PackedLayout::ALL
+    }
+}
+
+impl PackedLayout {
+    /// Colours, secondary colour, fog, four texture units, normal, eye position.
+    const MAX_RUNS: usize = 10;
+
+    /// Every attribute (for lists whose draw did not say what it reads).
+    pub const ALL: PackedLayout = PackedLayout { starts: [0, 4, 8, 12, 16, 20, 24, 28, 32, 35], runs: 10 };
+
+    /// What rasterizers interpolating `varyings` read. Back colours are
+    /// never kept: setup moves them into the front slots of the copies it
+    /// makes for back faces.
+    pub fn for_varyings(varyings: &crate::raster::Varyings) -> PackedLayout {
+        let mut layout = PackedLayout { starts: [0; Self::MAX_RUNS], runs: 0 };
+        let mut keep = |start: usize| {
+            layout.starts[layout.runs as usize] = start as u8;
+            layout.runs += 1;
+        };
+        keep(attr::COLOR);
+        if varyings.specular {
+            keep(attr::SPECULAR);
+        }
+        if varyings.fog {
+            keep(attr::FOG);
+        }
+        for (u, &n) in varyings.tex.iter().enumerate() {
+            if n > 0 {
+                keep(attr::TEX + 4 * u);
+            }
+        }
+        if varyings.phong {
+            const { assert!(attr::EYE + 3 == attr::COUNT) };
+            keep(attr::NORMAL);
+            keep(attr::COUNT - 4);
+        }
+        layout
+    }
+
+    /// The runs' starts, each at most `attr::COUNT − 4`.
+    #[inline]
+    fn starts(&self) -> &[u8] {
+        &self.starts[..(self.runs as usize).min(Self::MAX_RUNS)]
+    }
+
+    /// Chunks per packed vertex: the position and the runs.
+    #[inline]
+    fn stride(&self) -> usize {
+        1 + self.starts().len()
+    }
+
+    /// Writes `w` into `into` (`stride` chunks); `R` as for `unpack`.
+    #[inline(always)]
+    fn pack<const R: usize>(&self, w: &WindowVertex, into: &mut [[f32; 4]]) {
+        let Some((position, runs)) = into.split_first_mut() else { return };
+        *position = [w.x, w.y, w.z, w.inv_w];
+        let starts = if R > 0 { &self.starts[..R] } else { self.starts() };
+        for (run, &start) in runs.iter_mut().zip(starts) {
+            if let Some(a) = w.attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk() {
+                *run = *a;
+            }
+        }
+    }
+
+    /// Writes packed vertex `from` into the kept slots of `into` (the
+    /// others keep whatever they held: the rasterizers do not read them).
+    /// `R` is the number of runs when it is known at compile time (the
+    /// common layouts: the copies unroll), else 0.
+    #[inline(always)]
+    fn unpack<const R: usize>(&self, from: &[[f32; 4]], into: &mut WindowVertex) {
+        let Some((position, runs)) = from.split_first() else { return };
+        [into.x, into.y, into.z, into.inv_w] = *position;
+        let starts = if R > 0 { &self.starts[..R] } else { self.starts() };
+        for (run, &start) in runs.iter().zip(starts) {
+            if let Some(a) = into.attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk_mut() {
+                *a = *run;
+            }
+        }
+    }
 }
 
 impl TriangleList {
     /// Marks an index into `made` (draws have fewer than 2^31 vertices).
     pub const MADE: u32 = 1 << 31;
 
-    /// Empties the list for reuse, keeping its memory (`projected` keeps its
-    /// stale entries: `Setup::new` overwrites every one it hands out).
+    /// Empties the list for reuse, keeping its memory.
     pub fn clear(&mut self) {
         self.tris.clear();
         self.made.clear();
+        self.packed.clear();
+        self.made_base = 0;
         self.area = 0.0;
     }
 
-    fn vertex(&self, index: u32) -> Option<&WindowVertex> {
-        if index & Self::MADE != 0 {
-            self.made.get((index & !Self::MADE) as usize)
-        } else {
-            self.projected.get(index as usize).and_then(Option::as_ref)
+    /// Packs the draw's `projected` vertices and the made ones, keeping
+    /// what `layout` says.
+    fn pack(&mut self, layout: PackedLayout, projected: &[Option<WindowVertex>]) {
+        self.layout = layout;
+        self.made_base = projected.len() as u32;
+        self.packed.clear();
+        self.packed.resize((projected.len() + self.made.len()) * layout.stride(), [0.0; 4]);
+        match layout.runs {
+            1 => self.pack_with::<1>(projected),
+            2 => self.pack_with::<2>(projected),
+            3 => self.pack_with::<3>(projected),
+            _ => self.pack_with::<0>(projected),
+        }
+        self.made.clear();
+    }
+
+    fn pack_with<const R: usize>(&mut self, projected: &[Option<WindowVertex>]) {
+        let (layout, stride) = (self.layout, if R > 0 { 1 + R } else { self.layout.stride() });
+        let vertices = projected.iter().map(Option::as_ref).chain(self.made.iter().map(Some));
+        for (w, into) in vertices.zip(self.packed.chunks_exact_mut(stride)) {
+            if let Some(w) = w {
+                layout.pack::<R>(w, into);
+            }
         }
     }
 
-    /// The vertices of triangle `i`.
+    /// The packed chunks of vertex `index` (a draw index, or a made one),
+    /// `stride` chunks a vertex.
+    #[inline(always)]
+    fn packed_vertex(&self, index: u32, stride: usize) -> Option<&[[f32; 4]]> {
+        let i = if index & Self::MADE != 0 { self.made_base as usize + (index & !Self::MADE) as usize } else { index as usize };
+        self.packed.get(i * stride..(i + 1) * stride)
+    }
+
+    /// The window y of triangle `i`'s vertices.
     #[inline]
-    pub fn triangle(&self, i: usize) -> Option<[&WindowVertex; 3]> {
+    pub fn triangle_ys(&self, i: usize) -> Option<[f32; 3]> {
         let tri = self.tris.get(i)?;
-        Some([self.vertex(tri[0])?, self.vertex(tri[1])?, self.vertex(tri[2])?])
+        let stride = self.layout.stride();
+        let y = |index: u32| self.packed_vertex(index, stride).map(|p| p[0][1]);
+        Some([y(tri[0])?, y(tri[1])?, y(tri[2])?])
+    }
+
+    /// Unpacks the vertices of triangle `i` into `into`; false if it has none.
+    #[inline]
+    pub fn unpack_triangle(&self, i: usize, into: &mut [WindowVertex; 3]) -> bool {
+        match self.layout.runs {
+            1 => self.unpack_triangle_with::<1>(i, into),
+            2 => self.unpack_triangle_with::<2>(i, into),
+            3 => self.unpack_triangle_with::<3>(i, into),
+            _ => self.unpack_triangle_with::<0>(i, into),
+        }
+    }
+
+    /// [`TriangleList::unpack_triangle`] for layouts of `R` runs (0: any).
+    #[inline(always)]
+    fn unpack_triangle_with<const R: usize>(&self, i: usize, into: &mut [WindowVertex; 3]) -> bool {
+        let Some(tri) = self.tris.get(i) else { return false };
+        let stride = if R > 0 { 1 + R } else { self.layout.stride() };
+        for (&index, w) in tri.iter().zip(into.iter_mut()) {
+            let Some(p) = self.packed_vertex(index, stride) else { return false };
+            self.layout.unpack::<R>(p, w);
+        }
+        true
     }
 
     /// Rasterizes every triangle into `target` (which drops the rows it does not own).
     pub fn rasterize(&self, target: &mut RasterTarget) {
+        match self.layout.runs {
+            1 => self.rasterize_with::<1>(target),
+            2 => self.rasterize_with::<2>(target),
+            3 => self.rasterize_with::<3>(target),
+            _ => self.rasterize_with::<0>(target),
+        }
+    }
+
+    fn rasterize_with<const R: usize>(&self, target: &mut RasterTarget) {
+        let mut v = [WindowVertex::ZERO; 3];
         for i in 0..self.tris.len() {
-            if let Some(v) = self.triangle(i) {
-                triangle::rasterize(target, v);
+            if self.unpack_triangle_with::<R>(i, &mut v) {
+                triangle::rasterize(target, [&v[0], &v[1], &v[2]]);
             }
         }
     }
@@ -449,15 +622,12 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         }
     }
 
-    /// Ends the setup: a recording setup's projected vertices go to the list
-    /// (the list's old array, if it had one, takes their place in the
-    /// buffers returned).
+    /// Ends the setup: a recording setup's list packs its vertices.
     pub fn finish(self) -> SetupBuffers {
-        let mut projected = self.projected;
         if let SetupOutput::Record(list) = self.output {
-            std::mem::swap(&mut list.projected, &mut projected);
+            list.pack(self.state.packed_layout, &self.projected);
         }
-        SetupBuffers { outcodes: self.outcodes, projected, back_made: self.back_made, back_copies: self.back_copies }
+        SetupBuffers { outcodes: self.outcodes, projected: self.projected, back_made: self.back_made, back_copies: self.back_copies }
     }
 
     /// Window x, y, z and 1/w of `v`, if it has them (w > 0, finite results).
@@ -826,5 +996,53 @@ impl Context {
         }
         self.raster.line_width = width;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::Varyings;
+
+    /// Every combination of varyings: the packed vertex, unpacked over a
+    /// vertex holding something else, gives back every attribute the
+    /// rasterizers interpolate or hold constant, and the position.
+    #[test]
+    fn packed_vertices_keep_what_the_rasterizers_read() {
+        let mut source = WindowVertex { x: 1.5, y: -2.0, z: 0.25, inv_w: 4.0, ..WindowVertex::ZERO };
+        for (k, a) in source.attrs.iter_mut().enumerate() {
+            *a = 100.0 + k as f32;
+        }
+        let (mut interpolated, mut constant) = (Vec::new(), Vec::new());
+        for bits in 0..1u32 << 12 {
+            let bit = |b: u32| bits & (1 << b) != 0;
+            let varyings = Varyings {
+                smooth: bit(0),
+                specular: bit(1),
+                fog: bit(2),
+                tex: std::array::from_fn(|u| if bit(3 + u as u32) { 2 + 2 * bit(7) as u8 } else { 0 }),
+                tex_lod: bit(8),
+                phong: bit(9),
+            };
+            let layout = PackedLayout::for_varyings(&varyings);
+            let mut packed = vec![[0.0; 4]; layout.stride()];
+            layout.pack::<0>(&source, &mut packed);
+            let mut unpacked = WindowVertex { attrs: [-1.0; attr::COUNT], ..WindowVertex::ZERO };
+            layout.unpack::<0>(&packed, &mut unpacked);
+            assert_eq!((unpacked.x, unpacked.y, unpacked.z, unpacked.inv_w), (1.5, -2.0, 0.25, 4.0));
+            varyings.indices(&mut interpolated, &mut constant);
+            for &k in interpolated.iter().chain(&constant) {
+                assert_eq!(unpacked.attrs[k], source.attrs[k], "attribute {k} of {varyings:?}");
+            }
+            let units = varyings.tex.iter().filter(|&&n| n > 0).count();
+            let runs = 1 + varyings.specular as usize + varyings.fog as usize + units + 2 * varyings.phong as usize;
+            assert_eq!(layout.stride(), 1 + runs, "{varyings:?}");
+        }
+        let all = PackedLayout::ALL;
+        let mut packed = vec![[0.0; 4]; all.stride()];
+        all.pack::<0>(&source, &mut packed);
+        let mut unpacked = WindowVertex::ZERO;
+        all.unpack::<0>(&packed, &mut unpacked);
+        assert_eq!(unpacked.attrs, source.attrs);
     }
 }

@@ -186,14 +186,15 @@ where
     let queue = Mutex::new(std::iter::once(first).chain(others).zip(&bins).enumerate());
     let work = || {
         let mut span = Box::default();
+        let mut v = [crate::raster::WindowVertex::ZERO; 3];
         // A poisoned queue means another thread panicked: stop too.
         while let Some((band, (view, bin))) = queue.lock().ok().and_then(|mut q| q.next()) {
             let mut target = make_target(view, span);
             let rows = Rect { x: 0, y: (band << BAND_SHIFT) as i32, width, height: 1 << BAND_SHIFT };
             target.bounds = crate::draw::intersect(target.bounds, rows);
             for &(list, tri) in bin {
-                if let Some(v) = lists[list as usize].triangle(tri as usize) {
-                    crate::raster::triangle::rasterize(&mut target, v);
+                if lists[list as usize].unpack_triangle(tri as usize, &mut v) {
+                    crate::raster::triangle::rasterize(&mut target, [&v[0], &v[1], &v[2]]);
                 }
             }
             span = target.into_span();
@@ -216,9 +217,9 @@ fn bin_by_band(lists: &[TriangleList], height: usize) -> Vec<Vec<(u32, u32)>> {
     let mut bins = vec![Vec::new(); bands];
     for (l, list) in lists.iter().enumerate() {
         for t in 0..list.tris.len() {
-            let Some(v) = list.triangle(t) else { continue };
-            let lo = v[0].y.min(v[1].y).min(v[2].y) - 1.0;
-            let hi = v[0].y.max(v[1].y).max(v[2].y) + 1.0;
+            let Some(y) = list.triangle_ys(t) else { continue };
+            let lo = y[0].min(y[1]).min(y[2]) - 1.0;
+            let hi = y[0].max(y[1]).max(y[2]) + 1.0;
             // Saturating casts: window coordinates are finite here.
             let (lo, hi) = ((lo.max(0.0) as usize) >> BAND_SHIFT, (hi.max(0.0) as usize) >> BAND_SHIFT);
             for bin in &mut bins[lo.min(bands - 1)..=hi.min(bands - 1)] {

@@ -37,6 +37,8 @@ pub struct WindowVertex {
 }
 
 impl WindowVertex {
+    pub const ZERO: WindowVertex = WindowVertex { x: 0.0, y: 0.0, z: 0.0, inv_w: 0.0, attrs: [0.0; attr::COUNT], edge_flag: true };
+
     /// Puts the back face's colours in the front slots the rasterizers
     /// read (two-sided lighting, for a back-facing primitive).
     #[inline]
