@@ -9,6 +9,9 @@
 //!
 //! Also the commands that set this stage's state (glCullFace, glPolygonMode...).
 //!
+//! Out, for draws rasterized on other threads: a [`TriangleList`] of packed
+//! vertices (the projection writes them straight into it).
+//!
 //! Vertices inside the clip volume are projected once per draw, not once per
 //! triangle that uses them; a filled triangle that needs no clipping goes to
 //! the rasterizer without copying its vertices (unless flat shading or a back
@@ -198,10 +201,9 @@ impl SetupOutput<'_, '_> {
         match self {
             SetupOutput::Raster(target) => triangle::rasterize(target, v),
             SetupOutput::Record(list) => {
-                let base = (list.made.len() as u32) | TriangleList::MADE;
-                list.made.extend(v.map(|w| *w));
-                list.tris.push([base, base + 1, base + 2]);
-                list.area += 0.5 * signed_area2(v[0], v[1], v[2]).abs();
+                let tri = v.map(|w| list.add_made(w));
+                list.tris.push(tri);
+                list.area += 0.5 * signed_area2(v.map(|w| [w.x, w.y])).abs();
             }
         }
     }
@@ -210,30 +212,28 @@ impl SetupOutput<'_, '_> {
 /// Twice the signed area of a window-space triangle (y up: positive when
 /// counter-clockwise).
 #[inline]
-fn signed_area2(a: &WindowVertex, b: &WindowVertex, c: &WindowVertex) -> f64 {
-    [(a, b), (b, c), (c, a)].iter().map(|(p, q)| p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64).sum()
+fn signed_area2([a, b, c]: [[f32; 2]; 3]) -> f64 {
+    [(a, b), (b, c), (c, a)].iter().map(|(p, q)| p[0] as f64 * q[1] as f64 - q[0] as f64 * p[1] as f64).sum()
 }
 
 /// The filled triangles of one draw, in order, as setup made them: the draw's
 /// projected vertices by index (the common, copy-free case) and the vertices
 /// setup had to make (clipped, flat-shaded, back-facing, offset) by index
-/// into `made`, marked with [`TriangleList::MADE`].
+/// among the made ones, marked with [`TriangleList::MADE`].
 ///
 /// A list is made on the calling thread and rasterized on others, so what
-/// crosses between cores is kept small: when setup ends, the vertices go
-/// into `packed` with only the attributes the draw's rasterizers read
-/// ([`PackedLayout`]: 32 bytes a vertex for a smooth, untextured draw
-/// instead of a 180-byte `WindowVertex`), and are unpacked one triangle at a
+/// crosses between cores is kept small: vertices are packed as setup
+/// projects or makes them, with only the attributes the draw's rasterizers
+/// read ([`PackedLayout`]: 32 bytes a vertex for a smooth, untextured draw
+/// instead of a 180-byte `WindowVertex`), and unpacked one triangle at a
 /// time where they are rasterized.
 #[derive(Default)]
 pub struct TriangleList {
     pub tris: Vec<[u32; 3]>,
-    /// The vertices setup made, until they are packed (`Setup::finish`).
-    pub made: Vec<WindowVertex>,
     /// Per vertex, `layout.stride()` chunks: x, y, z, 1/w, then the
     /// layout's attribute chunks; the projected vertices first (by draw
     /// index; those outside the clip volume hold zeros), then the made ones
-    /// from `made_base` on.
+    /// from `made_base` on (`add_made`).
     packed: Vec<[f32; 4]>,
     layout: PackedLayout,
     made_base: u32,
@@ -343,36 +343,46 @@ impl TriangleList {
     /// Empties the list for reuse, keeping its memory.
     pub fn clear(&mut self) {
         self.tris.clear();
-        self.made.clear();
         self.packed.clear();
         self.made_base = 0;
         self.area = 0.0;
     }
 
-    /// Packs the draw's `projected` vertices and the made ones, keeping
-    /// what `layout` says.
-    fn pack(&mut self, layout: PackedLayout, projected: &[Option<WindowVertex>]) {
+    /// Starts the list of a draw of `projected` vertices (0 when setup
+    /// does not project ahead) kept as `layout` says: room for them,
+    /// zeros until `project_packed` writes them.
+    fn begin(&mut self, layout: PackedLayout, projected: usize) {
         self.layout = layout;
-        self.made_base = projected.len() as u32;
+        self.made_base = projected as u32;
         self.packed.clear();
-        self.packed.resize((projected.len() + self.made.len()) * layout.stride(), [0.0; 4]);
-        match layout.runs {
-            1 => self.pack_with::<1>(projected),
-            2 => self.pack_with::<2>(projected),
-            3 => self.pack_with::<3>(projected),
-            _ => self.pack_with::<0>(projected),
-        }
-        self.made.clear();
+        self.packed.resize(projected * layout.stride(), [0.0; 4]);
     }
 
-    fn pack_with<const R: usize>(&mut self, projected: &[Option<WindowVertex>]) {
-        let (layout, stride) = (self.layout, if R > 0 { 1 + R } else { self.layout.stride() });
-        let vertices = projected.iter().map(Option::as_ref).chain(self.made.iter().map(Some));
-        for (w, into) in vertices.zip(self.packed.chunks_exact_mut(stride)) {
-            if let Some(w) = w {
-                layout.pack::<R>(w, into);
-            }
-        }
+    /// Packs a vertex setup made (clipped, flat, back-facing) after the
+    /// others; its index, marked `MADE`.
+    fn add_made(&mut self, w: &WindowVertex) -> u32 {
+        let index = (self.packed.len() / self.layout.stride()) as u32 - self.made_base;
+        let start = self.packed.len();
+        self.packed.resize(start + self.layout.stride(), [0.0; 4]);
+        self.layout.pack::<0>(w, &mut self.packed[start..]);
+        index | Self::MADE
+    }
+
+    /// [`TriangleList::add_made`] for the back-face copy of draw vertex
+    /// `index` (`v`, with the window position packed for it): its back
+    /// colours in the front slots.
+    fn add_made_back(&mut self, index: usize, v: &ClipVertex) -> Option<u32> {
+        let [x, y, z, inv_w] = self.position(index)?;
+        let mut w = WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag };
+        w.show_back_colours();
+        Some(self.add_made(&w))
+    }
+
+    /// The window position (x, y, z, 1/w) of draw vertex `index`, as
+    /// `project_packed` wrote it.
+    #[inline(always)]
+    fn position(&self, index: usize) -> Option<[f32; 4]> {
+        self.packed.get(index * self.layout.stride()).copied()
     }
 
     /// The packed chunks of vertex `index` (a draw index, or a made one),
@@ -536,6 +546,26 @@ fn window_position(window: &WindowTransform, clip: Vec4) -> Option<Vec4> {
     ((p - p).cmpeq(Vec4::ZERO).bitmask() & 0b1011 == 0b1011).then_some(p)
 }
 
+/// A copy of projected vertex `i`, to be changed (back colours, flat
+/// colours): from `projected`, or when the draw is recorded (`packed`, the
+/// list's layout and vertices) from its packed position and the whole
+/// attributes of `vertices[i]`.
+fn projected_copy(
+    projected: &[Option<WindowVertex>],
+    packed: Option<(PackedLayout, &[[f32; 4]])>,
+    vertices: &[ClipVertex],
+    i: usize,
+) -> Option<WindowVertex> {
+    match packed {
+        None => projected.get(i).copied().flatten(),
+        Some((layout, packed)) => {
+            let [x, y, z, inv_w] = *packed.get(i * layout.stride())?;
+            let v = vertices.get(i)?;
+            Some(WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag })
+        }
+    }
+}
+
 /// One pass over a draw's vertices: for those inside the clip volume
 /// (`outcodes`), the window form with the first `N` attributes, written
 /// straight into its slot (returning the 176-byte vertex and moving it in
@@ -571,21 +601,69 @@ fn project<const N: usize, const FRONT: bool>(
     }
 }
 
+/// `project` for a recorded draw: the window position and the attribute
+/// runs of `layout` (`R` of them, 0: any number) of each vertex inside the
+/// clip volume, straight into the list's packed vertices. A vertex inside
+/// the volume without a window position (w ≤ 0, or not finite after the
+/// divide) gets outcode `u32::MAX`, which culls every primitive using it,
+/// as a missing projected vertex does.
+fn project_packed<const R: usize>(
+    window: &WindowTransform,
+    vertices: &[ClipVertex],
+    outcodes: &mut [u32],
+    layout: PackedLayout,
+    packed: &mut [[f32; 4]],
+) {
+    let stride = if R > 0 { 1 + R } else { layout.stride() };
+    let starts = if R > 0 { &layout.starts[..R] } else { layout.starts() };
+    for ((v, code), into) in vertices.iter().zip(outcodes.iter_mut()).zip(packed.chunks_exact_mut(stride)) {
+        if *code != 0 {
+            continue;
+        }
+        let Some(p) = window_position(window, v.clip) else {
+            *code = u32::MAX;
+            continue;
+        };
+        let Some((position, runs)) = into.split_first_mut() else { continue };
+        *position = p.to_array();
+        for (run, &start) in runs.iter_mut().zip(starts) {
+            if let Some(a) = v.attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk() {
+                *run = *a;
+            }
+        }
+    }
+}
+
 impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
-    pub fn new(state: SetupState, vertices: &'v [ClipVertex], output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
-        let SetupBuffers { outcodes, mut projected, mut back_made, mut back_copies } = buffers;
+    pub fn new(state: SetupState, vertices: &'v [ClipVertex], mut output: SetupOutput<'t, 'fb>, buffers: SetupBuffers) -> Self {
+        let SetupBuffers { mut outcodes, mut projected, mut back_made, mut back_copies } = buffers;
         assert_eq!(outcodes.len(), vertices.len(), "outcodes come with the vertices (SetupBuffers::outcodes_for)");
         back_made.clear();
         back_copies.clear();
-        // Overwritten in place (it only grows): see `project`. Read only by
-        // the copy-free fill path.
+        // Projected ahead only for the copy-free fill path: into the list
+        // when recording, else into `projected` (overwritten in place, it
+        // only grows: see `project`).
         let projecting = state.copy_free_fill;
+        let window = WindowTransform::new(&state.viewport, state.depth_range);
+        if let SetupOutput::Record(list) = &mut output {
+            let layout = state.packed_layout;
+            list.begin(layout, if projecting { vertices.len() } else { 0 });
+            if projecting {
+                let project = match layout.runs {
+                    1 => project_packed::<1>,
+                    2 => project_packed::<2>,
+                    3 => project_packed::<3>,
+                    _ => project_packed::<0>,
+                };
+                project(&window, vertices, &mut outcodes, layout, &mut list.packed);
+            }
+        }
+        let projecting = projecting && matches!(output, SetupOutput::Raster(_));
         let projected_len = if projecting { vertices.len() } else { 0 };
         if projected.len() < projected_len {
             projected.resize(projected_len, None);
         }
         projected.truncate(projected_len);
-        let window = WindowTransform::new(&state.viewport, state.depth_range);
         let facing = FaceAction::by_sign(&state);
         if projecting {
             // The attribute prefix is a constant of each loop: copied inline.
@@ -622,11 +700,8 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         }
     }
 
-    /// Ends the setup: a recording setup's list packs its vertices.
+    /// Ends the setup, giving back its buffers.
     pub fn finish(self) -> SetupBuffers {
-        if let SetupOutput::Record(list) = self.output {
-            list.pack(self.state.packed_layout, &self.projected);
-        }
         SetupBuffers { outcodes: self.outcodes, projected: self.projected, back_made: self.back_made, back_copies: self.back_copies }
     }
 
@@ -752,19 +827,35 @@ impl Setup<'_, '_, '_> {
     /// A filled triangle wholly inside the clip volume, from the projected vertices.
     #[inline(always)]
     fn filled_triangle(&mut self, v: [usize; 3], provoking: usize) {
-        let (Some(a), Some(b), Some(c)) = (&self.projected[v[0]], &self.projected[v[1]], &self.projected[v[2]]) else {
-            return;
-        };
-        let area2 = signed_area2(a, b, c);
-        match self.facing[(area2 > 0.0) as usize] {
-            FaceAction::Cull => {}
-            FaceAction::Draw => match &mut self.output {
-                SetupOutput::Raster(target) => triangle::rasterize(target, [a, b, c]),
-                SetupOutput::Record(list) => {
+        let area2 = match &mut self.output {
+            SetupOutput::Raster(target) => {
+                let (Some(a), Some(b), Some(c)) = (&self.projected[v[0]], &self.projected[v[1]], &self.projected[v[2]]) else {
+                    return;
+                };
+                let area2 = signed_area2([a, b, c].map(|w| [w.x, w.y]));
+                if self.facing[(area2 > 0.0) as usize] == FaceAction::Draw {
+                    triangle::rasterize(target, [a, b, c]);
+                    return;
+                }
+                area2
+            }
+            SetupOutput::Record(list) => {
+                // Vertices without a window position have outcode u32::MAX
+                // (`project_packed`) and never come here.
+                let (Some(a), Some(b), Some(c)) = (list.position(v[0]), list.position(v[1]), list.position(v[2])) else {
+                    return;
+                };
+                let area2 = signed_area2([a, b, c].map(|p| [p[0], p[1]]));
+                if self.facing[(area2 > 0.0) as usize] == FaceAction::Draw {
                     list.tris.push(v.map(|i| i as u32));
                     list.area += 0.5 * area2.abs();
+                    return;
                 }
-            },
+                area2
+            }
+        };
+        match self.facing[(area2 > 0.0) as usize] {
+            FaceAction::Cull | FaceAction::Draw => {}
             FaceAction::Back => self.back_triangle(v, area2),
             FaceAction::FlatFront => self.flat_triangle(v, provoking, false),
             FaceAction::FlatBack => self.flat_triangle(v, provoking, true),
@@ -777,22 +868,25 @@ impl Setup<'_, '_, '_> {
     #[inline(never)]
     fn back_triangle(&mut self, v: [usize; 3], area2: f64) {
         if self.back_made.is_empty() {
-            self.back_made.resize(self.projected.len(), NOT_MADE);
+            self.back_made.resize(self.vertices.len(), NOT_MADE);
         }
-        // Recorded: into the list's made vertices; rasterized now: here.
-        let (made, mark) = match &mut self.output {
-            SetupOutput::Record(list) => (&mut list.made, TriangleList::MADE),
-            SetupOutput::Raster(_) => (&mut self.back_copies, 0),
-        };
+        // Recorded: packed into the list; rasterized now: here.
         let mut tri = [0u32; 3];
         for k in 0..3 {
             let slot = &mut self.back_made[v[k]];
             if *slot == NOT_MADE {
-                let Some(w) = &self.projected[v[k]] else { return };
-                *slot = made.len() as u32 | mark;
-                let mut back = *w;
-                back.show_back_colours();
-                made.push(back);
+                *slot = match &mut self.output {
+                    SetupOutput::Record(list) => match list.add_made_back(v[k], &self.vertices[v[k]]) {
+                        Some(index) => index,
+                        None => return,
+                    },
+                    SetupOutput::Raster(_) => {
+                        let Some(Some(mut back)) = self.projected.get(v[k]).copied() else { return };
+                        back.show_back_colours();
+                        self.back_copies.push(back);
+                        (self.back_copies.len() - 1) as u32
+                    }
+                };
             }
             tri[k] = *slot;
         }
@@ -812,10 +906,15 @@ impl Setup<'_, '_, '_> {
     /// (the back face's, when `back`).
     #[inline(never)]
     fn flat_triangle(&mut self, v: [usize; 3], provoking: usize, back: bool) {
-        let (Some(a), Some(b), Some(c)) = (&self.projected[v[0]], &self.projected[v[1]], &self.projected[v[2]]) else {
+        let packed = match &self.output {
+            SetupOutput::Record(list) => Some((list.layout, &list.packed[..])),
+            SetupOutput::Raster(_) => None,
+        };
+        let copy = |i| projected_copy(&self.projected, packed, self.vertices, i);
+        let (Some(a), Some(b), Some(c)) = (copy(v[0]), copy(v[1]), copy(v[2])) else {
             return;
         };
-        let mut w = [*a, *b, *c];
+        let mut w = [a, b, c];
         let p = self.vertices[provoking].attrs;
         for w in &mut w {
             w.attrs[FLAT_ATTRS].copy_from_slice(&p[FLAT_ATTRS]);
