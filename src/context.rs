@@ -54,8 +54,10 @@ pub struct Context {
     pub current: CurrentAttribs,
     /// The primitive between glBegin and glEnd, if any.
     pub open_primitive: Option<OpenPrimitive>,
-    /// Vertex storage reused from one glBegin to the next.
+    /// Vertex storage reused from one array draw to the next.
     pub vertex_pool: Vec<SubmittedVertex>,
+    /// The open primitive's vertex slots between primitives (`OpenPrimitive`).
+    pub open_slots: Vec<SubmittedVertex>,
     /// Vertices of glBegin(GL_QUADS) blocks not drawn yet (see `draw`).
     pub deferred_quads: Vec<SubmittedVertex>,
     /// The deferred quads came from a display list (they split on v1–v3).
@@ -110,6 +112,7 @@ impl Context {
             current: CurrentAttribs::default(),
             open_primitive: None,
             vertex_pool: Vec::new(),
+            open_slots: Vec::new(),
             deferred_quads: Vec::new(),
             deferred_quads_listed: false,
             clip_pool: Vec::new(),

@@ -48,17 +48,16 @@ impl Context {
         // No flush: a glBegin(GL_QUADS) joins the quads waiting to be drawn.
         self.require_outside_begin_end()?;
         self.lighting_begin();
-        let mut vertices = std::mem::take(&mut self.vertex_pool);
-        vertices.clear();
-        self.open_primitive = Some(OpenPrimitive { mode, vertices });
+        let slots = std::mem::take(&mut self.open_slots);
+        self.open_primitive = Some(OpenPrimitive::new(mode, slots));
         Ok(())
     }
 
     /// glEnd: draws the primitive (independent quads wait for the next flush).
     pub fn end(&mut self) -> GlResult {
         let open = self.open_primitive.take().ok_or(GlError::InvalidOperation)?;
-        self.draw_open(open.mode, &open.vertices);
-        self.vertex_pool = open.vertices;
+        self.draw_open(open.mode, open.vertices());
+        self.open_slots = open.into_slots();
         Ok(())
     }
 
@@ -92,9 +91,8 @@ impl Context {
     fn draw_open_run(&mut self) {
         let Some(mut open) = self.open_primitive.take() else { return };
         if let Some(overlap) = run_split(open.mode) {
-            self.draw_open(open.mode, &open.vertices);
-            let keep = open.vertices.len() - overlap;
-            open.vertices.drain(..keep);
+            self.draw_open(open.mode, open.vertices());
+            open.keep_last(overlap);
         }
         self.open_primitive = Some(open);
     }
@@ -125,8 +123,16 @@ impl Context {
     pub fn vertex(&mut self, position: Vec4) -> GlResult {
         // The open primitive first, then the vertex (fewer moves a glVertex).
         if let Some(open) = self.open_primitive.as_mut() {
-            open.vertices.push(SubmittedVertex { position, attribs: self.current });
-            if open.vertices.len() >= RUN_VERTICES && run_split(open.mode).is_some() {
+            match open.next_slot() {
+                // Field by field: a whole SubmittedVertex went through a
+                // stack temporary.
+                Some(slot) => {
+                    slot.position = position;
+                    slot.attribs = self.current;
+                }
+                None => open.push(SubmittedVertex { position, attribs: self.current }),
+            }
+            if open.len() >= RUN_VERTICES && run_split(open.mode).is_some() {
                 self.draw_open_run();
             }
         }
@@ -137,8 +143,11 @@ impl Context {
     #[inline]
     pub fn push_vertex(&mut self, vertex: SubmittedVertex) {
         if let Some(open) = self.open_primitive.as_mut() {
-            open.vertices.push(vertex);
-            if open.vertices.len() >= RUN_VERTICES && run_split(open.mode).is_some() {
+            match open.next_slot() {
+                Some(slot) => *slot = vertex,
+                None => open.push(vertex),
+            }
+            if open.len() >= RUN_VERTICES && run_split(open.mode).is_some() {
                 self.draw_open_run();
             }
         }

@@ -637,7 +637,7 @@ mod tests {
         c.begin(PrimitiveMode::Points).unwrap();
         c.eval_coord2(0.5, 0.5).unwrap();
         c.eval_point2(1, 1).unwrap();
-        let evaluated = c.open_primitive.as_ref().unwrap().vertices.clone();
+        let evaluated = c.open_primitive.as_ref().unwrap().vertices().to_vec();
         c.end().unwrap();
         assert_eq!(c.current, before);
         // The vertices carry the evaluated values instead.

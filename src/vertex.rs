@@ -117,10 +117,69 @@ impl ClipVertex {
 }
 
 /// The primitive being specified between glBegin and glEnd.
+///
+/// Its vertices are `slots[..len]`; the slots after them hold stale
+/// vertices of earlier primitives and are overwritten in place, so that a
+/// glVertex stores the current attributes straight into its slot (with
+/// `Vec::push` they went through the stack first: the possible reallocation
+/// comes between reading them and storing them).
 #[derive(Debug)]
 pub struct OpenPrimitive {
     pub mode: PrimitiveMode,
-    pub vertices: Vec<SubmittedVertex>,
+    slots: Vec<SubmittedVertex>,
+    len: usize,
+}
+
+impl OpenPrimitive {
+    /// An empty primitive reusing `slots`' memory and stale vertices.
+    pub fn new(mode: PrimitiveMode, slots: Vec<SubmittedVertex>) -> Self {
+        Self { mode, slots, len: 0 }
+    }
+
+    /// The vertices given so far.
+    #[inline]
+    pub fn vertices(&self) -> &[SubmittedVertex] {
+        self.slots.get(..self.len).unwrap_or(&[])
+    }
+
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The slot of a new vertex, to be written; `None` when every slot is
+    /// taken (then [`OpenPrimitive::push`] it).
+    #[inline(always)]
+    pub fn next_slot(&mut self) -> Option<&mut SubmittedVertex> {
+        let slot = self.slots.get_mut(self.len)?;
+        self.len += 1;
+        Some(slot)
+    }
+
+    /// Adds a vertex past the slots there are.
+    #[cold]
+    pub fn push(&mut self, vertex: SubmittedVertex) {
+        self.slots.truncate(self.len);
+        self.slots.push(vertex);
+        self.len = self.slots.len();
+    }
+
+    /// Keeps only the last `n` vertices, as the first ones.
+    pub fn keep_last(&mut self, n: usize) {
+        let start = self.len.saturating_sub(n);
+        self.slots.copy_within(start..self.len, 0);
+        self.len -= start;
+    }
+
+    /// The slots, for the next primitive.
+    pub fn into_slots(self) -> Vec<SubmittedVertex> {
+        self.slots
+    }
 }
 
 #[cfg(test)]
