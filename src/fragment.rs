@@ -140,12 +140,21 @@ impl Span {
     }
 
     pub fn any_alive(&self) -> bool {
-        // An OR over the whole span, not `any`: that stops at the first
-        // live fragment, one byte at a time, and spans that the early
-        // depth test killed whole (most, under overdraw) are read to the
-        // end (the clipped benchmark: ~27 % of its instructions).
-        let alive = &self.alive[..self.len.min(SPAN_MAX)];
-        alive.iter().fold(false, |any, &a| any | a)
+        // Eight flags at a time as one word, stopping at the first live
+        // one. `Iterator::any` read one byte at a time, to the end of a
+        // span the early depth test had killed whole (most of them under
+        // overdraw: 27 % of the clipped benchmark's instructions); an OR
+        // over the whole span cost more than that on live spans.
+        let len = self.len.min(SPAN_MAX);
+        let words = self.alive.as_chunks::<8>().0;
+        let word = |k: usize| words.get(k).map_or(0, |w| u64::from_ne_bytes(w.map(u8::from)));
+        for k in 0..len / 8 {
+            if word(k) != 0 {
+                return true;
+            }
+        }
+        let rest = len % 8;
+        rest > 0 && word(len / 8) & (u64::MAX >> (64 - 8 * rest)) != 0
     }
 }
 
