@@ -794,6 +794,23 @@ mod tests {
         ops.process(&mut fb.view(), &mut span);
     }
 
+    /// Every span length, with no live fragment or one at each place, and
+    /// live flags past the end that must not count.
+    #[test]
+    fn any_alive_looks_at_the_span_only() {
+        let mut span = Span::new();
+        for len in 0..=SPAN_MAX {
+            span.reset(0, 0, len);
+            span.alive[..len].fill(false);
+            assert!(!span.any_alive(), "len {len}, none alive");
+            for i in 0..len {
+                span.alive[i] = true;
+                assert!(span.any_alive(), "len {len}, fragment {i} alive");
+                span.alive[i] = false;
+            }
+        }
+    }
+
     #[test]
     fn depth_test_kills_and_writes() {
         let mut fb = Framebuffer::owned(ColorFormat::Rgba, 4, 1, 16, 0);
