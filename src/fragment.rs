@@ -553,7 +553,7 @@ fn write_rgba_direct(fb: &mut FramebufferRow, span: &Span) {
         // One group (nearly every span of small triangles): its words in an
         // array of one group, where zeroing the whole span's array was 8
         // vector stores a span.
-        let group = |c: &[f32; SPAN_MAX]| -> [f32; LANES] { *c.first_chunk().expect("SPAN_MAX ≥ LANES") };
+        let group = |c: &[f32; SPAN_MAX]| -> [f32; LANES] { c.as_chunks::<LANES>().0[0] };
         let rgba = [group(r), group(g), group(b), group(a)];
         write_rgba_group(fb, span.x, len, &span.alive, &rgba);
         return;

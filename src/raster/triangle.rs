@@ -1004,7 +1004,7 @@ fn fill_span<const N: usize>(
 /// `out[i] = f(i)` for the first [`LANES`] entries: [`lanes`] for one group.
 #[inline(always)]
 fn first_lanes<T: Copy>(out: &mut [T; SPAN_MAX], f: impl Fn(usize) -> T) {
-    let group: &mut [T; LANES] = out.first_chunk_mut().expect("SPAN_MAX ≥ LANES");
+    let group: &mut [T; LANES] = &mut out.as_chunks_mut::<LANES>().0[0];
     for (i, o) in group.iter_mut().enumerate() {
         *o = f(i);
     }
