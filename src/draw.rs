@@ -408,7 +408,12 @@ impl Context {
             processed.resize(vertices.len(), ClipVertex::ZERO);
         }
         processed.truncate(vertices.len());
-        let any_outside = transform_vertices(&xf, coords.as_ref(), fog_from_coord, &planes, vertices, processed, outcodes);
+        let eye = self.lighting_enabled()
+            || self.enabled.contains(Capability::Fog)
+            || !planes.user.is_empty()
+            || coords.is_some()
+            || self.raster.point_attenuation != [1.0, 0.0, 0.0];
+        let any_outside = transform_vertices(&xf, coords.as_ref(), fog_from_coord, eye, &planes, vertices, processed, outcodes);
         self.shade_vertices(&xf, vertices, processed);
         any_outside
     }
@@ -436,23 +441,29 @@ impl Context {
 /// outcode is non-zero. Functions of their own, one without texture
 /// coordinates: inlined into the draw, or with the texture coordinates'
 /// code in it, the loop kept its matrices and counters on the stack.
+/// `eye`: some stage of the draw reads eye coordinates (lighting, fog,
+/// user clip planes, texture-coordinate generation, point attenuation);
+/// without, they are not computed (zero) — the clip coordinates come from
+/// the combined matrix either way.
 fn transform_vertices(
     xf: &VertexTransform,
     coords: Option<&crate::texture::texturing::CoordSetup>,
     fog_from_coord: bool,
+    eye: bool,
     planes: &crate::clip::ClipPlanes,
     vertices: &[SubmittedVertex],
     processed: &mut [ClipVertex],
     outcodes: &mut [u32],
 ) -> bool {
-    match coords {
-        None => transform_loop::<false>(xf, None, fog_from_coord, planes, vertices, processed, outcodes),
-        Some(_) => transform_loop::<true>(xf, coords, fog_from_coord, planes, vertices, processed, outcodes),
+    match (coords, eye) {
+        (None, false) => transform_loop::<false, false>(xf, None, fog_from_coord, planes, vertices, processed, outcodes),
+        (None, true) => transform_loop::<false, true>(xf, None, fog_from_coord, planes, vertices, processed, outcodes),
+        (Some(_), _) => transform_loop::<true, true>(xf, coords, fog_from_coord, planes, vertices, processed, outcodes),
     }
 }
 
 #[inline(never)]
-fn transform_loop<const TEX: bool>(
+fn transform_loop<const TEX: bool, const EYE: bool>(
     xf: &VertexTransform,
     coords: Option<&crate::texture::texturing::CoordSetup>,
     fog_from_coord: bool,
@@ -463,7 +474,7 @@ fn transform_loop<const TEX: bool>(
 ) -> bool {
     let mut any_outside = 0;
     for ((v, out), code) in vertices.iter().zip(processed.iter_mut()).zip(outcodes.iter_mut()) {
-        let eye = xf.eye(v.position);
+        let eye = if EYE { xf.eye(v.position) } else { Vec4::ZERO };
         // The colours before the fog coordinate are all written by
         // `shade_vertices`; the rest is zero unless written below.
         out.attrs[attr::FOG..].fill(0.0);
