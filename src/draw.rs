@@ -240,9 +240,11 @@ impl Context {
     fn draw_run(&mut self, mode: PrimitiveMode, vertices: &[SubmittedVertex], assembly: Assembly) {
         let mut processed = std::mem::take(&mut self.clip_pool);
         let mut buffers = std::mem::take(&mut self.setup_buffers);
-        let any_outside = self.process_vertices(vertices, &mut processed, buffers.outcodes_for(vertices.len()));
+        let outside = self.process_vertices(vertices, &mut processed, buffers.outcodes_for(vertices.len()));
         self.setup_buffers = buffers;
-        self.draw_processed(mode, &processed, assembly, any_outside);
+        if outside != Outside::All {
+            self.draw_processed(mode, &processed, assembly, outside == Outside::Some);
+        }
         self.clip_pool = processed;
     }
 
@@ -394,8 +396,10 @@ impl Context {
 
     /// Transform and lighting of a batch, into `processed` (cleared first),
     /// and each vertex's clip outcode (`ClipPlanes::checked_outcode`) into
-    /// `outcodes`, while its positions are at hand; whether any is non-zero.
-    fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>, outcodes: &mut [u32]) -> bool {
+    /// `outcodes`, while its positions are at hand; which are outside. When
+    /// all are outside one plane the vertices are not lit: nothing of the
+    /// run is drawn.
+    fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>, outcodes: &mut [u32]) -> Outside {
         let xf = VertexTransform::new(self);
         let coords = crate::texture::texturing::CoordSetup::for_draw(self, &xf);
         let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
@@ -413,9 +417,11 @@ impl Context {
             || !planes.user.is_empty()
             || coords.is_some()
             || self.raster.point_attenuation != [1.0, 0.0, 0.0];
-        let any_outside = transform_vertices(&xf, coords.as_ref(), fog_from_coord, eye, &planes, vertices, processed, outcodes);
-        self.shade_vertices(&xf, vertices, processed);
-        any_outside
+        let outside = transform_vertices(&xf, coords.as_ref(), fog_from_coord, eye, &planes, vertices, processed, outcodes);
+        if outside != Outside::All {
+            self.shade_vertices(&xf, vertices, processed);
+        }
+        outside
     }
 
     /// The per-fragment operations of the next draw.
@@ -436,9 +442,20 @@ impl Context {
     }
 }
 
+/// Which vertices of a run are outside the clip volume.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Outside {
+    None,
+    Some,
+    /// Every vertex is outside one same plane (or has no position): so is
+    /// every primitive made of them, and the run draws nothing (Mesa's
+    /// trivial reject of a whole vertex buffer).
+    All,
+}
+
 /// The transform loop of `Context::process_vertices`: positions, fog
-/// coordinate, texture coordinates and outcode of each vertex; whether any
-/// outcode is non-zero. Functions of their own, one without texture
+/// coordinate, texture coordinates and outcode of each vertex; which are
+/// outside. Functions of their own, one without texture
 /// coordinates: inlined into the draw, or with the texture coordinates'
 /// code in it, the loop kept its matrices and counters on the stack.
 /// `eye`: some stage of the draw reads eye coordinates (lighting, fog,
@@ -454,7 +471,7 @@ fn transform_vertices(
     vertices: &[SubmittedVertex],
     processed: &mut [ClipVertex],
     outcodes: &mut [u32],
-) -> bool {
+) -> Outside {
     match (coords, eye) {
         (None, false) => transform_loop::<false, false>(xf, None, fog_from_coord, planes, vertices, processed, outcodes),
         (None, true) => transform_loop::<false, true>(xf, None, fog_from_coord, planes, vertices, processed, outcodes),
@@ -471,8 +488,8 @@ fn transform_loop<const TEX: bool, const EYE: bool>(
     vertices: &[SubmittedVertex],
     processed: &mut [ClipVertex],
     outcodes: &mut [u32],
-) -> bool {
-    let mut any_outside = 0;
+) -> Outside {
+    let (mut any_outside, mut all_outside) = (0, !0);
     for ((v, out), code) in vertices.iter().zip(processed.iter_mut()).zip(outcodes.iter_mut()) {
         let eye = if EYE { xf.eye(v.position) } else { Vec4::ZERO };
         // The colours before the fog coordinate are all written by
@@ -487,8 +504,13 @@ fn transform_loop<const TEX: bool, const EYE: bool>(
         }
         *code = planes.checked_outcode(out);
         any_outside |= *code;
+        all_outside &= *code;
     }
-    any_outside != 0
+    match (any_outside, all_outside) {
+        (0, _) => Outside::None,
+        (_, 0) => Outside::Some,
+        _ => Outside::All,
+    }
 }
 
 /// Most vertices one pass through the pipeline takes: longer draws (a long
@@ -534,4 +556,39 @@ pub fn intersect(a: Rect, b: Rect) -> Rect {
     let x1 = (a.x as i64 + a.width as i64).min(b.x as i64 + b.width as i64);
     let y1 = (a.y as i64 + a.height as i64).min(b.y as i64 + b.height as i64);
     Rect { x: x0, y: y0, width: (x1 - x0 as i64).max(0) as i32, height: (y1 - y0 as i64).max(0) as i32 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::context::Visual;
+    use crate::framebuffer::ColorFormat;
+
+    /// A run is `All` outside only when every vertex is outside one same
+    /// plane (then no primitive of it can show), lit or not.
+    #[test]
+    fn runs_outside_one_plane_are_rejected_whole() {
+        let mut c = Context::new(Visual { format: ColorFormat::Rgba, depth_bits: 24, stencil_bits: 8, accum_bits: 0 });
+        let at = |x: f32, y: f32| SubmittedVertex { position: Vec4::new(x, y, 0.0, 1.0), attribs: c.current };
+        let right = [at(2.0, 0.0), at(3.0, 0.5), at(2.5, -0.5)];
+        let right_and_left = [at(2.0, 0.0), at(-3.0, 0.5), at(2.5, -0.5)];
+        let one_inside = [at(2.0, 0.0), at(0.0, 0.5), at(2.5, -0.5)];
+        let inside = [at(0.0, 0.0), at(0.5, 0.5), at(-0.5, 0.0)];
+        let no_position = [at(f32::NAN, 0.0), at(2.0, f32::INFINITY)];
+        let cases: [(&[SubmittedVertex], Outside); 5] = [
+            (&right, Outside::All),
+            // Outside the right and the left plane: a triangle of them crosses the view.
+            (&right_and_left, Outside::Some),
+            (&one_inside, Outside::Some),
+            (&inside, Outside::None),
+            (&no_position, Outside::All),
+        ];
+        for lighting in [false, true] {
+            c.set_capability(Capability::Lighting, lighting).unwrap();
+            for (vertices, expected) in cases {
+                let (mut processed, mut outcodes) = (Vec::new(), vec![0; vertices.len()]);
+                assert_eq!(c.process_vertices(vertices, &mut processed, &mut outcodes), expected, "{vertices:?}");
+            }
+        }
+    }
 }
