@@ -493,3 +493,217 @@ pub extern "C" fn gluEndPolygon(t: *mut Tesselator) {
     gluTessEndContour(t);
     gluTessEndPolygon(t);
 }
+
+// NURBS. The C side passes strided float arrays; they are copied here into
+// the plain vectors `nurbs` works on, once their sizes are known valid.
+
+use crate::nurbs::{self, Basis, Nurbs};
+
+fn with_nurbs(n: *mut Nurbs, f: impl FnOnce(&mut Nurbs)) {
+    guard((), || {
+        if let Some(n) = unsafe { n.as_mut() } {
+            f(n)
+        }
+    })
+}
+
+/// `count` floats from `p` (None for a null pointer or a negative count).
+fn floats(p: *const f32, count: c_int) -> Option<Vec<f32>> {
+    (!p.is_null() && count >= 0).then(|| (0..count as usize).map(|i| unsafe { *p.add(i) }).collect())
+}
+
+#[no_mangle]
+pub extern "C" fn gluNewNurbsRenderer() -> *mut Nurbs {
+    guard(std::ptr::null_mut(), || Box::into_raw(Box::default()))
+}
+
+#[no_mangle]
+pub extern "C" fn gluDeleteNurbsRenderer(n: *mut Nurbs) {
+    guard((), || {
+        if !n.is_null() {
+            drop(unsafe { Box::from_raw(n) });
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn gluNurbsProperty(n: *mut Nurbs, which: u32, value: f32) {
+    with_nurbs(n, |n| n.set_property(which, value))
+}
+
+#[no_mangle]
+pub extern "C" fn gluGetNurbsProperty(n: *mut Nurbs, which: u32, out: *mut f32) {
+    with_nurbs(n, |n| {
+        if let (Some(v), false) = (n.get_property(which), out.is_null()) {
+            unsafe { *out = v };
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn gluLoadSamplingMatrices(n: *mut Nurbs, model: *const f32, proj: *const f32, view: *const c_int) {
+    with_nurbs(n, |n| {
+        if let (Some(m), Some(p), Some(v)) = (floats(model, 16), floats(proj, 16), viewport(view)) {
+            let (mut mm, mut pp) = ([0.0; 16], [0.0; 16]);
+            mm.copy_from_slice(&m);
+            pp.copy_from_slice(&p);
+            n.load_sampling_matrices(mm, pp, v);
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn gluNurbsCallback(n: *mut Nurbs, which: u32, f: Option<unsafe extern "C" fn()>) {
+    with_nurbs(n, |n| {
+        // The casts: the GLU API makes the caller pass a function of the
+        // type `which` names, cast to _GLUfuncptr.
+        use std::mem::transmute as cast;
+        let c = &mut n.callbacks;
+        unsafe {
+            match which {
+                nurbs::ERROR => c.error = f.map(|f| cast(f)),
+                nurbs::BEGIN => c.begin = f.map(|f| cast(f)),
+                nurbs::VERTEX => c.vertex = f.map(|f| cast(f)),
+                nurbs::NORMAL => c.normal = f.map(|f| cast(f)),
+                nurbs::COLOR => c.color = f.map(|f| cast(f)),
+                nurbs::TEXTURE_COORD => c.texture = f.map(|f| cast(f)),
+                nurbs::END => c.end = f.map(|f| cast(f)),
+                nurbs::BEGIN_DATA => c.begin_data = f.map(|f| cast(f)),
+                nurbs::VERTEX_DATA => c.vertex_data = f.map(|f| cast(f)),
+                nurbs::NORMAL_DATA => c.normal_data = f.map(|f| cast(f)),
+                nurbs::COLOR_DATA => c.color_data = f.map(|f| cast(f)),
+                nurbs::TEXTURE_COORD_DATA => c.texture_data = f.map(|f| cast(f)),
+                nurbs::END_DATA => c.end_data = f.map(|f| cast(f)),
+                _ => n.error(100900),
+            }
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn gluNurbsCallbackData(n: *mut Nurbs, data: *mut c_void) {
+    with_nurbs(n, |n| n.callbacks.user_data = data as usize)
+}
+
+#[no_mangle]
+pub extern "C" fn gluNurbsCallbackDataEXT(n: *mut Nurbs, data: *mut c_void) {
+    gluNurbsCallbackData(n, data)
+}
+
+macro_rules! nurbs_call {
+    ($($name:ident => $method:ident;)*) => { $(
+        #[no_mangle]
+        pub extern "C" fn $name(n: *mut Nurbs) {
+            with_nurbs(n, |n| n.$method())
+        }
+    )* };
+}
+
+nurbs_call! {
+    gluBeginSurface => begin_surface;
+    gluEndSurface => end_surface;
+    gluBeginCurve => begin_curve;
+    gluEndCurve => end_curve;
+    gluBeginTrim => begin_trim;
+    gluEndTrim => end_trim;
+}
+
+/// Knots and order as a basis, or the NURBS error that stops the call.
+fn basis(count: c_int, knots: *const f32, order: c_int) -> Result<Basis, u32> {
+    let knots = if count <= 0 { Vec::new() } else { floats(knots, count).ok_or(100286u32)? };
+    let b = Basis { knots, order: order.max(0) as usize };
+    match b.check() {
+        Some(e) => Err(e),
+        None => Ok(b),
+    }
+}
+
+/// `rows` × `cols` points of `dims` floats, point (i, j) at
+/// `p + i * stride_i + j * stride_j`.
+fn grid(p: *const f32, rows: usize, cols: usize, stride_i: usize, stride_j: usize, dims: usize) -> Vec<f32> {
+    let mut out = Vec::with_capacity(rows * cols * dims);
+    for i in 0..rows {
+        for j in 0..cols {
+            for k in 0..dims {
+                out.push(unsafe { *p.add(i * stride_i + j * stride_j + k) });
+            }
+        }
+    }
+    out
+}
+
+#[no_mangle]
+pub extern "C" fn gluNurbsCurve(
+    n: *mut Nurbs, count: c_int, knots: *mut f32, stride: c_int, control: *mut f32, order: c_int, ty: u32,
+) {
+    with_nurbs(n, |n| {
+        let Some((dims, false)) = nurbs::map_dims(ty) else { return n.error(100285) };
+        let b = match basis(count, knots, order) {
+            Ok(b) => b,
+            Err(e) => return n.error(e),
+        };
+        if control.is_null() {
+            return n.error(100286);
+        }
+        if stride < 0 {
+            return n.error(100284);
+        }
+        let points = grid(control, b.points(), 1, stride as usize, 0, dims);
+        n.curve(nurbs::Curve { basis: b, target: ty, dims, points })
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn gluNurbsSurface(
+    n: *mut Nurbs, u_count: c_int, u_knots: *mut f32, v_count: c_int, v_knots: *mut f32, u_stride: c_int,
+    v_stride: c_int, control: *mut f32, u_order: c_int, v_order: c_int, ty: u32,
+) {
+    with_nurbs(n, |n| {
+        // SGI takes a curve's map type here too, and passes it on to glMap2f.
+        let Some((dims, _)) = nurbs::map_dims(ty).filter(|_| !matches!(ty, nurbs::MAP1_TRIM_2 | nurbs::MAP1_TRIM_3))
+        else {
+            return n.error(100285);
+        };
+        let (u, v) = match (basis(u_count, u_knots, u_order), basis(v_count, v_knots, v_order)) {
+            (Ok(u), Ok(v)) => (u, v),
+            (Err(e), _) | (_, Err(e)) => return n.error(e),
+        };
+        if control.is_null() {
+            return n.error(100286);
+        }
+        if u_stride < 0 || v_stride < 0 {
+            return n.error(100284);
+        }
+        let points = grid(control, u.points(), v.points(), u_stride as usize, v_stride as usize, dims);
+        n.surface(nurbs::Surface { u, v, target: ty, dims, points })
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn gluPwlCurve(n: *mut Nurbs, count: c_int, data: *mut f32, stride: c_int, ty: u32) {
+    with_nurbs(n, |n| {
+        let dims = match ty {
+            nurbs::MAP1_TRIM_2 => 2,
+            nurbs::MAP1_TRIM_3 => 3,
+            _ => return n.error(100285),
+        };
+        if count < 0 {
+            return n.error(100283);
+        }
+        if data.is_null() {
+            return n.error(100286);
+        }
+        if stride < 0 {
+            return n.error(100284);
+        }
+        let flat = grid(data, count as usize, 1, stride as usize, 0, dims);
+        let points = flat
+            .chunks(dims)
+            .map(|p| {
+                let w = if dims == 3 && p[2] != 0.0 { p[2] as f64 } else { 1.0 };
+                [p[0] as f64 / w, p[1] as f64 / w]
+            })
+            .collect();
+        n.pwl_curve(points)
+    })
+}

@@ -17,4 +17,5 @@ pub mod mipmap;
 pub mod project;
 pub mod quadric;
 pub mod strings;
+pub mod nurbs;
 pub mod tess;

@@ -23,6 +23,7 @@ static GLint unpack[8] = {4, 0, 0, 0, 0, 0, 0, 0}; /* alignment, row length, ski
 static GLint pack[8] = {4, 0, 0, 0, 0, 0, 0, 0};
 static GLint max_texture_size = 256;
 static int quiet_proxies = 1;
+static GLint gl_viewport[4] = {0, 0, 100, 100};
 
 static int store_slot(GLenum pname, GLint **state)
 {
@@ -52,6 +53,8 @@ void glGetIntegerv(GLenum pname, GLint *out)
     int i = store_slot(pname, &state);
     if (i >= 0) { *out = state[i]; return; }
     if (pname == GL_MAX_TEXTURE_SIZE || pname == GL_MAX_3D_TEXTURE_SIZE) { *out = max_texture_size; return; }
+    if (pname == GL_POLYGON_MODE) { printf("glGetIntegerv 0x%x\n", pname); out[0] = GL_FILL; out[1] = GL_LINE; return; }
+    if (pname == GL_VIEWPORT) { printf("glGetIntegerv 0x%x\n", pname); memcpy(out, gl_viewport, sizeof gl_viewport); return; }
     printf("glGetIntegerv 0x%x (unknown)\n", pname);
     *out = 0;
 }
@@ -192,6 +195,81 @@ void glMultMatrixf(const GLfloat *m) { printf("multf"); for (int i = 0; i < 16; 
 void glTranslated(GLdouble x, GLdouble y, GLdouble z) { printf("translated %016llx %016llx %016llx\n", bits_d(x), bits_d(y), bits_d(z)); }
 void glTranslatef(GLfloat x, GLfloat y, GLfloat z) { printf("translatef %08x %08x %08x\n", bits(x), bits(y), bits(z)); }
 void glScalef(GLfloat x, GLfloat y, GLfloat z) { printf("scalef %08x %08x %08x\n", bits(x), bits(y), bits(z)); }
+
+/* The evaluator and state calls of SGI's NURBS renderer. The matrices and
+ * viewport GL answers with are the scenario's (`gl_modelview` etc.). */
+static GLfloat gl_modelview[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+static GLfloat gl_projection[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+static int map_dims(GLenum target)
+{
+    switch (target) {
+    case GL_MAP1_VERTEX_4: case GL_MAP2_VERTEX_4: case GL_MAP1_COLOR_4: case GL_MAP2_COLOR_4:
+    case GL_MAP1_TEXTURE_COORD_4: case GL_MAP2_TEXTURE_COORD_4: return 4;
+    case GL_MAP1_VERTEX_3: case GL_MAP2_VERTEX_3: case GL_MAP1_NORMAL: case GL_MAP2_NORMAL:
+    case GL_MAP1_TEXTURE_COORD_3: case GL_MAP2_TEXTURE_COORD_3: return 3;
+    case GL_MAP1_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_2: return 2;
+    default: return 1;
+    }
+}
+
+void glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *p)
+{
+    printf("glMap1f 0x%x %08x %08x stride %d order %d\n", target, bits(u1), bits(u2), stride, order);
+    for (int i = 0; i < order; i++) {
+        printf("  cp");
+        for (int k = 0; k < map_dims(target); k++) printf(" %08x", bits(p[i * stride + k]));
+        printf("\n");
+    }
+}
+
+void glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
+             GLint vstride, GLint vorder, const GLfloat *p)
+{
+    printf("glMap2f 0x%x u %08x %08x order %d v %08x %08x order %d\n", target, bits(u1), bits(u2), uorder, bits(v1),
+           bits(v2), vorder);
+    for (int i = 0; i < uorder; i++)
+        for (int j = 0; j < vorder; j++) {
+            printf("  cp");
+            for (int k = 0; k < map_dims(target); k++) printf(" %08x", bits(p[i * ustride + j * vstride + k]));
+            printf("\n");
+        }
+}
+
+void glMapGrid1f(GLint n, GLfloat u1, GLfloat u2) { printf("glMapGrid1f %d %08x %08x\n", n, bits(u1), bits(u2)); }
+void glMapGrid2f(GLint nu, GLfloat u1, GLfloat u2, GLint nv, GLfloat v1, GLfloat v2)
+{
+    printf("glMapGrid2f %d %08x %08x %d %08x %08x\n", nu, bits(u1), bits(u2), nv, bits(v1), bits(v2));
+}
+void glMapGrid2d(GLint nu, GLdouble u1, GLdouble u2, GLint nv, GLdouble v1, GLdouble v2)
+{
+    printf("glMapGrid2d %d %016llx %016llx %d %016llx %016llx\n", nu, bits_d(u1), bits_d(u2), nv, bits_d(v1), bits_d(v2));
+}
+void glEvalMesh1(GLenum mode, GLint i1, GLint i2) { printf("glEvalMesh1 0x%x %d %d\n", mode, i1, i2); }
+void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
+{
+    printf("glEvalMesh2 0x%x %d %d %d %d\n", mode, i1, i2, j1, j2);
+}
+void glEvalCoord1f(GLfloat u) { printf("ec1 %08x\n", bits(u)); }
+void glEvalCoord2f(GLfloat u, GLfloat v) { printf("ec2 %08x %08x\n", bits(u), bits(v)); }
+void glEvalPoint1(GLint i) { printf("ep1 %d\n", i); }
+void glEvalPoint2(GLint i, GLint j) { printf("ep2 %d %d\n", i, j); }
+void glPushAttrib(GLbitfield mask) { printf("glPushAttrib 0x%x\n", mask); }
+void glPopAttrib(void) { printf("glPopAttrib\n"); }
+void glEnable(GLenum cap) { printf("glEnable 0x%x\n", cap); }
+void glDisable(GLenum cap) { printf("glDisable 0x%x\n", cap); }
+void glPolygonMode(GLenum face, GLenum mode) { printf("glPolygonMode 0x%x 0x%x\n", face, mode); }
+void glColor3f(GLfloat r, GLfloat g, GLfloat b) { printf("c %08x %08x %08x\n", bits(r), bits(g), bits(b)); }
+void glVertex2fv(const GLfloat *v) { glVertex2f(v[0], v[1]); }
+void glVertex3fv(const GLfloat *v) { glVertex3f(v[0], v[1], v[2]); }
+void glGetFloatv(GLenum pname, GLfloat *out)
+{
+    printf("glGetFloatv 0x%x\n", pname);
+    if (pname == GL_MODELVIEW_MATRIX) memcpy(out, gl_modelview, sizeof gl_modelview);
+    else if (pname == GL_PROJECTION_MATRIX) memcpy(out, gl_projection, sizeof gl_projection);
+    else if (pname == GL_VIEWPORT) for (int i = 0; i < 4; i++) out[i] = (GLfloat)gl_viewport[i];
+    else memset(out, 0, 16 * sizeof *out);
+}
 
 /* ---- the scenarios ------------------------------------------------------ */
 
@@ -766,6 +844,294 @@ static void scenario_tess_regions(void)
     t_delete(t);
 }
 
+/* ---- NURBS ---- */
+
+static void mat_mul(GLfloat *m, const GLfloat *r) /* m = m * r, column-major */
+{
+    GLfloat t[16];
+    for (int c = 0; c < 4; c++)
+        for (int row = 0; row < 4; row++) {
+            GLfloat s = 0;
+            for (int k = 0; k < 4; k++) s += m[k * 4 + row] * r[c * 4 + k];
+            t[c * 4 + row] = s;
+        }
+    memcpy(m, t, sizeof t);
+}
+
+/* The Red Book's surface.c view: 500x500, gluPerspective(45, 1, 3, 8),
+ * glTranslatef(0, 0, -5), glRotatef(330, 1, 0, 0), glScalef(0.5, 0.5, 0.5). */
+static void surface_view(int w, int h)
+{
+    gl_viewport[0] = 0; gl_viewport[1] = 0; gl_viewport[2] = w; gl_viewport[3] = h;
+    double f = 1.0 / tan(45.0 / 2 * M_PI / 180), n = 3, fa = 8, aspect = (double)w / h;
+    GLfloat p[16] = {(GLfloat)(f / aspect), 0, 0, 0, 0, (GLfloat)f, 0, 0, 0, 0, (GLfloat)((fa + n) / (n - fa)), -1,
+                     0, 0, (GLfloat)(2 * fa * n / (n - fa)), 0};
+    memcpy(gl_projection, p, sizeof p);
+    GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -5, 1};
+    double a = 330 * M_PI / 180;
+    GLfloat r[16] = {1, 0, 0, 0, 0, (GLfloat)cos(a), (GLfloat)sin(a), 0, 0, (GLfloat)-sin(a), (GLfloat)cos(a), 0, 0, 0, 0, 1};
+    GLfloat sc[16] = {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 1};
+    mat_mul(m, r);
+    mat_mul(m, sc);
+    memcpy(gl_modelview, m, sizeof m);
+}
+
+static GLfloat surface_cp[4][4][3];
+static void surface_points(void)
+{
+    for (int u = 0; u < 4; u++)
+        for (int v = 0; v < 4; v++) {
+            surface_cp[u][v][0] = 2.0f * ((GLfloat)u - 1.5f);
+            surface_cp[u][v][1] = 2.0f * ((GLfloat)v - 1.5f);
+            surface_cp[u][v][2] = ((u == 1 || u == 2) && (v == 1 || v == 2)) ? 3.0f : -3.0f;
+        }
+}
+
+static void GLAPIENTRY nurbs_error(GLenum e) { printf("nurbs error %d\n", e); }
+
+static GLUnurbs *(*n_new)(void);
+static void (*n_delete)(GLUnurbs *);
+static void (*n_property)(GLUnurbs *, GLenum, GLfloat);
+static void (*n_get)(GLUnurbs *, GLenum, GLfloat *);
+static void (*n_callback)(GLUnurbs *, GLenum, _GLUfuncptr);
+static void (*n_begin_surface)(GLUnurbs *);
+static void (*n_end_surface)(GLUnurbs *);
+static void (*n_begin_curve)(GLUnurbs *);
+static void (*n_end_curve)(GLUnurbs *);
+static void (*n_begin_trim)(GLUnurbs *);
+static void (*n_end_trim)(GLUnurbs *);
+static void (*n_surface)(GLUnurbs *, GLint, GLfloat *, GLint, GLfloat *, GLint, GLint, GLfloat *, GLint, GLint, GLenum);
+static void (*n_curve)(GLUnurbs *, GLint, GLfloat *, GLint, GLfloat *, GLint, GLenum);
+static void (*n_pwl)(GLUnurbs *, GLint, GLfloat *, GLint, GLenum);
+static void (*n_load)(GLUnurbs *, const GLfloat *, const GLfloat *, const GLint *);
+
+static void nurbs_syms(void)
+{
+    n_new = sym("gluNewNurbsRenderer"); n_delete = sym("gluDeleteNurbsRenderer");
+    n_property = sym("gluNurbsProperty"); n_get = sym("gluGetNurbsProperty"); n_callback = sym("gluNurbsCallback");
+    n_begin_surface = sym("gluBeginSurface"); n_end_surface = sym("gluEndSurface");
+    n_begin_curve = sym("gluBeginCurve"); n_end_curve = sym("gluEndCurve");
+    n_begin_trim = sym("gluBeginTrim"); n_end_trim = sym("gluEndTrim");
+    n_surface = sym("gluNurbsSurface"); n_curve = sym("gluNurbsCurve"); n_pwl = sym("gluPwlCurve");
+    n_load = sym("gluLoadSamplingMatrices");
+}
+
+static void scenario_nurbs_explore(void)
+{
+    nurbs_syms();
+    surface_view(500, 500);
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    printf("== surface.c tolerance 25 fill\n");
+    n_property(nb, GLU_SAMPLING_TOLERANCE, 25.0);
+    n_property(nb, GLU_DISPLAY_MODE, GLU_FILL);
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    printf("== domain distance 3 5\n");
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    n_property(nb, GLU_U_STEP, 3);
+    n_property(nb, GLU_V_STEP, 5);
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    printf("== curve\n");
+    n_begin_curve(nb);
+    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+    n_end_curve(nb);
+    n_delete(nb);
+}
+
+static void scenario_nurbs_explore2(void)
+{
+    nurbs_syms();
+    const GLubyte *(*err)(GLenum) = sym("gluErrorString");
+    for (int e = 100251; e <= 100287; e++) printf("string %d %s\n", e, err(e));
+    surface_view(500, 500);
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    static const GLenum props[] = {GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_TOLERANCE,
+        GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, 12345};
+    for (size_t i = 0; i < sizeof props / sizeof *props; i++) {
+        GLfloat v = -7;
+        n_get(nb, props[i], &v);
+        printf("get %d = %g\n", props[i], v);
+    }
+    printf("== bad props\n");
+    n_property(nb, 12345, 1);
+    n_property(nb, GLU_SAMPLING_TOLERANCE, -1);
+    n_property(nb, GLU_SAMPLING_TOLERANCE, 0);
+    n_property(nb, GLU_DISPLAY_MODE, 5);
+    n_property(nb, GLU_SAMPLING_METHOD, 5);
+    n_property(nb, GLU_U_STEP, -2);
+    n_property(nb, GLU_U_STEP, 0);
+    n_property(nb, GLU_PARAMETRIC_TOLERANCE, -2);
+    n_property(nb, GLU_CULLING, 7);
+    n_property(nb, GLU_AUTO_LOAD_MATRIX, 7);
+    n_property(nb, GLU_NURBS_MODE, 7);
+    for (size_t i = 0; i < sizeof props / sizeof *props; i++) {
+        GLfloat v = -7;
+        n_get(nb, props[i], &v);
+        printf("get %d = %g\n", props[i], v);
+    }
+    n_delete(nb);
+    nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    n_property(nb, GLU_U_STEP, 2);
+    n_property(nb, GLU_V_STEP, 2);
+    printf("== end surface without begin\n"); n_end_surface(nb);
+    printf("== end curve without begin\n"); n_end_curve(nb);
+    printf("== surface outside\n"); n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    printf("== curve outside\n"); n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+    printf("== begin trim outside\n"); n_begin_trim(nb);
+    printf("== end trim outside\n"); n_end_trim(nb);
+    printf("== empty surface\n"); n_begin_surface(nb); n_end_surface(nb);
+    printf("== empty curve\n"); n_begin_curve(nb); n_end_curve(nb);
+    printf("== begin surface twice\n"); n_begin_surface(nb); n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== order 9\n"); n_begin_surface(nb);
+    GLfloat k9[18] = {0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,1,1};
+    static GLfloat cp9[9 * 9 * 3];
+    n_surface(nb, 18, k9, 18, k9, 27, 3, cp9, 9, 9, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== order 1\n"); n_begin_surface(nb);
+    n_surface(nb, 2, knots, 2, knots, 3, 3, cp9, 1, 1, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== too few knots\n"); n_begin_surface(nb);
+    n_surface(nb, 5, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== decreasing knots\n"); n_begin_surface(nb);
+    GLfloat kd[8] = {0, 0, 0, 0, 1, 0.5, 1, 1};
+    n_surface(nb, 8, kd, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== empty range\n"); n_begin_surface(nb);
+    GLfloat ke[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    n_surface(nb, 8, ke, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== multiplicity\n"); n_begin_surface(nb);
+    GLfloat km[9] = {0, 0, 0, 0, 0, 1, 1, 1, 1};
+    n_surface(nb, 9, km, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== bad type\n"); n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, 12345); n_end_surface(nb);
+    printf("== curve type in surface\n"); n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP1_VERTEX_3); n_end_surface(nb);
+    printf("== surface twice\n"); n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== curve in surface\n"); n_begin_surface(nb);
+    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== end curve in surface\n"); n_begin_surface(nb); n_end_curve(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
+    printf("== curve twice\n"); n_begin_curve(nb);
+    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
+    printf("== surface in curve\n"); n_begin_curve(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_curve(nb);
+    printf("== begin curve twice\n"); n_begin_curve(nb); n_begin_curve(nb);
+    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
+    printf("== trim without surface data\n"); n_begin_surface(nb); n_begin_trim(nb);
+    GLfloat pwl[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+    n_pwl(nb, 5, &pwl[0][0], 2, GLU_MAP1_TRIM_2); n_end_trim(nb); n_end_surface(nb);
+    printf("== pwl outside trim\n"); n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_pwl(nb, 5, &pwl[0][0], 2, GLU_MAP1_TRIM_2); n_end_surface(nb);
+    printf("== end surface in trim\n"); n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_begin_trim(nb); n_pwl(nb, 5, &pwl[0][0], 2, GLU_MAP1_TRIM_2); n_end_surface(nb);
+    printf("== after\n"); n_end_trim(nb); n_end_surface(nb);
+    printf("== negative count\n"); n_begin_curve(nb);
+    n_curve(nb, -8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
+    printf("== stride small\n"); n_begin_curve(nb);
+    n_curve(nb, 8, knots, 2, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
+    printf("== stride 0\n"); n_begin_curve(nb);
+    n_curve(nb, 8, knots, 0, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
+    printf("== curve order 9\n"); n_begin_curve(nb);
+    n_curve(nb, 18, k9, 3, cp9, 9, GL_MAP1_VERTEX_3); n_end_curve(nb);
+    printf("== curve order 8\n"); n_begin_curve(nb);
+    n_curve(nb, 16, k9 + 1, 3, cp9, 8, GL_MAP1_VERTEX_3); n_end_curve(nb);
+    printf("== done\n");
+    n_delete(nb);
+}
+
+static void scenario_nurbs_explore3(void)
+{
+    nurbs_syms();
+    surface_view(500, 500);
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLfloat k2[8] = {0, 0, 0, 0, 2, 2, 2, 2};
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    float steps[] = {1, 2.5, 3.7, 0.3, 7};
+    for (int i = 0; i < 5; i++) {
+        n_property(nb, GLU_U_STEP, steps[i]);
+        n_property(nb, GLU_V_STEP, steps[(i + 1) % 5]);
+        printf("== dd steps %g %g range 1 and 2\n", steps[i], steps[(i + 1) % 5]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, k2, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_begin_curve(nb);
+        n_curve(nb, 8, k2, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+    }
+    printf("== dd multi patch\n");
+    n_property(nb, GLU_U_STEP, 4);
+    n_property(nb, GLU_V_STEP, 3);
+    GLfloat km[9] = {0, 0, 0, 0, 0.5, 1, 1, 1, 1};
+    static GLfloat cp5[5][5][3];
+    for (int u = 0; u < 5; u++) for (int v = 0; v < 5; v++) {
+        cp5[u][v][0] = u * 0.7f - 1.3f; cp5[u][v][1] = v * 0.6f - 1.1f; cp5[u][v][2] = (float)((u * 7 + v * 3) % 5) * 0.3f - 0.5f;
+    }
+    n_begin_surface(nb);
+    n_surface(nb, 9, km, 8, knots, 15, 3, &cp5[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    n_begin_curve(nb);
+    n_curve(nb, 9, km, 3, &cp5[0][0][0], 4, GL_MAP1_VERTEX_3);
+    n_end_curve(nb);
+    printf("== dd outline polygon\n");
+    n_property(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON);
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    printf("== dd outline patch\n");
+    n_property(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    n_property(nb, GLU_DISPLAY_MODE, GLU_FILL);
+    printf("== dd normal texture color vertex4\n");
+    static GLfloat cp4[4][4][4];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) for (int k = 0; k < 4; k++)
+        cp4[u][v][k] = k == 3 ? 1.0f + 0.25f * ((u + v) % 3) : surface_cp[u][v][k % 3] * 0.5f;
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_TEXTURE_COORD_2);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_NORMAL);
+    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_VERTEX_4);
+    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_COLOR_4);
+    n_end_surface(nb);
+    for (int t = 0; t < 4; t++) {
+        float tol[] = {50, 25, 10, 100};
+        n_property(nb, GLU_SAMPLING_METHOD, GLU_PATH_LENGTH);
+        n_property(nb, GLU_SAMPLING_TOLERANCE, tol[t]);
+        printf("== path curve tolerance %g\n", tol[t]);
+        n_begin_curve(nb);
+        n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+        n_begin_curve(nb);
+        n_curve(nb, 8, knots, 12, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+        n_begin_curve(nb);
+        n_curve(nb, 8, knots, 16, &cp4[0][0][0], 4, GL_MAP1_VERTEX_4);
+        n_end_curve(nb);
+        n_begin_curve(nb);
+        n_curve(nb, 9, km, 3, &cp5[0][0][0], 4, GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+    }
+    n_delete(nb);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -782,6 +1148,9 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "tess")) scenario_tess();
     else if (!strcmp(s, "tess_abuse")) scenario_tess_abuse();
     else if (!strcmp(s, "tess_regions")) scenario_tess_regions();
+    else if (!strcmp(s, "nurbs_explore")) scenario_nurbs_explore();
+    else if (!strcmp(s, "nurbs_explore2")) scenario_nurbs_explore2();
+    else if (!strcmp(s, "nurbs_explore3")) scenario_nurbs_explore3();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }

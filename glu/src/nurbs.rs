@@ -1,0 +1,960 @@
+//! The NURBS renderer of GLU 1.3 (gluNewNurbsRenderer … gluPwlCurve).
+//!
+//! In: the calls of a NURBS object — properties, callbacks, and between
+//! gluBegin/EndSurface or gluBegin/EndCurve the B-spline descriptions
+//! (knots, orders and control points, already copied out of the caller's
+//! strided arrays by `ffi`), with trimming loops (piecewise-linear and
+//! NURBS trim curves) inside gluBegin/EndTrim.
+//! Out: GL evaluator calls, as SGI's GLU makes them — each B-spline is cut
+//! into Bézier pieces (blossoms at the span ends) and every piece becomes a
+//! glMap1f/glMap2f plus glMapGrid/glEvalMesh (or glEvalCoord2f strips for
+//! GLU_OUTLINE_PATCH and for trimmed surfaces), wrapped in
+//! glPushAttrib(GL_EVAL_BIT) with the polygon mode set for the display mode
+//! and restored afterwards; or, in GLU_NURBS_TESSELLATOR mode, the
+//! evaluated primitives through the caller's callbacks. Errors go to the
+//! GLU_ERROR callback as GLU_NURBS_ERRORn (or GLU_INVALID_ENUM/VALUE for
+//! properties).
+//!
+//! What matches SGI's transcripts exactly (tests/sgi_compare.rs, measured
+//! with tests/sgi/record.c): the error codes of the call sequences tested,
+//! the property defaults, and the GL calls for untrimmed surfaces and curves
+//! under GLU_DOMAIN_DISTANCE (grid of max(1, ⌊step·range⌋) cells per
+//! surface piece, ⌊step·range⌋ + 1 segments per curve piece or patch edge).
+//! Under GLU_PATH_LENGTH SGI's counts come from the window-space control
+//! polygon: with b = (order − 1)·max |ΔP| / tolerance along a direction, a
+//! surface piece gets 2·⌈b⌉ grid cells inside, its boundary ⌈b_edge⌉
+//! segments, a curve ⌈b⌉ segments in all (this fits every measured case),
+//! but SGI then zips the boundary samples to an inset grid with triangle
+//! fans and bisects curves adaptively; we draw the full grid with those
+//! counts and one grid per curve piece instead, so the surface is the same
+//! within the tolerance but the triangles differ. GLU_PARAMETRIC_ERROR and
+//! the GLU_OBJECT_* methods use the path-length rule on object-space control
+//! points (not measured). Trimmed surfaces: see `trim_cells`.
+use crate::gl;
+use crate::tess;
+
+pub const ERROR: u32 = 100103;
+pub const BEGIN: u32 = 100164;
+pub const VERTEX: u32 = 100165;
+pub const NORMAL: u32 = 100166;
+pub const COLOR: u32 = 100167;
+pub const TEXTURE_COORD: u32 = 100168;
+pub const END: u32 = 100169;
+pub const BEGIN_DATA: u32 = 100170;
+pub const VERTEX_DATA: u32 = 100171;
+pub const NORMAL_DATA: u32 = 100172;
+pub const COLOR_DATA: u32 = 100173;
+pub const TEXTURE_COORD_DATA: u32 = 100174;
+pub const END_DATA: u32 = 100175;
+
+pub const AUTO_LOAD_MATRIX: u32 = 100200;
+pub const CULLING: u32 = 100201;
+pub const PARAMETRIC_TOLERANCE: u32 = 100202;
+pub const SAMPLING_TOLERANCE: u32 = 100203;
+pub const DISPLAY_MODE: u32 = 100204;
+pub const SAMPLING_METHOD: u32 = 100205;
+pub const U_STEP: u32 = 100206;
+pub const V_STEP: u32 = 100207;
+pub const NURBS_MODE: u32 = 100160;
+pub const NURBS_TESSELLATOR: u32 = 100161;
+pub const NURBS_RENDERER: u32 = 100162;
+pub const OBJECT_PARAMETRIC_ERROR: u32 = 100208;
+pub const OBJECT_PATH_LENGTH: u32 = 100209;
+pub const PATH_LENGTH: u32 = 100215;
+pub const PARAMETRIC_ERROR: u32 = 100216;
+pub const DOMAIN_DISTANCE: u32 = 100217;
+pub const MAP1_TRIM_2: u32 = 100210;
+pub const MAP1_TRIM_3: u32 = 100211;
+pub const FILL: u32 = 100012;
+pub const OUTLINE_POLYGON: u32 = 100240;
+pub const OUTLINE_PATCH: u32 = 100241;
+
+const INVALID_ENUM: u32 = 100900;
+const INVALID_VALUE: u32 = 100901;
+
+/// GLU_NURBS_ERRORn.
+const fn nurbs_error(n: u32) -> u32 {
+    100250 + n
+}
+
+/// The highest order accepted (SGI takes order 9 without complaint).
+pub const MAX_ORDER: usize = 24;
+
+pub type ErrorFn = extern "C" fn(u32);
+pub type BeginFn = extern "C" fn(u32);
+pub type VertexFn = extern "C" fn(*const f32);
+pub type EndFn = extern "C" fn();
+pub type BeginDataFn = extern "C" fn(u32, usize);
+pub type VertexDataFn = extern "C" fn(*const f32, usize);
+pub type EndDataFn = extern "C" fn(usize);
+
+/// The callbacks a C caller registered (functions taking float pointers are
+/// called with pointers to our own arrays: safe to call from here).
+#[derive(Default)]
+pub struct Callbacks {
+    pub error: Option<ErrorFn>,
+    pub begin: Option<BeginFn>,
+    pub vertex: Option<VertexFn>,
+    pub normal: Option<VertexFn>,
+    pub color: Option<VertexFn>,
+    pub texture: Option<VertexFn>,
+    pub end: Option<EndFn>,
+    pub begin_data: Option<BeginDataFn>,
+    pub vertex_data: Option<VertexDataFn>,
+    pub normal_data: Option<VertexDataFn>,
+    pub color_data: Option<VertexDataFn>,
+    pub texture_data: Option<VertexDataFn>,
+    pub end_data: Option<EndDataFn>,
+    pub user_data: usize,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Props {
+    pub auto_load: bool,
+    pub culling: bool,
+    pub parametric_tolerance: f32,
+    pub sampling_tolerance: f32,
+    pub display_mode: u32,
+    pub sampling_method: u32,
+    pub u_step: f32,
+    pub v_step: f32,
+    pub mode: u32,
+}
+
+impl Default for Props {
+    fn default() -> Props {
+        Props {
+            auto_load: true,
+            culling: false,
+            parametric_tolerance: 0.5,
+            sampling_tolerance: 50.0,
+            display_mode: FILL,
+            sampling_method: PATH_LENGTH,
+            u_step: 100.0,
+            v_step: 100.0,
+            mode: NURBS_RENDERER,
+        }
+    }
+}
+
+/// The GL map a B-spline's points feed, with the floats per point.
+pub fn map_dims(target: u32) -> Option<(usize, bool)> {
+    // (dimensions, surface?)
+    Some(match target {
+        0x0D90 => (4, false), // GL_MAP1_COLOR_4
+        0x0D91 => (1, false), // INDEX
+        0x0D92 => (3, false), // NORMAL
+        0x0D93 => (1, false),
+        0x0D94 => (2, false),
+        0x0D95 => (3, false),
+        0x0D96 => (4, false), // TEXTURE_COORD_1..4
+        0x0D97 => (3, false), // VERTEX_3
+        0x0D98 => (4, false), // VERTEX_4
+        0x0DB0 => (4, true),
+        0x0DB1 => (1, true),
+        0x0DB2 => (3, true),
+        0x0DB3 => (1, true),
+        0x0DB4 => (2, true),
+        0x0DB5 => (3, true),
+        0x0DB6 => (4, true),
+        0x0DB7 => (3, true),
+        0x0DB8 => (4, true),
+        MAP1_TRIM_2 => (2, false),
+        MAP1_TRIM_3 => (3, false),
+        _ => return None,
+    })
+}
+
+fn is_vertex(target: u32) -> bool {
+    matches!(target, 0x0D97 | 0x0D98 | 0x0DB7 | 0x0DB8)
+}
+
+/// One B-spline direction: knots and order.
+#[derive(Clone, Debug)]
+pub struct Basis {
+    pub knots: Vec<f32>,
+    pub order: usize,
+}
+
+impl Basis {
+    /// The control points the knots call for.
+    pub fn points(&self) -> usize {
+        self.knots.len().saturating_sub(self.order)
+    }
+
+    /// SGI's checks, in its order: the error number if the knots are unusable.
+    pub fn check(&self) -> Option<u32> {
+        let (k, n) = (self.order, self.knots.len());
+        if k < 1 || k > MAX_ORDER {
+            return Some(nurbs_error(1));
+        }
+        if n < 2 * k {
+            return Some(nurbs_error(2));
+        }
+        if self.knots[k - 1] >= self.knots[n - k] {
+            return Some(nurbs_error(3));
+        }
+        if self.knots.windows(2).any(|w| w[1] < w[0]) {
+            return Some(nurbs_error(4));
+        }
+        let mut run = 1;
+        for w in self.knots.windows(2) {
+            run = if w[1] == w[0] { run + 1 } else { 1 };
+            if run > k {
+                return Some(nurbs_error(5));
+            }
+        }
+        None
+    }
+
+    /// The non-empty knot spans of the valid range: (span index, start, end).
+    fn spans(&self) -> Vec<(usize, f32, f32)> {
+        let k = self.order;
+        (k - 1..self.points()).filter(|&i| self.knots[i] < self.knots[i + 1]).map(|i| (i, self.knots[i], self.knots[i + 1])).collect()
+    }
+
+    /// The Bézier points of the piece on [a, b] inside span `i`: blossoms of
+    /// the span's `order` control points (each `dims` floats, read through
+    /// `point`) at (a…a, b…b).
+    fn bezier(&self, i: usize, a: f64, b: f64, dims: usize, point: impl Fn(usize) -> Vec<f64>) -> Vec<Vec<f64>> {
+        let p = self.order - 1;
+        let t: Vec<f64> = self.knots.iter().map(|&x| x as f64).collect();
+        (0..=p)
+            .map(|j| {
+                let mut d: Vec<Vec<f64>> = (0..=p).map(|r| point(i - p + r)).collect();
+                for l in 1..=p {
+                    let x = if l <= p - j { a } else { b };
+                    for r in (l..=p).rev() {
+                        let (lo, hi) = (t[i - p + r], t[i + 1 + r - l]);
+                        let alpha = if hi > lo { (x - lo) / (hi - lo) } else { 0.0 };
+                        for c in 0..dims {
+                            d[r][c] = (1.0 - alpha) * d[r - 1][c] + alpha * d[r][c];
+                        }
+                    }
+                }
+                d[p].clone()
+            })
+            .collect()
+    }
+}
+
+/// gluNurbsCurve's data (also a trim curve with MAP1_TRIM_2/3).
+#[derive(Clone, Debug)]
+pub struct Curve {
+    pub basis: Basis,
+    pub target: u32,
+    pub dims: usize,
+    /// `basis.points()` points of `dims` floats.
+    pub points: Vec<f32>,
+}
+
+/// gluNurbsSurface's data: points u-major, `dims` floats each.
+#[derive(Clone, Debug)]
+pub struct Surface {
+    pub u: Basis,
+    pub v: Basis,
+    pub target: u32,
+    pub dims: usize,
+    pub points: Vec<f32>,
+}
+
+/// One piece of a trimming loop.
+#[derive(Clone, Debug)]
+pub enum TrimPiece {
+    /// gluPwlCurve: (u, v) points (homogeneous ones divided already).
+    Pwl(Vec<[f64; 2]>),
+    Curve(Curve),
+}
+
+enum State {
+    Idle,
+    Curve { curves: Vec<Curve> },
+    Surface { surfaces: Vec<Surface>, loops: Vec<Vec<TrimPiece>>, trim: Option<Vec<TrimPiece>> },
+}
+
+/// Where control points go for sampling: the matrices (column-major) and the viewport.
+#[derive(Clone, Copy)]
+struct Sampling {
+    model: [f32; 16],
+    proj: [f32; 16],
+    viewport: [i32; 4],
+}
+
+pub struct Nurbs {
+    pub props: Props,
+    pub callbacks: Callbacks,
+    sampling: Sampling,
+    state: State,
+}
+
+impl Default for Nurbs {
+    fn default() -> Nurbs {
+        let id = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+        Nurbs {
+            props: Props::default(),
+            callbacks: Callbacks::default(),
+            sampling: Sampling { model: id, proj: id, viewport: [0, 0, 1, 1] },
+            state: State::Idle,
+        }
+    }
+}
+
+impl Nurbs {
+    pub fn error(&self, code: u32) {
+        if let Some(f) = self.callbacks.error {
+            f(code)
+        }
+    }
+
+    pub fn set_property(&mut self, which: u32, value: f32) {
+        let p = &mut self.props;
+        match which {
+            AUTO_LOAD_MATRIX => p.auto_load = value != 0.0,
+            CULLING => p.culling = value != 0.0,
+            PARAMETRIC_TOLERANCE => p.parametric_tolerance = value,
+            SAMPLING_TOLERANCE if value < 0.0 => self.error(INVALID_VALUE),
+            SAMPLING_TOLERANCE => p.sampling_tolerance = value,
+            DISPLAY_MODE => match value as u32 {
+                m @ (FILL | OUTLINE_POLYGON | OUTLINE_PATCH) if value == m as f32 => p.display_mode = m,
+                _ => self.error(INVALID_VALUE),
+            },
+            SAMPLING_METHOD => match value as u32 {
+                m @ (PATH_LENGTH | PARAMETRIC_ERROR | DOMAIN_DISTANCE | OBJECT_PATH_LENGTH | OBJECT_PARAMETRIC_ERROR)
+                    if value == m as f32 =>
+                {
+                    p.sampling_method = m
+                }
+                _ => {}
+            },
+            U_STEP if value >= 0.0 => p.u_step = value,
+            V_STEP if value >= 0.0 => p.v_step = value,
+            U_STEP | V_STEP => {}
+            NURBS_MODE => match value as u32 {
+                m @ (NURBS_TESSELLATOR | NURBS_RENDERER) if value == m as f32 => p.mode = m,
+                _ => self.error(INVALID_ENUM),
+            },
+            _ => self.error(INVALID_ENUM),
+        }
+    }
+
+    pub fn get_property(&self, which: u32) -> Option<f32> {
+        let p = &self.props;
+        Some(match which {
+            AUTO_LOAD_MATRIX => p.auto_load as u32 as f32,
+            CULLING => p.culling as u32 as f32,
+            PARAMETRIC_TOLERANCE => p.parametric_tolerance,
+            SAMPLING_TOLERANCE => p.sampling_tolerance,
+            DISPLAY_MODE => p.display_mode as f32,
+            SAMPLING_METHOD => p.sampling_method as f32,
+            U_STEP => p.u_step,
+            V_STEP => p.v_step,
+            NURBS_MODE => p.mode as f32,
+            _ => {
+                self.error(INVALID_ENUM);
+                return None;
+            }
+        })
+    }
+
+    pub fn load_sampling_matrices(&mut self, model: [f32; 16], proj: [f32; 16], viewport: [i32; 4]) {
+        self.sampling = Sampling { model, proj, viewport };
+    }
+
+    fn auto_load(&mut self) {
+        if self.props.auto_load {
+            let model = gl::get_matrix(gl::MODELVIEW_MATRIX);
+            let proj = gl::get_matrix(gl::PROJECTION_MATRIX);
+            let viewport = gl::get_integers(gl::VIEWPORT);
+            self.sampling = Sampling { model, proj, viewport };
+        }
+    }
+
+    pub fn begin_surface(&mut self) {
+        match self.state {
+            State::Idle => {
+                self.auto_load();
+                self.state = State::Surface { surfaces: Vec::new(), loops: Vec::new(), trim: None };
+            }
+            State::Curve { .. } => self.error(nurbs_error(6)),
+            State::Surface { .. } => self.error(nurbs_error(27)),
+        }
+    }
+
+    pub fn begin_curve(&mut self) {
+        match self.state {
+            State::Idle => {
+                self.auto_load();
+                self.state = State::Curve { curves: Vec::new() };
+            }
+            State::Curve { .. } => self.error(nurbs_error(6)),
+            State::Surface { .. } => self.error(nurbs_error(27)),
+        }
+    }
+
+    pub fn end_surface(&mut self) {
+        match std::mem::replace(&mut self.state, State::Idle) {
+            State::Surface { surfaces, loops, trim } => {
+                if trim.is_some() {
+                    self.error(nurbs_error(12));
+                }
+                self.draw_surfaces(&surfaces, &loops);
+            }
+            other => {
+                self.state = other;
+                self.error(nurbs_error(13));
+            }
+        }
+    }
+
+    pub fn end_curve(&mut self) {
+        match std::mem::replace(&mut self.state, State::Idle) {
+            State::Curve { curves } => self.draw_curves(&curves),
+            other => {
+                self.state = other;
+                self.error(nurbs_error(7));
+            }
+        }
+    }
+
+    pub fn begin_trim(&mut self) {
+        match &mut self.state {
+            State::Surface { trim: trim @ None, .. } => *trim = Some(Vec::new()),
+            State::Surface { .. } => self.error(nurbs_error(16)),
+            _ => self.error(nurbs_error(15)),
+        }
+    }
+
+    pub fn end_trim(&mut self) {
+        match &mut self.state {
+            State::Surface { trim, loops, .. } if trim.is_some() => {
+                let pieces = trim.take().unwrap_or_default();
+                if !pieces.is_empty() {
+                    loops.push(pieces);
+                }
+            }
+            _ => self.error(nurbs_error(17)),
+        }
+    }
+
+    pub fn pwl_curve(&mut self, points: Vec<[f64; 2]>) {
+        match &mut self.state {
+            State::Surface { trim: Some(pieces), .. } => pieces.push(TrimPiece::Pwl(points)),
+            _ => self.error(nurbs_error(19)),
+        }
+    }
+
+    /// gluNurbsCurve: a curve of its own, or a piece of a trimming loop.
+    pub fn curve(&mut self, curve: Curve) {
+        if let Some(e) = curve.basis.check() {
+            return self.error(e);
+        }
+        let trim_target = matches!(curve.target, MAP1_TRIM_2 | MAP1_TRIM_3);
+        match &mut self.state {
+            State::Surface { trim: Some(pieces), .. } if trim_target => pieces.push(TrimPiece::Curve(curve)),
+            State::Surface { trim: Some(_), .. } => self.error(nurbs_error(14)),
+            State::Curve { curves } if !trim_target => curves.push(curve),
+            State::Idle if !trim_target => {
+                self.begin_curve();
+                self.curve(curve);
+                self.end_curve();
+            }
+            _ => self.error(nurbs_error(22)),
+        }
+    }
+
+    pub fn surface(&mut self, surface: Surface) {
+        if let Some(e) = surface.u.check().or_else(|| surface.v.check()) {
+            return self.error(e);
+        }
+        match &mut self.state {
+            State::Surface { surfaces, trim: None, .. } => surfaces.push(surface),
+            State::Idle => {
+                self.begin_surface();
+                self.surface(surface);
+                self.end_surface();
+            }
+            _ => self.error(nurbs_error(22)),
+        }
+    }
+
+    // ---- sampling ------------------------------------------------------
+
+    fn object_space(&self) -> bool {
+        matches!(self.props.sampling_method, OBJECT_PATH_LENGTH | OBJECT_PARAMETRIC_ERROR)
+    }
+
+    /// A control point where the tolerance is measured: window coordinates
+    /// (or object coordinates for the GLU_OBJECT_* methods).
+    fn sample_space(&self, p: &[f64]) -> [f64; 2] {
+        let w = if p.len() == 4 { p[3] } else { 1.0 };
+        let h = [p[0], p.get(1).copied().unwrap_or(0.0), p.get(2).copied().unwrap_or(0.0), w];
+        if self.object_space() {
+            return [h[0] / h[3], h[1] / h[3]];
+        }
+        let s = &self.sampling;
+        let mul = |m: &[f32; 16], v: [f64; 4]| {
+            let mut o = [0.0; 4];
+            for (r, out) in o.iter_mut().enumerate() {
+                *out = (0..4).map(|c| m[c * 4 + r] as f64 * v[c]).sum();
+            }
+            o
+        };
+        let c = mul(&s.proj, mul(&s.model, h));
+        if c[3] == 0.0 {
+            return [0.0, 0.0];
+        }
+        let vp = s.viewport;
+        [(c[0] / c[3] + 1.0) * 0.5 * vp[2] as f64, (c[1] / c[3] + 1.0) * 0.5 * vp[3] as f64]
+    }
+
+    /// (order − 1) · max |ΔP| / tolerance over consecutive points of the rows.
+    fn bound(&self, rows: &[Vec<&Vec<f64>>]) -> f64 {
+        let mut max: f64 = 0.0;
+        let mut order = 1;
+        for row in rows {
+            order = row.len();
+            for w in row.windows(2) {
+                let (a, b) = (self.sample_space(w[0]), self.sample_space(w[1]));
+                max = max.max((a[0] - b[0]).hypot(a[1] - b[1]));
+            }
+        }
+        let tol = match self.props.sampling_method {
+            PARAMETRIC_ERROR | OBJECT_PARAMETRIC_ERROR => self.props.parametric_tolerance,
+            _ => self.props.sampling_tolerance,
+        } as f64;
+        if tol > 0.0 { (order - 1) as f64 * max / tol } else { 1.0e6 }
+    }
+
+    /// Segments along one direction of a piece whose parameter range is `range`.
+    fn segments(&self, step: f32, range: f32, rows: &[Vec<&Vec<f64>>], grid: bool) -> i32 {
+        if self.props.sampling_method == DOMAIN_DISTANCE {
+            let n = (step * range).floor();
+            let n = if n.is_finite() { n.min(1.0e6) as i32 } else { 1 };
+            return if grid { n.max(1) } else { n + 1 };
+        }
+        let b = self.bound(rows).min(1.0e6).ceil().max(1.0) as i32;
+        if grid { 2 * b } else { b }
+    }
+
+    // ---- curves --------------------------------------------------------
+
+    fn draw_curves(&self, curves: &[Curve]) {
+        let Some(main) = curves.iter().rev().find(|c| is_vertex(c.target)) else { return };
+        if self.props.mode == NURBS_TESSELLATOR {
+            return self.tessellate_curve(curves, main);
+        }
+        gl::push_attrib(gl::EVAL_BIT);
+        for &(i, a, b) in &main.basis.spans() {
+            for c in curves.iter().rev() {
+                let pts = curve_piece(c, a, b, i);
+                gl::map1(gl_target(c.target), a, b, c.dims, c.basis.order, &flat(&pts));
+                gl::enable(gl_target(c.target));
+            }
+            let pts = curve_piece(main, a, b, i);
+            let n = self.segments(self.props.u_step, b - a, &[pts.iter().collect()], false);
+            gl::map_grid1(n, a, b);
+            gl::eval_mesh1(gl::LINE, 0, n);
+        }
+        gl::pop_attrib();
+    }
+
+    fn tessellate_curve(&self, curves: &[Curve], main: &Curve) {
+        for &(i, a, b) in &main.basis.spans() {
+            let pts = curve_piece(main, a, b, i);
+            let n = self.segments(self.props.u_step, b - a, &[pts.iter().collect()], false).max(1);
+            let others: Vec<(u32, Vec<Vec<f64>>)> =
+                curves.iter().filter(|c| !is_vertex(c.target)).map(|c| (c.target, curve_piece(c, a, b, i))).collect();
+            self.cb_begin(gl::LINE_STRIP);
+            for s in 0..=n {
+                let t = s as f64 / n as f64;
+                for (target, p) in &others {
+                    self.cb_attribute(*target, &de_casteljau(p, t));
+                }
+                self.cb_vertex(&de_casteljau(&pts, t));
+            }
+            self.cb_end();
+        }
+    }
+
+    // ---- surfaces ------------------------------------------------------
+
+    fn draw_surfaces(&self, surfaces: &[Surface], loops: &[Vec<TrimPiece>]) {
+        let Some(main) = surfaces.iter().rev().find(|s| is_vertex(s.target)) else { return };
+        let trims = trim_loops(self, loops);
+        let tessellator = self.props.mode == NURBS_TESSELLATOR;
+        let mode = if self.props.display_mode == FILL { gl::FILL } else { gl::LINE };
+        let mut saved = [gl::FILL as i32; 4];
+        if !tessellator {
+            gl::push_attrib(gl::EVAL_BIT);
+            saved = gl::get_integers(gl::POLYGON_MODE);
+            gl::polygon_mode(gl::FRONT_AND_BACK, mode);
+        }
+        for &(iu, u0, u1) in &main.u.spans() {
+            for &(iv, v0, v1) in &main.v.spans() {
+                let patch = Patch { u: (u0, u1), v: (v0, v1) };
+                let pieces: Vec<(u32, usize, [usize; 2], Vec<Vec<Vec<f64>>>)> = surfaces
+                    .iter()
+                    .rev()
+                    .map(|s| {
+                        let (su, sv) = (span_of(&s.u, u0, u1).unwrap_or(iu), span_of(&s.v, v0, v1).unwrap_or(iv));
+                        (s.target, s.dims, [s.u.order, s.v.order], surface_piece(s, patch, su, sv))
+                    })
+                    .collect();
+                let vertex = surface_piece(main, patch, iu, iv);
+                let u_rows: Vec<Vec<&Vec<f64>>> =
+                    (0..main.v.order).map(|j| (0..main.u.order).map(|i| &vertex[i][j]).collect()).collect();
+                let v_rows: Vec<Vec<&Vec<f64>>> = vertex.iter().map(|col| col.iter().collect()).collect();
+                let grid = self.props.display_mode != OUTLINE_PATCH && trims.is_none();
+                let nu = self.segments(self.props.u_step, u1 - u0, &u_rows, grid);
+                let nv = self.segments(self.props.v_step, v1 - v0, &v_rows, grid);
+                if tessellator {
+                    self.tessellate_patch(&pieces, patch, nu, nv);
+                    continue;
+                }
+                for (target, dims, order, pts) in &pieces {
+                    let mut flat_pts = Vec::with_capacity(order[0] * order[1] * dims);
+                    for col in pts {
+                        for p in col {
+                            flat_pts.extend(p.iter().map(|&x| x as f32));
+                        }
+                    }
+                    let t = gl_target(*target);
+                    gl::map2(t, (u0, u1), order[1] * dims, order[0], (v0, v1), *dims, order[1], &flat_pts);
+                    gl::enable(t);
+                }
+                if self.props.display_mode == OUTLINE_PATCH {
+                    let edge = |rows: &[Vec<&Vec<f64>>], step, range| self.segments(step, range, rows, false);
+                    let left = edge(&v_rows[..1], self.props.v_step, v1 - v0);
+                    let top = edge(&u_rows[u_rows.len() - 1..], self.props.u_step, u1 - u0);
+                    let right = edge(&v_rows[v_rows.len() - 1..], self.props.v_step, v1 - v0);
+                    let bottom = edge(&u_rows[..1], self.props.u_step, u1 - u0);
+                    outline_edge((u0, v0), (u0, v1), left);
+                    outline_edge((u0, v1), (u1, v1), top);
+                    outline_edge((u1, v1), (u1, v0), right);
+                    outline_edge((u1, v0), (u0, v0), bottom);
+                } else if let Some(trims) = &trims {
+                    let (nu, nv) = (nu.max(1) * 2, nv.max(1) * 2);
+                    trim_cells(trims, patch, nu, nv, mode);
+                } else {
+                    gl::map_grid2(nu, u0 as f64, u1 as f64, nv, v1 as f64, v0 as f64);
+                    gl::eval_mesh2(mode, 0, nu, 0, nv);
+                }
+            }
+        }
+        if !tessellator {
+            gl::pop_attrib();
+            gl::polygon_mode(gl::FRONT, saved[0] as u32);
+            gl::polygon_mode(gl::BACK, saved[1] as u32);
+        }
+    }
+
+    /// GLU_NURBS_TESSELLATOR: the patch's grid as triangle strips of
+    /// evaluated points, through the callbacks (not compared with SGI).
+    #[allow(clippy::type_complexity)]
+    fn tessellate_patch(&self, pieces: &[(u32, usize, [usize; 2], Vec<Vec<Vec<f64>>>)], patch: Patch, nu: i32, nv: i32) {
+        let (nu, nv) = (nu.max(1), nv.max(1));
+        let at = |i: i32, j: i32| {
+            let (s, t) = (i as f64 / nu as f64, j as f64 / nv as f64);
+            let _ = patch;
+            pieces.iter().map(|(target, _, _, p)| (*target, eval_patch(p, s, t))).collect::<Vec<_>>()
+        };
+        for j in 0..nv {
+            self.cb_begin(0x0005);
+            for i in 0..=nu {
+                for (target, p) in at(i, j + 1).into_iter().chain(at(i, j)) {
+                    if is_vertex(target) {
+                        self.cb_vertex(&p);
+                    } else {
+                        self.cb_attribute(target, &p);
+                    }
+                }
+            }
+            self.cb_end();
+        }
+    }
+
+    fn cb_begin(&self, mode: u32) {
+        let c = &self.callbacks;
+        if let Some(f) = c.begin_data {
+            f(mode, c.user_data)
+        } else if let Some(f) = c.begin {
+            f(mode)
+        }
+    }
+    fn cb_end(&self) {
+        let c = &self.callbacks;
+        if let Some(f) = c.end_data {
+            f(c.user_data)
+        } else if let Some(f) = c.end {
+            f()
+        }
+    }
+    fn cb_vertex(&self, p: &[f64]) {
+        let v = homogeneous_to_3(p);
+        let c = &self.callbacks;
+        if let Some(f) = c.vertex_data {
+            f(v.as_ptr(), c.user_data)
+        } else if let Some(f) = c.vertex {
+            f(v.as_ptr())
+        }
+    }
+    fn cb_attribute(&self, target: u32, p: &[f64]) {
+        let mut v = [0.0f32; 4];
+        for (o, x) in v.iter_mut().zip(p) {
+            *o = *x as f32;
+        }
+        let c = &self.callbacks;
+        let (plain, data) = match target {
+            0x0D92 | 0x0DB2 => (c.normal, c.normal_data),
+            0x0D90 | 0x0DB0 => (c.color, c.color_data),
+            0x0D93..=0x0D96 | 0x0DB3..=0x0DB6 => (c.texture, c.texture_data),
+            _ => (None, None),
+        };
+        if let Some(f) = data {
+            f(v.as_ptr(), c.user_data)
+        } else if let Some(f) = plain {
+            f(v.as_ptr())
+        }
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Patch {
+    u: (f32, f32),
+    v: (f32, f32),
+}
+
+fn gl_target(target: u32) -> u32 {
+    target
+}
+
+fn homogeneous_to_3(p: &[f64]) -> [f32; 3] {
+    let w = if p.len() == 4 && p[3] != 0.0 { p[3] } else { 1.0 };
+    [(p[0] / w) as f32, (p[1] / w) as f32, (p.get(2).copied().unwrap_or(0.0) / w) as f32]
+}
+
+fn flat(pts: &[Vec<f64>]) -> Vec<f32> {
+    pts.iter().flat_map(|p| p.iter().map(|&x| x as f32)).collect()
+}
+
+/// The span of `basis` holding [a, b] (None: outside every span).
+fn span_of(basis: &Basis, a: f32, b: f32) -> Option<usize> {
+    let mid = 0.5 * (a as f64 + b as f64);
+    basis.spans().into_iter().find(|&(_, x, y)| (x as f64) <= mid && mid <= y as f64).map(|(i, _, _)| i)
+}
+
+fn curve_piece(c: &Curve, a: f32, b: f32, span: usize) -> Vec<Vec<f64>> {
+    let span = span_of(&c.basis, a, b).unwrap_or(span);
+    c.basis.bezier(span, a as f64, b as f64, c.dims, |k| c.points[k * c.dims..(k + 1) * c.dims].iter().map(|&x| x as f64).collect())
+}
+
+/// The Bézier points [i][j] (u index, v index) of surface `s` on the patch.
+fn surface_piece(s: &Surface, patch: Patch, su: usize, sv: usize) -> Vec<Vec<Vec<f64>>> {
+    let nv = s.v.points();
+    let d = s.dims;
+    // First along v for every u row of control points, then along u.
+    let rows: Vec<Vec<Vec<f64>>> = (0..s.u.points())
+        .map(|i| {
+            s.v.bezier(sv, patch.v.0 as f64, patch.v.1 as f64, d, |j| {
+                s.points[(i * nv + j) * d..(i * nv + j + 1) * d].iter().map(|&x| x as f64).collect()
+            })
+        })
+        .collect();
+    let ku = s.u.order;
+    let kv = s.v.order;
+    let mut out = vec![vec![Vec::new(); kv]; ku];
+    for j in 0..kv {
+        let col = s.u.bezier(su, patch.u.0 as f64, patch.u.1 as f64, d, |i| rows[i][j].clone());
+        for (i, p) in col.into_iter().enumerate() {
+            out[i][j] = p;
+        }
+    }
+    out
+}
+
+fn de_casteljau(pts: &[Vec<f64>], t: f64) -> Vec<f64> {
+    let mut d: Vec<Vec<f64>> = pts.to_vec();
+    for l in 1..d.len() {
+        for r in 0..d.len() - l {
+            for c in 0..d[r].len() {
+                d[r][c] = (1.0 - t) * d[r][c] + t * d[r + 1][c];
+            }
+        }
+    }
+    d.swap_remove(0)
+}
+
+fn eval_patch(p: &[Vec<Vec<f64>>], s: f64, t: f64) -> Vec<f64> {
+    let col: Vec<Vec<f64>> = p.iter().map(|row| de_casteljau(row, t)).collect();
+    de_casteljau(&col, s)
+}
+
+/// A GLU_OUTLINE_PATCH edge: a line strip of `n` segments by glEvalCoord2f.
+fn outline_edge(a: (f32, f32), b: (f32, f32), n: i32) {
+    let n = n.max(1);
+    gl::begin(gl::LINE_STRIP);
+    for i in 0..=n {
+        let t = i as f32 / n as f32;
+        let u = if i == n { b.0 } else { a.0 + (b.0 - a.0) * t };
+        let v = if i == n { b.1 } else { a.1 + (b.1 - a.1) * t };
+        gl::eval_coord2(u, v);
+    }
+    gl::end();
+}
+
+// ---- trimming ---------------------------------------------------------
+
+/// The trimming loops as closed polylines in the domain (NURBS trim curves
+/// sampled by the curve rule); None when there are none.
+fn trim_loops(nurbs: &Nurbs, loops: &[Vec<TrimPiece>]) -> Option<Vec<Vec<[f64; 2]>>> {
+    if loops.is_empty() {
+        return None;
+    }
+    let out: Vec<Vec<[f64; 2]>> = loops
+        .iter()
+        .map(|pieces| {
+            let mut poly: Vec<[f64; 2]> = Vec::new();
+            for piece in pieces {
+                let pts: Vec<[f64; 2]> = match piece {
+                    TrimPiece::Pwl(p) => p.clone(),
+                    TrimPiece::Curve(c) => {
+                        let mut v = Vec::new();
+                        for &(i, a, b) in &c.basis.spans() {
+                            let bez = curve_piece(c, a, b, i);
+                            // Trim curves live in the domain: sample them densely
+                            // (their pixel size is unknown until mapped).
+                            let n = nurbs.segments(nurbs.props.u_step, b - a, &[bez.iter().collect()], false).clamp(8, 256);
+                            for s in 0..=n {
+                                let p = de_casteljau(&bez, s as f64 / n as f64);
+                                let w = if c.dims == 3 && p[2] != 0.0 { p[2] } else { 1.0 };
+                                v.push([p[0] / w, p[1] / w]);
+                            }
+                        }
+                        v
+                    }
+                };
+                for p in pts {
+                    if poly.last() != Some(&p) {
+                        poly.push(p);
+                    }
+                }
+            }
+            if poly.len() > 1 && poly.first() == poly.last() {
+                poly.pop();
+            }
+            poly
+        })
+        .filter(|p| p.len() >= 3)
+        .collect();
+    Some(out)
+}
+
+/// A trimmed patch, our own way (SGI's triangulation is not reproduced):
+/// the domain is cut into `nu` × `nv` cells; a cell no trim edge crosses is
+/// drawn whole if its centre is inside (nonzero winding of the loops: outer
+/// loops counter-clockwise, holes clockwise, as GLU asks), and a crossed
+/// cell is intersected with the loops by the polygon tessellator (the cell
+/// as one more contour, winding ≥ 2). Everything is drawn as triangles of
+/// glEvalCoord2f, so GL evaluates every map at the same points.
+fn trim_cells(loops: &[Vec<[f64; 2]>], patch: Patch, nu: i32, nv: i32, mode: u32) {
+    let (u0, u1) = (patch.u.0 as f64, patch.u.1 as f64);
+    let (v0, v1) = (patch.v.0 as f64, patch.v.1 as f64);
+    let edges: Vec<([f64; 2], [f64; 2])> =
+        loops.iter().flat_map(|l| (0..l.len()).map(move |i| (l[i], l[(i + 1) % l.len()]))).collect();
+    let winding = |p: [f64; 2]| {
+        let mut w = 0;
+        for &(a, b) in &edges {
+            if (a[1] <= p[1]) != (b[1] <= p[1]) {
+                let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+                if x > p[0] {
+                    w += if b[1] > a[1] { 1 } else { -1 };
+                }
+            }
+        }
+        w
+    };
+    let mut tris: Vec<[[f64; 2]; 3]> = Vec::new();
+    let mut cut: Vec<[[f64; 2]; 4]> = Vec::new();
+    for j in 0..nv {
+        for i in 0..nu {
+            let (a, b) = (u0 + (u1 - u0) * i as f64 / nu as f64, u0 + (u1 - u0) * (i + 1) as f64 / nu as f64);
+            let (c, d) = (v0 + (v1 - v0) * j as f64 / nv as f64, v0 + (v1 - v0) * (j + 1) as f64 / nv as f64);
+            let crossed = edges.iter().any(|&(p, q)| {
+                p[0].min(q[0]) <= b && p[0].max(q[0]) >= a && p[1].min(q[1]) <= d && p[1].max(q[1]) >= c
+            });
+            if crossed {
+                cut.push([[a, c], [b, c], [b, d], [a, d]]);
+            } else if winding([0.5 * (a + b), 0.5 * (c + d)]) != 0 {
+                tris.push([[a, c], [b, c], [b, d]]);
+                tris.push([[a, c], [b, d], [a, d]]);
+            }
+        }
+    }
+    for cell in &cut {
+        tris.extend(clip_cell(loops, cell));
+    }
+    if mode == gl::LINE {
+        for t in &tris {
+            gl::begin(0x0002); // GL_LINE_LOOP
+            t.iter().for_each(|p| gl::eval_coord2(p[0] as f32, p[1] as f32));
+            gl::end();
+        }
+    } else if !tris.is_empty() {
+        gl::begin(gl::TRIANGLES);
+        tris.iter().flatten().for_each(|p| gl::eval_coord2(p[0] as f32, p[1] as f32));
+        gl::end();
+    }
+}
+
+/// The triangles of `cell` ∩ (the region the loops enclose).
+fn clip_cell(loops: &[Vec<[f64; 2]>], cell: &[[f64; 2]]) -> Vec<[[f64; 2]; 3]> {
+    struct Out {
+        verts: Vec<[f64; 2]>,
+        current: Vec<usize>,
+        mode: u32,
+        tris: Vec<[[f64; 2]; 3]>,
+    }
+    impl tess::Callbacks for Out {
+        fn begin(&mut self, mode: u32, _: usize) {
+            self.mode = mode;
+            self.current.clear();
+        }
+        fn vertex(&mut self, data: usize, _: usize) {
+            self.current.push(data);
+        }
+        fn end(&mut self, _: usize) {
+            let v = |k: usize| self.verts[self.current[k]];
+            let n = self.current.len();
+            match self.mode {
+                0x0004 => (0..n / 3).for_each(|t| self.tris.push([v(3 * t), v(3 * t + 1), v(3 * t + 2)])),
+                0x0005 => (2..n).for_each(|k| {
+                    self.tris.push(if k % 2 == 0 { [v(k - 2), v(k - 1), v(k)] } else { [v(k - 1), v(k - 2), v(k)] })
+                }),
+                0x0006 => (2..n).for_each(|k| self.tris.push([v(0), v(k - 1), v(k)])),
+                _ => {}
+            }
+        }
+        fn edge_flag(&mut self, _: bool, _: usize) {}
+        fn error(&mut self, _: u32, _: usize) {}
+        fn combine(&mut self, coords: [f64; 3], _: [usize; 4], _: [f32; 4], _: usize) -> usize {
+            self.verts.push([coords[0], coords[1]]);
+            self.verts.len() - 1
+        }
+    }
+    let mut t = tess::Tess::default();
+    let mut errors = tess::Errors::default();
+    let mut out = Out { verts: Vec::new(), current: Vec::new(), mode: 0, tris: Vec::new() };
+    t.set_property(100140, 100134.0, &mut errors); // winding ABS_GEQ_TWO
+    t.normal = [0.0, 0.0, 1.0];
+    t.begin_polygon(0, &mut errors);
+    for contour in loops.iter().map(|l| l.as_slice()).chain(std::iter::once(cell)) {
+        t.begin_contour(&mut errors);
+        for p in contour {
+            out.verts.push(*p);
+            t.vertex([p[0], p[1], 0.0], out.verts.len() - 1, &mut errors);
+        }
+        t.end_contour(&mut errors);
+    }
+    t.end_polygon(&mut errors).run(&mut out);
+    out.tris
+}
