@@ -312,7 +312,6 @@ impl Nurbs {
             AUTO_LOAD_MATRIX => p.auto_load = value != 0.0,
             CULLING => p.culling = value != 0.0,
             PARAMETRIC_TOLERANCE => p.parametric_tolerance = value,
-            SAMPLING_TOLERANCE if value < 0.0 => self.error(INVALID_VALUE),
             SAMPLING_TOLERANCE => p.sampling_tolerance = value,
             DISPLAY_MODE => match value as u32 {
                 m @ (FILL | OUTLINE_POLYGON | OUTLINE_PATCH) if value == m as f32 => p.display_mode = m,
@@ -408,6 +407,8 @@ impl Nurbs {
 
     pub fn end_curve(&mut self) {
         match std::mem::replace(&mut self.state, State::Idle) {
+            // SGI reports an empty curve as NURBS error 9.
+            State::Curve { curves } if curves.is_empty() => self.error(nurbs_error(9)),
             State::Curve { curves } => self.draw_curves(&curves),
             other => {
                 self.state = other;
@@ -528,9 +529,10 @@ impl Nurbs {
     /// Segments along one direction of a piece whose parameter range is `range`.
     fn segments(&self, step: f32, range: f32, rows: &[Vec<&Vec<f64>>], grid: bool) -> i32 {
         if self.props.sampling_method == DOMAIN_DISTANCE {
-            let n = (step * range).floor();
-            let n = if n.is_finite() { n.min(1.0e6) as i32 } else { 1 };
-            return if grid { n.max(1) } else { n + 1 };
+            let x = step * range;
+            let x = if x.is_finite() { x.min(1.0e6) } else { 1.0 };
+            // Grids: whole cells; curves and edges: rounded, plus one.
+            return if grid { (x.floor() as i32).max(1) } else { (x + 0.5).floor() as i32 + 1 };
         }
         let b = self.bound(rows).min(1.0e6).ceil().max(1.0) as i32;
         if grid { 2 * b } else { b }
@@ -790,13 +792,31 @@ fn eval_patch(p: &[Vec<Vec<f64>>], s: f64, t: f64) -> Vec<f64> {
 }
 
 /// A GLU_OUTLINE_PATCH edge: a line strip of `n` segments by glEvalCoord2f.
+/// The parameters are summed step by step from the lower end of the range
+/// (SGI's rounding), whichever way the edge runs.
 fn outline_edge(a: (f32, f32), b: (f32, f32), n: i32) {
     let n = n.max(1);
+    let steps = |x: f32, y: f32| -> Vec<f32> {
+        if x == y {
+            return vec![x; n as usize + 1];
+        }
+        let (lo, hi) = (x.min(y), x.max(y));
+        let du = (hi - lo) / n as f32;
+        let mut t = Vec::with_capacity(n as usize + 1);
+        let mut u = lo;
+        for _ in 0..n {
+            t.push(u);
+            u += du;
+        }
+        t.push(hi);
+        if x > y {
+            t.reverse();
+        }
+        t
+    };
+    let (us, vs) = (steps(a.0, b.0), steps(a.1, b.1));
     gl::begin(gl::LINE_STRIP);
-    for i in 0..=n {
-        let t = i as f32 / n as f32;
-        let u = if i == n { b.0 } else { a.0 + (b.0 - a.0) * t };
-        let v = if i == n { b.1 } else { a.1 + (b.1 - a.1) * t };
+    for (u, v) in us.into_iter().zip(vs) {
         gl::eval_coord2(u, v);
     }
     gl::end();

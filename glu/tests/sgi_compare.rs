@@ -272,3 +272,14 @@ fn tessellated_regions_match_sgi() {
     assert!(compared > 500_000 && covered > 50_000, "only {compared} samples compared, {covered} covered");
     assert!(loops > 200, "only {loops} boundary loops");
 }
+
+/// NURBS: the property defaults, errors on fresh renderers (each surface or
+/// curve call sequence SGI rejects or accepts), and untrimmed surfaces under
+/// GLU_DOMAIN_DISTANCE — single and multi-piece B-splines, the three display
+/// modes, rational surfaces, normal/colour/texture maps alongside the vertex
+/// map, and a curve with a colour map: every glMap2f control point, grid and
+/// glEvalCoord2f the same bits.
+#[test]
+fn nurbs_domain_distance_and_errors_match_sgi() {
+    compare("nurbs");
+}

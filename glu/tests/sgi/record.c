@@ -1132,6 +1132,113 @@ static void scenario_nurbs_explore3(void)
     n_delete(nb);
 }
 
+/* Untrimmed surfaces and curves under GLU_DOMAIN_DISTANCE, the property
+ * defaults and errors, each error case on a fresh renderer. */
+static void scenario_nurbs(void)
+{
+    nurbs_syms();
+    surface_view(500, 500);
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLfloat k2[8] = {0, 0, 0, 0, 2, 2, 2, 2};
+    GLfloat km[9] = {0, 0, 0, 0, 0.5, 1, 1, 1, 1};
+    static GLfloat cp5[7][5][3];
+    for (int u = 0; u < 7; u++) for (int v = 0; v < 5; v++) {
+        cp5[u][v][0] = u * 0.7f - 1.3f; cp5[u][v][1] = v * 0.6f - 1.1f; cp5[u][v][2] = (float)((u * 7 + v * 3) % 5) * 0.3f - 0.5f;
+    }
+    static GLfloat cp4[4][4][4];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) for (int k = 0; k < 4; k++)
+        cp4[u][v][k] = k == 3 ? 1.0f + 0.25f * ((u + v) % 3) : surface_cp[u][v][k % 3] * 0.5f;
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    static const GLenum props[] = {GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_TOLERANCE,
+        GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, 12345};
+    for (size_t i = 0; i < sizeof props / sizeof *props; i++) {
+        GLfloat v = -7;
+        n_get(nb, props[i], &v);
+        printf("get %d = %g\n", props[i], v);
+    }
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    float steps[] = {1, 2.5, 3.7, 4, 6};
+    for (int i = 0; i < 5; i++) {
+        n_property(nb, GLU_U_STEP, steps[i]);
+        n_property(nb, GLU_V_STEP, steps[(i + 1) % 5]);
+        printf("== steps %g %g\n", steps[i], steps[(i + 1) % 5]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, k2, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        printf("== multi patch, order 4 x 3\n");
+        n_begin_surface(nb);
+        n_surface(nb, 9, km, 8, knots, 15, 3, &cp5[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+    }
+    for (int m = 0; m < 3; m++) {
+        static const GLenum modes[] = {GLU_FILL, GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH};
+        printf("== display mode %d\n", modes[m]);
+        n_property(nb, GLU_DISPLAY_MODE, modes[m]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, k2, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_VERTEX_4);
+        n_end_surface(nb);
+    }
+    n_property(nb, GLU_DISPLAY_MODE, GLU_FILL);
+    printf("== normal texture color vertex4\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_TEXTURE_COORD_2);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_NORMAL);
+    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_VERTEX_4);
+    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_COLOR_4);
+    n_end_surface(nb);
+    printf("== vertex then normal\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_NORMAL);
+    n_end_surface(nb);
+    printf("== curve with colour\n");
+    n_begin_curve(nb);
+    n_curve(nb, 8, knots, 4, &cp4[0][0][0], 4, GL_MAP1_COLOR_4);
+    n_curve(nb, 8, knots, 4, &cp4[0][0][0], 4, GL_MAP1_VERTEX_4);
+    n_end_curve(nb);
+    n_delete(nb);
+
+    /* Errors, each on a fresh renderer. */
+    GLfloat k9[18] = {0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,1,1};
+    GLfloat kd[8] = {0, 0, 0, 0, 1, 0.5, 1, 1};
+    GLfloat ke[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    GLfloat kmul[9] = {0, 0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat cp9[9 * 9 * 3];
+    for (int c = 0; c < 16; c++) {
+        nb = n_new();
+        n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+        n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+        n_property(nb, GLU_U_STEP, 2);
+        n_property(nb, GLU_V_STEP, 2);
+        printf("== error case %d\n", c);
+        GLfloat *cp = &surface_cp[0][0][0];
+        switch (c) {
+        case 0: n_end_surface(nb); break;
+        case 1: n_end_curve(nb); break;
+        case 2: n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); break;
+        case 3: n_curve(nb, 8, knots, 3, cp, 4, GL_MAP1_VERTEX_3); break;
+        case 4: n_begin_surface(nb); n_surface(nb, 18, k9, 18, k9, 27, 3, cp9, 9, 9, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 5: n_begin_surface(nb); n_surface(nb, 2, knots, 2, knots, 3, 3, cp9, 1, 1, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 6: n_begin_surface(nb); n_surface(nb, 5, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 7: n_begin_surface(nb); n_surface(nb, 8, kd, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 8: n_begin_surface(nb); n_surface(nb, 8, ke, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 9: n_begin_surface(nb); n_surface(nb, 9, kmul, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 10: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, 12345); n_end_surface(nb); break;
+        case 11: n_begin_curve(nb); n_curve(nb, 18, k9, 3, cp9, 9, GL_MAP1_VERTEX_3); n_end_curve(nb); break;
+        case 12: n_begin_curve(nb); n_curve(nb, 5, knots, 3, cp, 4, GL_MAP1_VERTEX_3); n_end_curve(nb); break;
+        case 13: n_property(nb, 12345, 1); break;
+        case 14: n_property(nb, GLU_SAMPLING_TOLERANCE, -1); break;
+        case 15: n_property(nb, GLU_NURBS_MODE, 7); break;
+        }
+        n_delete(nb);
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -1151,6 +1258,7 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "nurbs_explore")) scenario_nurbs_explore();
     else if (!strcmp(s, "nurbs_explore2")) scenario_nurbs_explore2();
     else if (!strcmp(s, "nurbs_explore3")) scenario_nurbs_explore3();
+    else if (!strcmp(s, "nurbs")) scenario_nurbs();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
