@@ -526,16 +526,25 @@ impl Nurbs {
         if tol > 0.0 { (order - 1) as f64 * max / tol } else { 1.0e6 }
     }
 
-    /// Segments along one direction of a piece whose parameter range is `range`.
-    fn segments(&self, step: f32, range: f32, rows: &[Vec<&Vec<f64>>], grid: bool) -> i32 {
+    /// Segments along one direction of a piece whose parameter range is
+    /// `range`: grid cells across u or v, or the segments of a curve or a
+    /// patch edge (measured: see the module doc).
+    fn segments(&self, step: f32, range: f32, rows: &[Vec<&Vec<f64>>], kind: Count) -> i32 {
         if self.props.sampling_method == DOMAIN_DISTANCE {
             let x = step * range;
             let x = if x.is_finite() { x.min(1.0e6) } else { 1.0 };
             // Grids: whole cells; curves and edges: rounded, plus one.
-            return if grid { (x.floor() as i32).max(1) } else { (x + 0.5).floor() as i32 + 1 };
+            return match kind {
+                Count::Line => (x + 0.5).floor() as i32 + 1,
+                _ => (x.floor() as i32).max(1),
+            };
         }
-        let b = self.bound(rows).min(1.0e6).ceil().max(1.0) as i32;
-        if grid { 2 * b } else { b }
+        let b = self.bound(rows).min(1.0e6);
+        match kind {
+            Count::Line => (b.floor() as i32 + 1).max(2),
+            Count::GridU => (2.0 * b).floor() as i32 + 2,
+            Count::GridV => (2.0 * b).floor() as i32 + 1,
+        }
     }
 
     // ---- curves --------------------------------------------------------
@@ -553,17 +562,31 @@ impl Nurbs {
                 gl::enable(gl_target(c.target));
             }
             let pts = curve_piece(main, a, b, i);
-            let n = self.segments(self.props.u_step, b - a, &[pts.iter().collect()], false);
-            gl::map_grid1(n, a, b);
-            gl::eval_mesh1(gl::LINE, 0, n);
+            self.curve_grids(&pts, a, b, 0);
         }
         gl::pop_attrib();
+    }
+
+    /// One curve piece's grids: under the path-length methods SGI halves a
+    /// piece while its bound exceeds GLU_U_STEP (six times at most).
+    fn curve_grids(&self, pts: &[Vec<f64>], a: f32, b: f32, depth: u32) {
+        let path = self.props.sampling_method != DOMAIN_DISTANCE;
+        if path && depth < 6 && self.bound(&[pts.iter().collect()]) > self.props.u_step as f64 {
+            let (lo, hi) = split_bezier(pts);
+            let m = 0.5 * (a + b);
+            self.curve_grids(&lo, a, m, depth + 1);
+            self.curve_grids(&hi, m, b, depth + 1);
+            return;
+        }
+        let n = self.segments(self.props.u_step, b - a, &[pts.iter().collect()], Count::Line);
+        gl::map_grid1(n, a, b);
+        gl::eval_mesh1(gl::LINE, 0, n);
     }
 
     fn tessellate_curve(&self, curves: &[Curve], main: &Curve) {
         for &(i, a, b) in &main.basis.spans() {
             let pts = curve_piece(main, a, b, i);
-            let n = self.segments(self.props.u_step, b - a, &[pts.iter().collect()], false).max(1);
+            let n = self.segments(self.props.u_step, b - a, &[pts.iter().collect()], Count::Line).max(1);
             let others: Vec<(u32, Vec<Vec<f64>>)> =
                 curves.iter().filter(|c| !is_vertex(c.target)).map(|c| (c.target, curve_piece(c, a, b, i))).collect();
             self.cb_begin(gl::LINE_STRIP);
@@ -603,12 +626,10 @@ impl Nurbs {
                     })
                     .collect();
                 let vertex = surface_piece(main, patch, iu, iv);
-                let u_rows: Vec<Vec<&Vec<f64>>> =
-                    (0..main.v.order).map(|j| (0..main.u.order).map(|i| &vertex[i][j]).collect()).collect();
-                let v_rows: Vec<Vec<&Vec<f64>>> = vertex.iter().map(|col| col.iter().collect()).collect();
-                let grid = self.props.display_mode != OUTLINE_PATCH && trims.is_none();
-                let nu = self.segments(self.props.u_step, u1 - u0, &u_rows, grid);
-                let nv = self.segments(self.props.v_step, v1 - v0, &v_rows, grid);
+                let (u_rows, v_rows) = rows(&vertex);
+                let grid = if self.props.display_mode != OUTLINE_PATCH && trims.is_none() { (Count::GridU, Count::GridV) } else { (Count::Line, Count::Line) };
+                let nu = self.segments(self.props.u_step, u1 - u0, &u_rows, grid.0);
+                let nv = self.segments(self.props.v_step, v1 - v0, &v_rows, grid.1);
                 if tessellator {
                     self.tessellate_patch(&pieces, patch, nu, nv);
                     continue;
@@ -625,7 +646,7 @@ impl Nurbs {
                     gl::enable(t);
                 }
                 if self.props.display_mode == OUTLINE_PATCH {
-                    let edge = |rows: &[Vec<&Vec<f64>>], step, range| self.segments(step, range, rows, false);
+                    let edge = |rows: &[Vec<&Vec<f64>>], step, range| self.segments(step, range, rows, Count::Line);
                     let left = edge(&v_rows[..1], self.props.v_step, v1 - v0);
                     let top = edge(&u_rows[u_rows.len() - 1..], self.props.u_step, u1 - u0);
                     let right = edge(&v_rows[v_rows.len() - 1..], self.props.v_step, v1 - v0);
@@ -637,9 +658,11 @@ impl Nurbs {
                 } else if let Some(trims) = &trims {
                     let (nu, nv) = (nu.max(1) * 2, nv.max(1) * 2);
                     trim_cells(trims, patch, nu, nv, mode);
-                } else {
+                } else if self.props.sampling_method == DOMAIN_DISTANCE {
                     gl::map_grid2(nu, u0 as f64, u1 as f64, nv, v1 as f64, v0 as f64);
                     gl::eval_mesh2(mode, 0, nu, 0, nv);
+                } else {
+                    self.path_patch(&vertex, patch, mode, 0);
                 }
             }
         }
@@ -648,6 +671,59 @@ impl Nurbs {
             gl::polygon_mode(gl::FRONT, saved[0] as u32);
             gl::polygon_mode(gl::BACK, saved[1] as u32);
         }
+    }
+
+    /// A surface piece (or part of one) under the path-length methods, as
+    /// SGI draws it: a grid inset by one cell, evaluated by glEvalMesh2, and
+    /// each of the four edges, sampled at its own rate, zipped to the grid's
+    /// outer row or column with triangle fans. A part whose u grid would
+    /// exceed GLU_U_STEP cells is quartered first (SGI's rule for views
+    /// without perspective; with perspective SGI halves in one direction
+    /// only, a rule not worked out yet).
+    fn path_patch(&self, pts: &[Vec<Vec<f64>>], patch: Patch, mode: u32, depth: u32) {
+        let (u_rows, v_rows) = rows(pts);
+        let (u0, u1) = patch.u;
+        let (v0, v1) = patch.v;
+        let nu = self.segments(self.props.u_step, u1 - u0, &u_rows, Count::GridU);
+        let nv = self.segments(self.props.v_step, v1 - v0, &v_rows, Count::GridV);
+        if depth < 6 && nu as f32 > self.props.u_step {
+            let (um, vm) = (0.5 * (u0 + u1), 0.5 * (v0 + v1));
+            let (lo, hi) = split_patch_u(pts);
+            let quarters = [split_patch_v(&lo), split_patch_v(&hi)];
+            let parts = [
+                (&quarters[0].0, (u0, um), (v0, vm)),
+                (&quarters[1].0, (um, u1), (v0, vm)),
+                (&quarters[0].1, (u0, um), (vm, v1)),
+                (&quarters[1].1, (um, u1), (vm, v1)),
+            ];
+            for (p, u, v) in parts {
+                self.path_patch(p, Patch { u, v }, mode, depth + 1);
+            }
+            return;
+        }
+        let edge = |rows: &[Vec<&Vec<f64>>], range| self.segments(self.props.u_step, range, rows, Count::Line);
+        let top = steps(u0, u1, edge(&u_rows[u_rows.len() - 1..], u1 - u0));
+        let bottom = steps(u0, u1, edge(&u_rows[..1], u1 - u0));
+        let left = steps(v0, v1, edge(&v_rows[..1], v1 - v0));
+        let right = steps(v0, v1, edge(&v_rows[v_rows.len() - 1..], v1 - v0));
+        let gu = steps(u0, u1, nu);
+        let gv = steps(v0, v1, nv);
+        if gu.len() < 3 || gv.len() < 3 {
+            // No inner grid row or column: not SGI's drawing (it has a path of
+            // its own for pieces smaller than the tolerance).
+            gl::map_grid2(nu, u0 as f64, u1 as f64, nv, v1 as f64, v0 as f64);
+            gl::eval_mesh2(mode, 0, nu, 0, nv);
+            return;
+        }
+        let (inner_u, inner_v) = (&gu[1..gu.len() - 1], &gv[1..gv.len() - 1]);
+        let (g_top, g_bottom) = (gv[gv.len() - 2], gv[1]);
+        let (g_left, g_right) = (gu[1], gu[gu.len() - 2]);
+        zip_edge(&top, inner_u, |s| (s, v1), |s| (s, g_top), false);
+        zip_edge(&bottom, inner_u, |s| (s, v0), |s| (s, g_bottom), true);
+        zip_edge(&left, inner_v, |s| (u0, s), |s| (g_left, s), false);
+        zip_edge(&right, inner_v, |s| (u1, s), |s| (g_right, s), true);
+        gl::map_grid2(nu - 2, gu[1] as f64, gu[gu.len() - 2] as f64, nv - 2, gv[gv.len() - 2] as f64, gv[1] as f64);
+        gl::eval_mesh2(mode, 0, nu - 2, 0, nv - 2);
     }
 
     /// GLU_NURBS_TESSELLATOR: the patch's grid as triangle strips of
@@ -718,6 +794,13 @@ impl Nurbs {
             f(v.as_ptr())
         }
     }
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Count {
+    GridU,
+    GridV,
+    Line,
 }
 
 #[derive(Clone, Copy)]
@@ -822,6 +905,98 @@ fn outline_edge(a: (f32, f32), b: (f32, f32), n: i32) {
     gl::end();
 }
 
+/// The control rows of a Bézier patch: along u (one per v index) and along v.
+#[allow(clippy::type_complexity)]
+fn rows(pts: &[Vec<Vec<f64>>]) -> (Vec<Vec<&Vec<f64>>>, Vec<Vec<&Vec<f64>>>) {
+    let (ku, kv) = (pts.len(), pts[0].len());
+    let u_rows = (0..kv).map(|j| (0..ku).map(|i| &pts[i][j]).collect()).collect();
+    let v_rows = pts.iter().map(|col| col.iter().collect()).collect();
+    (u_rows, v_rows)
+}
+
+/// A Bézier curve's halves (de Casteljau at ½).
+fn split_bezier(pts: &[Vec<f64>]) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    let mut lo = Vec::with_capacity(pts.len());
+    let mut hi = Vec::with_capacity(pts.len());
+    let mut d: Vec<Vec<f64>> = pts.to_vec();
+    while !d.is_empty() {
+        lo.push(d[0].clone());
+        hi.push(d[d.len() - 1].clone());
+        d = d.windows(2).map(|w| w[0].iter().zip(&w[1]).map(|(a, b)| 0.5 * (a + b)).collect()).collect();
+    }
+    hi.reverse();
+    (lo, hi)
+}
+
+#[allow(clippy::type_complexity)]
+fn split_patch_u(pts: &[Vec<Vec<f64>>]) -> (Vec<Vec<Vec<f64>>>, Vec<Vec<Vec<f64>>>) {
+    let (ku, kv) = (pts.len(), pts[0].len());
+    let mut lo = vec![vec![Vec::new(); kv]; ku];
+    let mut hi = lo.clone();
+    for j in 0..kv {
+        let col: Vec<Vec<f64>> = (0..ku).map(|i| pts[i][j].clone()).collect();
+        let (a, b) = split_bezier(&col);
+        for i in 0..ku {
+            lo[i][j] = a[i].clone();
+            hi[i][j] = b[i].clone();
+        }
+    }
+    (lo, hi)
+}
+
+#[allow(clippy::type_complexity)]
+fn split_patch_v(pts: &[Vec<Vec<f64>>]) -> (Vec<Vec<Vec<f64>>>, Vec<Vec<Vec<f64>>>) {
+    pts.iter().map(|row| split_bezier(row)).unzip()
+}
+
+/// `n` steps from `lo` to `hi` as SGI counts them: the step added up in
+/// floats, the last point exactly `hi`.
+fn steps(lo: f32, hi: f32, n: i32) -> Vec<f32> {
+    let n = n.max(1);
+    let du = (hi - lo) / n as f32;
+    let mut out = Vec::with_capacity(n as usize + 1);
+    let mut u = lo;
+    for _ in 0..n {
+        out.push(u);
+        u += du;
+    }
+    out.push(hi);
+    out
+}
+
+/// Zips an edge's samples `edge` (parameters along it, both ends included)
+/// to the inner grid's parallel row `grid` with triangle fans: each edge
+/// sample fans over the previous one and the grid points before it, and a
+/// triangle centred on the next grid point closes the gap. `reversed`
+/// lists each fan's rim backwards (the bottom and right edges, so every
+/// triangle keeps SGI's orientation).
+fn zip_edge(edge: &[f32], grid: &[f32], on_edge: impl Fn(f32) -> (f32, f32), on_grid: impl Fn(f32) -> (f32, f32), reversed: bool) {
+    let fan = |centre: (f32, f32), rim: &mut Vec<(f32, f32)>| {
+        if reversed {
+            rim.reverse();
+        }
+        gl::begin(gl::TRIANGLE_FAN);
+        gl::eval_coord2(centre.0, centre.1);
+        for p in rim.iter() {
+            gl::eval_coord2(p.0, p.1);
+        }
+        gl::end();
+    };
+    let n = edge.len() - 1;
+    let mut j = 0;
+    for k in 1..=n {
+        let mut rim = vec![on_edge(edge[k - 1])];
+        while j < grid.len() && (k == n || grid[j] < edge[k]) {
+            rim.push(on_grid(grid[j]));
+            j += 1;
+        }
+        fan(on_edge(edge[k]), &mut rim);
+        if k < n && j < grid.len() && j > 0 {
+            fan(on_grid(grid[j]), &mut vec![on_edge(edge[k]), on_grid(grid[j - 1])]);
+        }
+    }
+}
+
 // ---- trimming ---------------------------------------------------------
 
 /// The trimming loops as closed polylines in the domain (NURBS trim curves
@@ -843,7 +1018,7 @@ fn trim_loops(nurbs: &Nurbs, loops: &[Vec<TrimPiece>]) -> Option<Vec<Vec<[f64; 2
                             let bez = curve_piece(c, a, b, i);
                             // Trim curves live in the domain: sample them densely
                             // (their pixel size is unknown until mapped).
-                            let n = nurbs.segments(nurbs.props.u_step, b - a, &[bez.iter().collect()], false).clamp(8, 256);
+                            let n = nurbs.segments(nurbs.props.u_step, b - a, &[bez.iter().collect()], Count::Line).clamp(8, 256);
                             for s in 0..=n {
                                 let p = de_casteljau(&bez, s as f64 / n as f64);
                                 let w = if c.dims == 3 && p[2] != 0.0 { p[2] } else { 1.0 };

@@ -1239,6 +1239,203 @@ static void scenario_nurbs(void)
     }
 }
 
+/* GLU_PATH_LENGTH (the default): the Red Book surface.c scene at several
+ * tolerances and window sizes, a two-piece surface, and curves of orders 2
+ * to 6. */
+static void scenario_nurbs_path(void)
+{
+    nurbs_syms();
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLfloat km[9] = {0, 0, 0, 0, 0.5, 1, 1, 1, 1};
+    static GLfloat cp5[7][5][3];
+    for (int u = 0; u < 7; u++) for (int v = 0; v < 5; v++) {
+        cp5[u][v][0] = u * 0.7f - 1.3f; cp5[u][v][1] = v * 0.6f - 1.1f; cp5[u][v][2] = (float)((u * 7 + v * 3) % 5) * 0.3f - 0.5f;
+    }
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    static const float tols[] = {25, 50, 10, 80};
+    static const int sizes[][2] = {{500, 500}, {300, 200}};
+    for (int t = 0; t < 4; t++)
+        for (int z = 0; z < 2; z++) {
+            surface_view(sizes[z][0], sizes[z][1]);
+            n_property(nb, GLU_SAMPLING_TOLERANCE, tols[t]);
+            printf("== surface.c tolerance %g view %dx%d\n", tols[t], sizes[z][0], sizes[z][1]);
+            n_begin_surface(nb);
+            n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+            n_end_surface(nb);
+            printf("== two pieces\n");
+            n_begin_surface(nb);
+            n_surface(nb, 9, km, 8, knots, 15, 3, &cp5[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+            n_end_surface(nb);
+            for (int order = 2; order <= 6; order++) {
+                GLfloat kk[12];
+                for (int i = 0; i < 2 * order; i++) kk[i] = i < order ? 0 : 1;
+                printf("== curve order %d\n", order);
+                n_begin_curve(nb);
+                n_curve(nb, 2 * order, kk, 3, &cp5[0][0][0], order, GL_MAP1_VERTEX_3);
+                n_end_curve(nb);
+            }
+        }
+    n_delete(nb);
+}
+
+static void scenario_nurbs_explore4(void)
+{
+    nurbs_syms();
+    surface_points();
+    surface_view(500, 500);
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    float us[] = {100, 7, 3, 1, 0.5};
+    for (int i = 0; i < 5; i++) for (int j = 0; j < 3; j++) {
+        GLUnurbs *nb = n_new();
+        float tol[] = {10, 25, 50};
+        n_property(nb, GLU_SAMPLING_TOLERANCE, tol[j]);
+        n_property(nb, GLU_U_STEP, us[i]);
+        printf("== u_step %g tol %g\n", us[i], tol[j]);
+        n_begin_curve(nb);
+        n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+        n_delete(nb);
+    }
+    for (int i = 0; i < 5; i++) {
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 10);
+        n_property(nb, GLU_V_STEP, us[i]);
+        printf("== v_step %g tol 10\n", us[i]);
+        n_begin_curve(nb);
+        n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+        n_delete(nb);
+    }
+}
+
+static void ortho_view(int w, int h, float scale)
+{
+    gl_viewport[0] = 0; gl_viewport[1] = 0; gl_viewport[2] = w; gl_viewport[3] = h;
+    GLfloat p[16] = {scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, -0.1f, 0, 0, 0, 0, 1};
+    memcpy(gl_projection, p, sizeof p);
+    GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    memcpy(gl_modelview, m, sizeof m);
+}
+
+static void scenario_nurbs_explore5(void)
+{
+    nurbs_syms();
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    float scales[] = {0.25f, 0.1f, 0.05f, 0.37f};
+    for (int i = 0; i < 4; i++) for (int t = 0; t < 3; t++) {
+        ortho_view(500, 400, scales[i]);
+        GLUnurbs *nb = n_new();
+        float tol[] = {25, 10, 50};
+        n_property(nb, GLU_SAMPLING_TOLERANCE, tol[t]);
+        printf("== ortho scale %g tol %g\n", scales[i], tol[t]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
+}
+
+static void scenario_nurbs_explore6(void)
+{
+    nurbs_syms();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat flat[4][4][3], tr[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+        tr[u][v][0] = 2.0f * (v - 1.5f); tr[u][v][1] = 2.0f * (u - 1.5f); tr[u][v][2] = 0;
+    }
+    float scales[] = {0.25f, 0.1f, 0.3f};
+    int sizes[][2] = {{500, 400}, {500, 500}};
+    for (int z = 0; z < 2; z++) for (int i = 0; i < 3; i++) for (int k = 0; k < 2; k++) {
+        ortho_view(sizes[z][0], sizes[z][1], scales[i]);
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
+        printf("== %s view %dx%d scale %g\n", k ? "transposed" : "flat", sizes[z][0], sizes[z][1], scales[i]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, k ? &tr[0][0][0] : &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
+}
+
+static void scenario_nurbs_sweep(void)
+{
+    nurbs_syms();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat flat[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+    }
+    for (int i = 1; i <= 160; i++) {
+        float scale = i / 480.0f; /* b = 60 * scale = i / 8 */
+        ortho_view(500, 500, scale);
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
+        printf("== b %g\n", i / 8.0);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
+}
+
+static void scenario_nurbs_split(void)
+{
+    nurbs_syms();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat flat[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+    }
+    static const float bs[] = {20, 40, 45, 48, 49.5, 50.5, 52, 60, 80, 110};
+    for (int i = 0; i < 10; i++) for (int j = 0; j < 10; j++) {
+        ortho_view(500, 500, 1);
+        gl_projection[0] = bs[i] / 60.0f; gl_projection[5] = bs[j] / 60.0f;
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
+        printf("== bu %g bv %g\n", bs[i], bs[j]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
+}
+
+static void scenario_nurbs_split2(void)
+{
+    nurbs_syms();
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat flat[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+    }
+    static const float steps[][2] = {{100, 100}, {1000, 100}, {100, 1000}, {60, 100}, {100, 60}};
+    for (int k = 0; k < 5; k++) for (int t = 0; t < 3; t++) {
+        static const float tols[] = {10, 15, 20};
+        surface_view(500, 500);
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, tols[t]);
+        n_property(nb, GLU_U_STEP, steps[k][0]);
+        n_property(nb, GLU_V_STEP, steps[k][1]);
+        printf("== surface.c steps %g %g tol %g\n", steps[k][0], steps[k][1], tols[t]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        ortho_view(500, 500, 1);
+        gl_projection[0] = 40 / 60.0f; gl_projection[5] = 20 / 60.0f;
+        printf("== flat 40 20 steps %g %g tol %g\n", steps[k][0], steps[k][1], tols[t]);
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -1259,6 +1456,13 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "nurbs_explore2")) scenario_nurbs_explore2();
     else if (!strcmp(s, "nurbs_explore3")) scenario_nurbs_explore3();
     else if (!strcmp(s, "nurbs")) scenario_nurbs();
+    else if (!strcmp(s, "nurbs_path")) scenario_nurbs_path();
+    else if (!strcmp(s, "nurbs_explore4")) scenario_nurbs_explore4();
+    else if (!strcmp(s, "nurbs_explore5")) scenario_nurbs_explore5();
+    else if (!strcmp(s, "nurbs_explore6")) scenario_nurbs_explore6();
+    else if (!strcmp(s, "nurbs_sweep")) scenario_nurbs_sweep();
+    else if (!strcmp(s, "nurbs_split")) scenario_nurbs_split();
+    else if (!strcmp(s, "nurbs_split2")) scenario_nurbs_split2();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
