@@ -486,44 +486,59 @@ impl Nurbs {
 
     /// A control point where the tolerance is measured: window coordinates
     /// (or object coordinates for the GLU_OBJECT_* methods).
-    fn sample_space(&self, p: &[f64]) -> [f64; 2] {
+    fn sample_space(&self, p: &[f64]) -> [f32; 2] {
         let w = if p.len() == 4 { p[3] } else { 1.0 };
-        let h = [p[0], p.get(1).copied().unwrap_or(0.0), p.get(2).copied().unwrap_or(0.0), w];
+        let h = [p[0] as f32, p.get(1).copied().unwrap_or(0.0) as f32, p.get(2).copied().unwrap_or(0.0) as f32, w as f32];
         if self.object_space() {
             return [h[0] / h[3], h[1] / h[3]];
         }
-        let s = &self.sampling;
-        let mul = |m: &[f32; 16], v: [f64; 4]| {
-            let mut o = [0.0; 4];
-            for (r, out) in o.iter_mut().enumerate() {
-                *out = (0..4).map(|c| m[c * 4 + r] as f64 * v[c]).sum();
-            }
-            o
-        };
-        let c = mul(&s.proj, mul(&s.model, h));
+        let m = self.sampling_matrix();
+        let mut c = [0.0f32; 4];
+        for (r, out) in c.iter_mut().enumerate() {
+            *out = (0..4).fold(0.0f32, |acc, k| acc + m[k * 4 + r] * h[k]);
+        }
         if c[3] == 0.0 {
             return [0.0, 0.0];
         }
-        let vp = s.viewport;
-        [(c[0] / c[3] + 1.0) * 0.5 * vp[2] as f64, (c[1] / c[3] + 1.0) * 0.5 * vp[3] as f64]
+        [c[0] / c[3], c[1] / c[3]]
+    }
+
+    /// Viewport × projection × modelview, in floats (column-major).
+    fn sampling_matrix(&self) -> [f32; 16] {
+        let s = &self.sampling;
+        let mul = |a: &[f32; 16], b: &[f32; 16]| {
+            let mut o = [0.0f32; 16];
+            for c in 0..4 {
+                for r in 0..4 {
+                    o[c * 4 + r] = (0..4).fold(0.0f32, |acc, k| acc + a[k * 4 + r] * b[c * 4 + k]);
+                }
+            }
+            o
+        };
+        let (x, y, w, h) = (s.viewport[0] as f32, s.viewport[1] as f32, s.viewport[2] as f32, s.viewport[3] as f32);
+        // Distances only: the viewport's offset is left out.
+        let _ = (x, y);
+        let vp = [w / 2.0, 0.0, 0.0, 0.0, 0.0, h / 2.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+        mul(&vp, &mul(&s.proj, &s.model))
     }
 
     /// (order − 1) · max |ΔP| / tolerance over consecutive points of the rows.
     fn bound(&self, rows: &[Vec<&Vec<f64>>]) -> f64 {
-        let mut max: f64 = 0.0;
+        let mut max: f32 = 0.0;
         let mut order = 1;
         for row in rows {
             order = row.len();
             for w in row.windows(2) {
                 let (a, b) = (self.sample_space(w[0]), self.sample_space(w[1]));
-                max = max.max((a[0] - b[0]).hypot(a[1] - b[1]));
+                let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
+                max = max.max((dx * dx + dy * dy).sqrt());
             }
         }
         let tol = match self.props.sampling_method {
             PARAMETRIC_ERROR | OBJECT_PARAMETRIC_ERROR => self.props.parametric_tolerance,
             _ => self.props.sampling_tolerance,
-        } as f64;
-        if tol > 0.0 { (order - 1) as f64 * max / tol } else { 1.0e6 }
+        };
+        if tol > 0.0 { (1.0f32 / (tol / ((order - 1) as f32 * max))) as f64 } else { 1.0e6 }
     }
 
     /// Segments along one direction of a piece whose parameter range is
@@ -718,10 +733,10 @@ impl Nurbs {
         let (inner_u, inner_v) = (&gu[1..gu.len() - 1], &gv[1..gv.len() - 1]);
         let (g_top, g_bottom) = (gv[gv.len() - 2], gv[1]);
         let (g_left, g_right) = (gu[1], gu[gu.len() - 2]);
-        zip_edge(&top, inner_u, |s| (s, v1), |s| (s, g_top), false);
-        zip_edge(&bottom, inner_u, |s| (s, v0), |s| (s, g_bottom), true);
-        zip_edge(&left, inner_v, |s| (u0, s), |s| (g_left, s), false);
-        zip_edge(&right, inner_v, |s| (u1, s), |s| (g_right, s), true);
+        zip_edge(&top, inner_u, |s| (s, v1), |s| (s, g_top), false, false);
+        zip_edge(&bottom, inner_u, |s| (s, v0), |s| (s, g_bottom), true, true);
+        zip_edge(&left, inner_v, |s| (u0, s), |s| (g_left, s), false, false);
+        zip_edge(&right, inner_v, |s| (u1, s), |s| (g_right, s), true, true);
         gl::map_grid2(nu - 2, gu[1] as f64, gu[gu.len() - 2] as f64, nv - 2, gv[gv.len() - 2] as f64, gv[1] as f64);
         gl::eval_mesh2(mode, 0, nu - 2, 0, nv - 2);
     }
@@ -970,7 +985,12 @@ fn steps(lo: f32, hi: f32, n: i32) -> Vec<f32> {
 /// triangle centred on the next grid point closes the gap. `reversed`
 /// lists each fan's rim backwards (the bottom and right edges, so every
 /// triangle keeps SGI's orientation).
-fn zip_edge(edge: &[f32], grid: &[f32], on_edge: impl Fn(f32) -> (f32, f32), on_grid: impl Fn(f32) -> (f32, f32), reversed: bool) {
+/// A grid point level with an edge sample goes with it on the u edges
+/// (`inclusive`), after it on the v edges (measured).
+fn zip_edge(
+    edge: &[f32], grid: &[f32], on_edge: impl Fn(f32) -> (f32, f32), on_grid: impl Fn(f32) -> (f32, f32), reversed: bool,
+    inclusive: bool,
+) {
     let fan = |centre: (f32, f32), rim: &mut Vec<(f32, f32)>| {
         if reversed {
             rim.reverse();
@@ -986,7 +1006,7 @@ fn zip_edge(edge: &[f32], grid: &[f32], on_edge: impl Fn(f32) -> (f32, f32), on_
     let mut j = 0;
     for k in 1..=n {
         let mut rim = vec![on_edge(edge[k - 1])];
-        while j < grid.len() && (k == n || grid[j] < edge[k]) {
+        while j < grid.len() && (k == n || grid[j] < edge[k] || (inclusive && grid[j] == edge[k])) {
             rim.push(on_grid(grid[j]));
             j += 1;
         }
