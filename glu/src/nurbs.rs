@@ -737,8 +737,10 @@ impl Nurbs {
         zip_edge(&bottom, inner_u, |s| (s, v0), |s| (s, g_bottom), true, true);
         zip_edge(&left, inner_v, |s| (u0, s), |s| (g_left, s), false, false);
         zip_edge(&right, inner_v, |s| (u1, s), |s| (g_right, s), true, true);
-        gl::map_grid2(nu - 2, gu[1] as f64, gu[gu.len() - 2] as f64, nv - 2, gv[gv.len() - 2] as f64, gv[1] as f64);
-        gl::eval_mesh2(mode, 0, nu - 2, 0, nv - 2);
+        if nu > 2 && nv > 2 {
+            gl::map_grid2(nu - 2, gu[1] as f64, gu[gu.len() - 2] as f64, nv - 2, gv[gv.len() - 2] as f64, gv[1] as f64);
+            gl::eval_mesh2(mode, 0, nu - 2, 0, nv - 2);
+        }
     }
 
     /// GLU_NURBS_TESSELLATOR: the patch's grid as triangle strips of
@@ -1010,8 +1012,15 @@ fn zip_edge(
             rim.push(on_grid(grid[j]));
             j += 1;
         }
+        if rim.len() == 1 {
+            // No grid point before this sample: the triangle on the edge
+            // segment is centred on the nearest grid point instead.
+            let g = grid[j.min(grid.len() - 1)];
+            fan(on_grid(g), &mut vec![on_edge(edge[k]), on_edge(edge[k - 1])]);
+            continue;
+        }
         fan(on_edge(edge[k]), &mut rim);
-        if k < n && j < grid.len() && j > 0 {
+        if k < n && j < grid.len() {
             fan(on_grid(grid[j]), &mut vec![on_edge(edge[k]), on_grid(grid[j - 1])]);
         }
     }
