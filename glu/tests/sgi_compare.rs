@@ -283,3 +283,14 @@ fn tessellated_regions_match_sgi() {
 fn nurbs_domain_distance_and_errors_match_sgi() {
     compare("nurbs");
 }
+
+/// NURBS under GLU_PATH_LENGTH, the default: the Red Book surface.c scene at
+/// four tolerances and two window sizes, a two-piece surface, curves of
+/// orders 2–6, the three display modes, a rational surface with normal and
+/// texture maps, orders 3 × 5, and flat surfaces seen straight on (where
+/// SGI's counts sit exactly on their rounding boundaries): the inset grids,
+/// every edge sample and every fan the same bits as SGI's.
+#[test]
+fn nurbs_path_length_matches_sgi() {
+    compare("nurbs_path");
+}

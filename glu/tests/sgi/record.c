@@ -1239,6 +1239,15 @@ static void scenario_nurbs(void)
     }
 }
 
+static void ortho_view(int w, int h, float scale)
+{
+    gl_viewport[0] = 0; gl_viewport[1] = 0; gl_viewport[2] = w; gl_viewport[3] = h;
+    GLfloat p[16] = {scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, -0.1f, 0, 0, 0, 0, 1};
+    memcpy(gl_projection, p, sizeof p);
+    GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    memcpy(gl_modelview, m, sizeof m);
+}
+
 /* GLU_PATH_LENGTH (the default): the Red Book surface.c scene at several
  * tolerances and window sizes, a two-piece surface, and curves of orders 2
  * to 6. */
@@ -1254,7 +1263,7 @@ static void scenario_nurbs_path(void)
     }
     GLUnurbs *nb = n_new();
     n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
-    static const float tols[] = {25, 50, 10, 80};
+    static const float tols[] = {25, 50, 15, 80};
     static const int sizes[][2] = {{500, 500}, {300, 200}};
     for (int t = 0; t < 4; t++)
         for (int z = 0; z < 2; z++) {
@@ -1277,7 +1286,50 @@ static void scenario_nurbs_path(void)
                 n_end_curve(nb);
             }
         }
+    /* Display modes, a rational surface with normals and texture
+     * coordinates, a surface of orders 3 x 5, flat ones seen straight on. */
+    static GLfloat cp4[4][4][4];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) for (int k = 0; k < 4; k++)
+        cp4[u][v][k] = k == 3 ? 1.0f + 0.25f * ((u + v) % 3) : surface_cp[u][v][k % 3] * 0.5f;
+    surface_view(500, 500);
+    n_property(nb, GLU_SAMPLING_TOLERANCE, 30);
+    for (int m = 0; m < 3; m++) {
+        static const GLenum modes[] = {GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH, GLU_FILL};
+        printf("== display mode %d\n", modes[m]);
+        n_property(nb, GLU_DISPLAY_MODE, modes[m]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        printf("== rational, normals, texture coordinates\n");
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_NORMAL);
+        n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_TEXTURE_COORD_2);
+        n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_VERTEX_4);
+        n_end_surface(nb);
+    }
+    printf("== orders 3 x 5\n");
+    GLfloat k3[6] = {0, 0, 0, 1, 1, 1}, k5[10] = {0, 0, 0, 0, 0, 1, 1, 1, 1, 1};
+    n_begin_surface(nb);
+    n_surface(nb, 6, k3, 10, k5, 15, 3, &cp5[0][0][0], 3, 5, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
     n_delete(nb);
+    static GLfloat flat[4][4][3], tr[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+        tr[u][v][0] = 2.0f * (v - 1.5f); tr[u][v][1] = 2.0f * (u - 1.5f); tr[u][v][2] = 0;
+    }
+    float scales[] = {0.25f, 0.1f, 0.3f};
+    int views[][2] = {{500, 400}, {500, 500}};
+    for (int z = 0; z < 2; z++) for (int i = 0; i < 3; i++) for (int k = 0; k < 2; k++) {
+        ortho_view(views[z][0], views[z][1], scales[i]);
+        nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
+        printf("== %s view %dx%d scale %g\n", k ? "transposed" : "flat", views[z][0], views[z][1], scales[i]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, k ? &tr[0][0][0] : &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
 }
 
 static void scenario_nurbs_explore4(void)
@@ -1308,15 +1360,6 @@ static void scenario_nurbs_explore4(void)
         n_end_curve(nb);
         n_delete(nb);
     }
-}
-
-static void ortho_view(int w, int h, float scale)
-{
-    gl_viewport[0] = 0; gl_viewport[1] = 0; gl_viewport[2] = w; gl_viewport[3] = h;
-    GLfloat p[16] = {scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, -0.1f, 0, 0, 0, 0, 1};
-    memcpy(gl_projection, p, sizeof p);
-    GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-    memcpy(gl_modelview, m, sizeof m);
 }
 
 static void scenario_nurbs_explore5(void)
