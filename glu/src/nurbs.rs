@@ -620,7 +620,18 @@ impl Nurbs {
 
     fn draw_surfaces(&self, surfaces: &[Surface], loops: &[Vec<TrimPiece>]) {
         let Some(main) = surfaces.iter().rev().find(|s| is_vertex(s.target)) else { return };
-        let trims = trim_loops(self, loops);
+        let mut trims = trim_loops(self, loops);
+        // A single counter-clockwise loop round the whole domain trims
+        // nothing: SGI then takes the loop's points as the edge samples.
+        let single = main.u.spans().len() == 1 && main.v.spans().len() == 1;
+        let domain = (main.u.spans()[0].1, main.u.spans()[0].2, main.v.spans()[0].1, main.v.spans()[0].2);
+        let frame = match &trims {
+            Some(l) if single && l.len() == 1 => domain_frame(&l[0], domain),
+            _ => None,
+        };
+        if frame.is_some() && self.props.sampling_method != DOMAIN_DISTANCE {
+            trims = None;
+        }
         let tessellator = self.props.mode == NURBS_TESSELLATOR;
         let mode = if self.props.display_mode == FILL { gl::FILL } else { gl::LINE };
         let mut saved = [gl::FILL as i32; 4];
@@ -677,7 +688,7 @@ impl Nurbs {
                     gl::map_grid2(nu, u0 as f64, u1 as f64, nv, v1 as f64, v0 as f64);
                     gl::eval_mesh2(mode, 0, nu, 0, nv);
                 } else {
-                    self.path_patch(&vertex, patch, mode, 0);
+                    self.path_patch(&vertex, patch, mode, 0, frame.as_ref());
                 }
             }
         }
@@ -695,7 +706,7 @@ impl Nurbs {
     /// exceed GLU_U_STEP cells is quartered first (SGI's rule for views
     /// without perspective; with perspective SGI halves in one direction
     /// only, a rule not worked out yet).
-    fn path_patch(&self, pts: &[Vec<Vec<f64>>], patch: Patch, mode: u32, depth: u32) {
+    fn path_patch(&self, pts: &[Vec<Vec<f64>>], patch: Patch, mode: u32, depth: u32, frame: Option<&[Vec<f32>; 4]>) {
         let (u_rows, v_rows) = rows(pts);
         let (u0, u1) = patch.u;
         let (v0, v1) = patch.v;
@@ -712,15 +723,20 @@ impl Nurbs {
                 (&quarters[1].1, (um, u1), (vm, v1)),
             ];
             for (p, u, v) in parts {
-                self.path_patch(p, Patch { u, v }, mode, depth + 1);
+                self.path_patch(p, Patch { u, v }, mode, depth + 1, None);
             }
             return;
         }
         let edge = |rows: &[Vec<&Vec<f64>>], range| self.segments(self.props.u_step, range, rows, Count::Line);
-        let top = steps(u0, u1, edge(&u_rows[u_rows.len() - 1..], u1 - u0));
-        let bottom = steps(u0, u1, edge(&u_rows[..1], u1 - u0));
-        let left = steps(v0, v1, edge(&v_rows[..1], v1 - v0));
-        let right = steps(v0, v1, edge(&v_rows[v_rows.len() - 1..], v1 - v0));
+        let [top, bottom, left, right] = match frame {
+            Some(f) => f.clone(),
+            None => [
+                steps(u0, u1, edge(&u_rows[u_rows.len() - 1..], u1 - u0)),
+                steps(u0, u1, edge(&u_rows[..1], u1 - u0)),
+                steps(v0, v1, edge(&v_rows[..1], v1 - v0)),
+                steps(v0, v1, edge(&v_rows[v_rows.len() - 1..], v1 - v0)),
+            ],
+        };
         let gu = steps(u0, u1, nu);
         let gv = steps(v0, v1, nv);
         if gu.len() < 3 || gv.len() < 3 {
@@ -1027,6 +1043,38 @@ fn zip_edge(
 }
 
 // ---- trimming ---------------------------------------------------------
+
+/// If `poly` runs counter-clockwise round the rectangle `d` = (u0, u1, v0,
+/// v1) along its sides only, through all four corners: its points on the
+/// top, bottom, left and right sides, ascending.
+fn domain_frame(poly: &[[f64; 2]], d: (f32, f32, f32, f32)) -> Option<[Vec<f32>; 4]> {
+    let (u0, u1, v0, v1) = (d.0 as f64, d.1 as f64, d.2 as f64, d.3 as f64);
+    let on_side = |p: [f64; 2]| (p[0] == u0 || p[0] == u1) && (v0..=v1).contains(&p[1])
+        || (p[1] == v0 || p[1] == v1) && (u0..=u1).contains(&p[0]);
+    if !poly.iter().all(|&p| on_side(p)) {
+        return None;
+    }
+    let area: f64 = (0..poly.len()).map(|i| {
+        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+        a[0] * b[1] - b[0] * a[1]
+    }).sum();
+    let full = 2.0 * (u1 - u0) * (v1 - v0);
+    if (area - full).abs() > 1e-9 * full.abs().max(1.0) {
+        return None;
+    }
+    let side = |pick: &dyn Fn([f64; 2]) -> Option<f64>| {
+        let mut v: Vec<f32> = poly.iter().filter_map(|&p| pick(p)).map(|x| x as f32).collect();
+        v.sort_by(f32::total_cmp);
+        v.dedup();
+        v
+    };
+    Some([
+        side(&|p| (p[1] == v1).then_some(p[0])),
+        side(&|p| (p[1] == v0).then_some(p[0])),
+        side(&|p| (p[0] == u0).then_some(p[1])),
+        side(&|p| (p[0] == u1).then_some(p[1])),
+    ])
+}
 
 /// The trimming loops as closed polylines in the domain (NURBS trim curves
 /// sampled by the curve rule); None when there are none.

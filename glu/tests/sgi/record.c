@@ -1479,6 +1479,42 @@ static void scenario_nurbs_split2(void)
     }
 }
 
+/* The Red Book's trim.c: the surface.c hill trimmed by the domain's edge
+ * (a piecewise-linear loop) and a hole made of a NURBS curve and a
+ * piecewise-linear one. */
+static void scenario_nurbs_trim(void)
+{
+    nurbs_syms();
+    surface_points();
+    surface_view(500, 500);
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLfloat edge[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+    GLfloat curve[4][2] = {{0.25f, 0.5f}, {0.25f, 0.75f}, {0.75f, 0.75f}, {0.75f, 0.5f}};
+    GLfloat pwl[3][2] = {{0.75f, 0.5f}, {0.5f, 0.25f}, {0.25f, 0.5f}};
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    n_property(nb, GLU_SAMPLING_TOLERANCE, 25.0);
+    printf("== trim.c\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_begin_trim(nb);
+    n_pwl(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+    n_end_trim(nb);
+    n_begin_trim(nb);
+    n_curve(nb, 8, knots, 2, &curve[0][0], 4, GLU_MAP1_TRIM_2);
+    n_pwl(nb, 3, &pwl[0][0], 2, GLU_MAP1_TRIM_2);
+    n_end_trim(nb);
+    n_end_surface(nb);
+    printf("== only the edge loop\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_begin_trim(nb);
+    n_pwl(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+    n_end_trim(nb);
+    n_end_surface(nb);
+    n_delete(nb);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -1506,6 +1542,7 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "nurbs_sweep")) scenario_nurbs_sweep();
     else if (!strcmp(s, "nurbs_split")) scenario_nurbs_split();
     else if (!strcmp(s, "nurbs_split2")) scenario_nurbs_split2();
+    else if (!strcmp(s, "nurbs_trim")) scenario_nurbs_trim();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
