@@ -1,13 +1,14 @@
 //! GLU for fixedgl: the matrix helpers, projection, error strings,
-//! quadrics, mipmaps and polygon tessellation of GLU 1.3, computing what SGI's GLU (the system libGLU.so.1)
+//! quadrics, mipmaps, polygon tessellation and NURBS of GLU 1.3, computing what SGI's GLU (the system libGLU.so.1)
 //! computes and calling GL only through its public C entry points, so the
 //! same libGLU.so runs over Mesa and over fixedgl.
 //!
 //! `ffi` is the C ABI (thin, panic-guarded); `project`, `quadric`,
 //! `mipmap` (image scaling and mipmap building) and `tess` (the polygon
 //! tessellator, which calls no GL: its output goes to the caller's
-//! callbacks) hold the behaviour; `gl` is the only module with GL calls.
-//! Not implemented yet: NURBS, GL_BITMAP images in the mipmap builders.
+//! callbacks) and `nurbs` (B-splines to evaluator calls, as SGI's GLU
+//! makes them) hold the behaviour; `gl` is the only module with GL calls.
+//! Not implemented yet: GL_BITMAP images in the mipmap builders.
 
 #![allow(non_snake_case)] // the library must be called libGLU.so
 

@@ -5,31 +5,50 @@
 //! (knots, orders and control points, already copied out of the caller's
 //! strided arrays by `ffi`), with trimming loops (piecewise-linear and
 //! NURBS trim curves) inside gluBegin/EndTrim.
-//! Out: GL evaluator calls, as SGI's GLU makes them — each B-spline is cut
-//! into Bézier pieces (blossoms at the span ends) and every piece becomes a
-//! glMap1f/glMap2f plus glMapGrid/glEvalMesh (or glEvalCoord2f strips for
-//! GLU_OUTLINE_PATCH and for trimmed surfaces), wrapped in
+//! Out: GL calls as SGI's GLU makes them. Each B-spline is cut into Bézier
+//! pieces (blossoms at the span ends); every piece becomes glMap1f/glMap2f
+//! (the maps given with the vertex map, newest first) and then, inside
 //! glPushAttrib(GL_EVAL_BIT) with the polygon mode set for the display mode
-//! and restored afterwards; or, in GLU_NURBS_TESSELLATOR mode, the
-//! evaluated primitives through the caller's callbacks. Errors go to the
-//! GLU_ERROR callback as GLU_NURBS_ERRORn (or GLU_INVALID_ENUM/VALUE for
-//! properties).
+//! and restored after glPopAttrib:
+//! - GLU_DOMAIN_DISTANCE: one glMapGrid2d/glEvalMesh2 of max(1, ⌊step·range⌋)
+//!   cells per direction (v runs from the top), curves
+//!   ⌊step·range + ½⌋ + 1 segments by glMapGrid1f/glEvalMesh1;
+//! - GLU_PATH_LENGTH and the other methods: with b = (order − 1)·max |ΔP| /
+//!   tolerance over a direction's control rows, P the control points through
+//!   viewport × projection × modelview (floats, SGI's rounding), the piece
+//!   gets ⌊2b_u⌋ + 2 by ⌊2b_v⌋ + 1 grid cells, of which the inner ones are
+//!   one glEvalMesh2 and the outer ring is made of triangle fans zipping each
+//!   edge (⌊b_edge⌋ + 1 samples, min. 2, parameters summed in floats) to the
+//!   grid (`zip_edge`); curves get ⌊b⌋ + 1 segments (min. 2), a piece halved
+//!   while b exceeds GLU_U_STEP;
+//! - GLU_OUTLINE_PATCH: the piece's four edges as line strips of glEvalCoord2f.
+//! Errors go to the GLU_ERROR callback as GLU_NURBS_ERRORn (or
+//! GLU_INVALID_ENUM / GLU_INVALID_VALUE for properties).
 //!
-//! What matches SGI's transcripts exactly (tests/sgi_compare.rs, measured
-//! with tests/sgi/record.c): the error codes of the call sequences tested,
-//! the property defaults, and the GL calls for untrimmed surfaces and curves
-//! under GLU_DOMAIN_DISTANCE (grid of max(1, ⌊step·range⌋) cells per
-//! surface piece, ⌊step·range⌋ + 1 segments per curve piece or patch edge).
-//! Under GLU_PATH_LENGTH SGI's counts come from the window-space control
-//! polygon: with b = (order − 1)·max |ΔP| / tolerance along a direction, a
-//! surface piece gets 2·⌈b⌉ grid cells inside, its boundary ⌈b_edge⌉
-//! segments, a curve ⌈b⌉ segments in all (this fits every measured case),
-//! but SGI then zips the boundary samples to an inset grid with triangle
-//! fans and bisects curves adaptively; we draw the full grid with those
-//! counts and one grid per curve piece instead, so the surface is the same
-//! within the tolerance but the triangles differ. GLU_PARAMETRIC_ERROR and
-//! the GLU_OBJECT_* methods use the path-length rule on object-space control
-//! points (not measured). Trimmed surfaces: see `trim_cells`.
+//! Measured against SGI's libGLU with `tests/sgi/record.c`: equal
+//! transcripts for everything above (`sgi_compare.rs`, scenarios `nurbs` and
+//! `nurbs_path`: the Red Book surface.c scene at several tolerances and
+//! windows, multi-piece, rational, lit maps, every display mode, errors),
+//! and for a trim loop that is just the domain's frame. Not equal:
+//! - control points of pieces from non-uniform knots (blossoms in f64, SGI
+//!   inserts knots in floats: last bits differ);
+//! - a piece whose u grid exceeds GLU_U_STEP (100) cells: we quarter it, as
+//!   SGI does without perspective, but with perspective SGI halves in one
+//!   direction only, and it stitches the halves with degenerate fans;
+//! - a piece smaller than the tolerance (no inner grid row): SGI has a path
+//!   of its own, we draw the plain grid;
+//! - curves under GLU_DOMAIN_DISTANCE for some steps (SGI's count also
+//!   depends on GLU_V_STEP in a way not worked out);
+//! - trimming: SGI splits the domain and runs a monotone tessellation with
+//!   row-wise glEvalMesh2; we keep the frame's fans where the outer loop is
+//!   the domain's frame and cut the inner grid cells with the loops by the
+//!   polygon tessellator (`cut_cells`), else cut all cells. On trim.c's scene
+//!   (256², lit) that differs from Mesa + SGI in 1242 of 65536 px (max
+//!   91/255, mostly the rim fans: SGI's trimmed grid is 56 not 54 cells),
+//!   and 202 px of coverage along the hole;
+//! - GLU_NURBS_TESSELLATOR: SGI evaluates the same fans and inner grid (as
+//!   quad strips) itself; we send our own triangle strips of evaluated
+//!   points to the callbacks.
 use crate::gl;
 use crate::tess;
 
@@ -625,11 +644,17 @@ impl Nurbs {
         // nothing: SGI then takes the loop's points as the edge samples.
         let single = main.u.spans().len() == 1 && main.v.spans().len() == 1;
         let domain = (main.u.spans()[0].1, main.u.spans()[0].2, main.v.spans()[0].1, main.v.spans()[0].2);
-        let frame = match &trims {
-            Some(l) if single && l.len() == 1 => domain_frame(&l[0], domain),
-            _ => None,
-        };
-        if frame.is_some() && self.props.sampling_method != DOMAIN_DISTANCE {
+        // A frame loop with holes inside: the frame's fans as above, the
+        // holes cut out of the inner grid's cells (our own drawing there).
+        let mut holes: Vec<Vec<[f64; 2]>> = Vec::new();
+        let mut frame = None;
+        if let (Some(l), true, false) = (&trims, single, self.props.sampling_method == DOMAIN_DISTANCE) {
+            if let Some(k) = l.iter().position(|lp| domain_frame(lp, domain).is_some()) {
+                frame = domain_frame(&l[k], domain);
+                holes = l.iter().enumerate().filter(|&(i, _)| i != k).map(|(_, h)| h.clone()).collect();
+            }
+        }
+        if frame.is_some() {
             trims = None;
         }
         let tessellator = self.props.mode == NURBS_TESSELLATOR;
@@ -688,7 +713,7 @@ impl Nurbs {
                     gl::map_grid2(nu, u0 as f64, u1 as f64, nv, v1 as f64, v0 as f64);
                     gl::eval_mesh2(mode, 0, nu, 0, nv);
                 } else {
-                    self.path_patch(&vertex, patch, mode, 0, frame.as_ref());
+                    self.path_patch(&vertex, patch, mode, 0, frame.as_ref(), &holes);
                 }
             }
         }
@@ -706,7 +731,10 @@ impl Nurbs {
     /// exceed GLU_U_STEP cells is quartered first (SGI's rule for views
     /// without perspective; with perspective SGI halves in one direction
     /// only, a rule not worked out yet).
-    fn path_patch(&self, pts: &[Vec<Vec<f64>>], patch: Patch, mode: u32, depth: u32, frame: Option<&[Vec<f32>; 4]>) {
+    fn path_patch(
+        &self, pts: &[Vec<Vec<f64>>], patch: Patch, mode: u32, depth: u32, frame: Option<&[Vec<f32>; 4]>,
+        holes: &[Vec<[f64; 2]>],
+    ) {
         let (u_rows, v_rows) = rows(pts);
         let (u0, u1) = patch.u;
         let (v0, v1) = patch.v;
@@ -723,7 +751,7 @@ impl Nurbs {
                 (&quarters[1].1, (um, u1), (vm, v1)),
             ];
             for (p, u, v) in parts {
-                self.path_patch(p, Patch { u, v }, mode, depth + 1, None);
+                self.path_patch(p, Patch { u, v }, mode, depth + 1, None, holes);
             }
             return;
         }
@@ -749,11 +777,29 @@ impl Nurbs {
         let (inner_u, inner_v) = (&gu[1..gu.len() - 1], &gv[1..gv.len() - 1]);
         let (g_top, g_bottom) = (gv[gv.len() - 2], gv[1]);
         let (g_left, g_right) = (gu[1], gu[gu.len() - 2]);
+        let fits = holes.iter().flatten().all(|p| {
+            (inner_u[0] as f64) < p[0] && p[0] < inner_u[inner_u.len() - 1] as f64 && (inner_v[0] as f64) < p[1]
+                && p[1] < inner_v[inner_v.len() - 1] as f64
+        });
+        if !fits {
+            // A hole reaching into the edge band: the whole part by cells.
+            let frame = vec![[u0 as f64, v0 as f64], [u1 as f64, v0 as f64], [u1 as f64, v1 as f64], [u0 as f64, v1 as f64]];
+            let loops: Vec<Vec<[f64; 2]>> = std::iter::once(frame).chain(holes.iter().cloned()).collect();
+            let us: Vec<f64> = gu.iter().map(|&x| x as f64).collect();
+            let vs: Vec<f64> = gv.iter().map(|&x| x as f64).collect();
+            return cut_cells(&loops, &us, &vs, 0, mode);
+        }
         zip_edge(&top, inner_u, |s| (s, v1), |s| (s, g_top), false, false);
         zip_edge(&bottom, inner_u, |s| (s, v0), |s| (s, g_bottom), true, true);
         zip_edge(&left, inner_v, |s| (u0, s), |s| (g_left, s), false, false);
         zip_edge(&right, inner_v, |s| (u1, s), |s| (g_right, s), true, true);
-        if nu > 2 && nv > 2 {
+        if !holes.is_empty() {
+            let us: Vec<f64> = inner_u.iter().map(|&x| x as f64).collect();
+            let vs: Vec<f64> = inner_v.iter().map(|&x| x as f64).collect();
+            if us.len() > 1 && vs.len() > 1 {
+                cut_cells(holes, &us, &vs, 1, mode);
+            }
+        } else if nu > 2 && nv > 2 {
             gl::map_grid2(nu - 2, gu[1] as f64, gu[gu.len() - 2] as f64, nv - 2, gv[gv.len() - 2] as f64, gv[1] as f64);
             gl::eval_mesh2(mode, 0, nu - 2, 0, nv - 2);
         }
@@ -1093,9 +1139,11 @@ fn trim_loops(nurbs: &Nurbs, loops: &[Vec<TrimPiece>]) -> Option<Vec<Vec<[f64; 2
                         let mut v = Vec::new();
                         for &(i, a, b) in &c.basis.spans() {
                             let bez = curve_piece(c, a, b, i);
-                            // Trim curves live in the domain: sample them densely
-                            // (their pixel size is unknown until mapped).
-                            let n = nurbs.segments(nurbs.props.u_step, b - a, &[bez.iter().collect()], Count::Line).clamp(8, 256);
+                            // Trim curves live in the domain: sampled by their
+                            // control polygon's length there, densely.
+                            let _ = nurbs;
+                            let len: f64 = bez.windows(2).map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1])).sum();
+                            let n = ((64.0 * len).ceil() as i32).clamp(8, 256);
                             for s in 0..=n {
                                 let p = de_casteljau(&bez, s as f64 / n as f64);
                                 let w = if c.dims == 3 && p[2] != 0.0 { p[2] } else { 1.0 };
@@ -1131,6 +1179,15 @@ fn trim_loops(nurbs: &Nurbs, loops: &[Vec<TrimPiece>]) -> Option<Vec<Vec<[f64; 2
 fn trim_cells(loops: &[Vec<[f64; 2]>], patch: Patch, nu: i32, nv: i32, mode: u32) {
     let (u0, u1) = (patch.u.0 as f64, patch.u.1 as f64);
     let (v0, v1) = (patch.v.0 as f64, patch.v.1 as f64);
+    let us: Vec<f64> = (0..=nu).map(|i| u0 + (u1 - u0) * i as f64 / nu as f64).collect();
+    let vs: Vec<f64> = (0..=nv).map(|j| v0 + (v1 - v0) * j as f64 / nv as f64).collect();
+    cut_cells(loops, &us, &vs, 0, mode)
+}
+
+/// The cells between consecutive `us` and `vs` inside the region the loops
+/// bound (`base` 1: inside the grid unless inside a hole; 0: inside the
+/// outer loops), drawn as triangles of glEvalCoord2f.
+fn cut_cells(loops: &[Vec<[f64; 2]>], us: &[f64], vs: &[f64], base: i32, mode: u32) {
     let edges: Vec<([f64; 2], [f64; 2])> =
         loops.iter().flat_map(|l| (0..l.len()).map(move |i| (l[i], l[(i + 1) % l.len()]))).collect();
     let winding = |p: [f64; 2]| {
@@ -1147,23 +1204,22 @@ fn trim_cells(loops: &[Vec<[f64; 2]>], patch: Patch, nu: i32, nv: i32, mode: u32
     };
     let mut tris: Vec<[[f64; 2]; 3]> = Vec::new();
     let mut cut: Vec<[[f64; 2]; 4]> = Vec::new();
-    for j in 0..nv {
-        for i in 0..nu {
-            let (a, b) = (u0 + (u1 - u0) * i as f64 / nu as f64, u0 + (u1 - u0) * (i + 1) as f64 / nu as f64);
-            let (c, d) = (v0 + (v1 - v0) * j as f64 / nv as f64, v0 + (v1 - v0) * (j + 1) as f64 / nv as f64);
+    for j in 0..vs.len() - 1 {
+        for i in 0..us.len() - 1 {
+            let (a, b, c, d) = (us[i], us[i + 1], vs[j], vs[j + 1]);
             let crossed = edges.iter().any(|&(p, q)| {
                 p[0].min(q[0]) <= b && p[0].max(q[0]) >= a && p[1].min(q[1]) <= d && p[1].max(q[1]) >= c
             });
             if crossed {
                 cut.push([[a, c], [b, c], [b, d], [a, d]]);
-            } else if winding([0.5 * (a + b), 0.5 * (c + d)]) != 0 {
+            } else if base + winding([0.5 * (a + b), 0.5 * (c + d)]) != 0 {
                 tris.push([[a, c], [b, c], [b, d]]);
                 tris.push([[a, c], [b, d], [a, d]]);
             }
         }
     }
     for cell in &cut {
-        tris.extend(clip_cell(loops, cell));
+        tris.extend(clip_cell(loops, cell, base));
     }
     if mode == gl::LINE {
         for t in &tris {
@@ -1179,7 +1235,7 @@ fn trim_cells(loops: &[Vec<[f64; 2]>], patch: Patch, nu: i32, nv: i32, mode: u32
 }
 
 /// The triangles of `cell` ∩ (the region the loops enclose).
-fn clip_cell(loops: &[Vec<[f64; 2]>], cell: &[[f64; 2]]) -> Vec<[[f64; 2]; 3]> {
+fn clip_cell(loops: &[Vec<[f64; 2]>], cell: &[[f64; 2]], base: i32) -> Vec<[[f64; 2]; 3]> {
     struct Out {
         verts: Vec<[f64; 2]>,
         current: Vec<usize>,
@@ -1216,7 +1272,9 @@ fn clip_cell(loops: &[Vec<[f64; 2]>], cell: &[[f64; 2]]) -> Vec<[[f64; 2]; 3]> {
     let mut t = tess::Tess::default();
     let mut errors = tess::Errors::default();
     let mut out = Out { verts: Vec::new(), current: Vec::new(), mode: 0, tris: Vec::new() };
-    t.set_property(100140, 100134.0, &mut errors); // winding ABS_GEQ_TWO
+    // The cell counts once: inside it and the outer loops is winding 2,
+    // inside it and outside the holes (base 1) winding 1.
+    t.set_property(100140, if base == 1 { 100132.0 } else { 100134.0 }, &mut errors); // POSITIVE / ABS_GEQ_TWO
     t.normal = [0.0, 0.0, 1.0];
     t.begin_polygon(0, &mut errors);
     for contour in loops.iter().map(|l| l.as_slice()).chain(std::iter::once(cell)) {

@@ -1515,6 +1515,44 @@ static void scenario_nurbs_trim(void)
     n_delete(nb);
 }
 
+static void GLAPIENTRY nb_begin(GLenum m) { printf("cb begin 0x%x\n", m); }
+static void GLAPIENTRY nb_vertex(GLfloat *v) { printf("cb v %08x %08x %08x\n", bits(v[0]), bits(v[1]), bits(v[2])); }
+static void GLAPIENTRY nb_normal(GLfloat *v) { printf("cb n %08x %08x %08x\n", bits(v[0]), bits(v[1]), bits(v[2])); }
+static void GLAPIENTRY nb_tex(GLfloat *v) { printf("cb t %08x %08x\n", bits(v[0]), bits(v[1])); }
+static void GLAPIENTRY nb_end(void) { printf("cb end\n"); }
+
+static void scenario_nurbs_tess(void)
+{
+    nurbs_syms();
+    surface_points();
+    surface_view(500, 500);
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLUnurbs *nb = n_new();
+    n_property(nb, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+    n_callback(nb, GLU_NURBS_BEGIN, (_GLUfuncptr)nb_begin);
+    n_callback(nb, GLU_NURBS_VERTEX, (_GLUfuncptr)nb_vertex);
+    n_callback(nb, GLU_NURBS_NORMAL, (_GLUfuncptr)nb_normal);
+    n_callback(nb, GLU_NURBS_TEXTURE_COORD, (_GLUfuncptr)nb_tex);
+    n_callback(nb, GLU_NURBS_END, (_GLUfuncptr)nb_end);
+    n_property(nb, GLU_SAMPLING_TOLERANCE, 80.0);
+    printf("== tessellator surface\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    printf("== tessellator curve\n");
+    n_begin_curve(nb);
+    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+    n_end_curve(nb);
+    printf("== tessellator dd\n");
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    n_property(nb, GLU_U_STEP, 3);
+    n_property(nb, GLU_V_STEP, 2);
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    n_delete(nb);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -1543,6 +1581,7 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "nurbs_split")) scenario_nurbs_split();
     else if (!strcmp(s, "nurbs_split2")) scenario_nurbs_split2();
     else if (!strcmp(s, "nurbs_trim")) scenario_nurbs_trim();
+    else if (!strcmp(s, "nurbs_tess")) scenario_nurbs_tess();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
