@@ -46,9 +46,10 @@
 //!   (256², lit) that differs from Mesa + SGI in 1242 of 65536 px (max
 //!   91/255, mostly the rim fans: SGI's trimmed grid is 56 not 54 cells),
 //!   and 202 px of coverage along the hole;
-//! - GLU_NURBS_TESSELLATOR: SGI evaluates the same fans and inner grid (as
-//!   quad strips) itself; we send our own triangle strips of evaluated
-//!   points to the callbacks.
+//! - GLU_NURBS_TESSELLATOR: the same primitives go to the callbacks (the
+//!   inner grid as quad strips across the longer side, a normal before every
+//!   vertex; glPushAttrib and glEnable of the maps, no glMap), with points we
+//!   evaluate in f64: within 1e-6 of SGI's float evaluation, not its bits.
 use crate::gl;
 use crate::tess;
 
@@ -623,9 +624,11 @@ impl Nurbs {
             let n = self.segments(self.props.u_step, b - a, &[pts.iter().collect()], Count::Line).max(1);
             let others: Vec<(u32, Vec<Vec<f64>>)> =
                 curves.iter().filter(|c| !is_vertex(c.target)).map(|c| (c.target, curve_piece(c, a, b, i))).collect();
+            // SGI enables the maps it does not load (and pushes no attributes).
+            curves.iter().rev().for_each(|c| gl::enable(gl_target(c.target)));
             self.cb_begin(gl::LINE_STRIP);
-            for s in 0..=n {
-                let t = s as f64 / n as f64;
+            for u in steps(a, b, n) {
+                let t = (u as f64 - a as f64) / (b as f64 - a as f64);
                 for (target, p) in &others {
                     self.cb_attribute(*target, &de_casteljau(p, t));
                 }
@@ -660,8 +663,8 @@ impl Nurbs {
         let tessellator = self.props.mode == NURBS_TESSELLATOR;
         let mode = if self.props.display_mode == FILL { gl::FILL } else { gl::LINE };
         let mut saved = [gl::FILL as i32; 4];
+        gl::push_attrib(gl::EVAL_BIT);
         if !tessellator {
-            gl::push_attrib(gl::EVAL_BIT);
             saved = gl::get_integers(gl::POLYGON_MODE);
             gl::polygon_mode(gl::FRONT_AND_BACK, mode);
         }
@@ -681,11 +684,14 @@ impl Nurbs {
                 let grid = if self.props.display_mode != OUTLINE_PATCH && trims.is_none() { (Count::GridU, Count::GridV) } else { (Count::Line, Count::Line) };
                 let nu = self.segments(self.props.u_step, u1 - u0, &u_rows, grid.0);
                 let nv = self.segments(self.props.v_step, v1 - v0, &v_rows, grid.1);
-                if tessellator {
-                    self.tessellate_patch(&pieces, patch, nu, nv);
-                    continue;
-                }
+                let maps: Vec<(u32, Vec<Vec<Vec<f64>>>)> = pieces.iter().map(|p| (p.0, p.3.clone())).collect();
+                let sink = Sink { nurbs: self, tess: tessellator.then_some((&maps[..], patch)) };
                 for (target, dims, order, pts) in &pieces {
+                    if tessellator {
+                        // SGI enables the map it does not load.
+                        gl::enable(gl_target(*target));
+                        continue;
+                    }
                     let mut flat_pts = Vec::with_capacity(order[0] * order[1] * dims);
                     for col in pts {
                         for p in col {
@@ -708,17 +714,16 @@ impl Nurbs {
                     outline_edge((u1, v0), (u0, v0), bottom);
                 } else if let Some(trims) = &trims {
                     let (nu, nv) = (nu.max(1) * 2, nv.max(1) * 2);
-                    trim_cells(trims, patch, nu, nv, mode);
+                    trim_cells(&sink, trims, patch, nu, nv, mode);
                 } else if self.props.sampling_method == DOMAIN_DISTANCE {
-                    gl::map_grid2(nu, u0 as f64, u1 as f64, nv, v1 as f64, v0 as f64);
-                    gl::eval_mesh2(mode, 0, nu, 0, nv);
+                    sink.grid(&steps(u0, u1, nu), &steps(v0, v1, nv), mode);
                 } else {
-                    self.path_patch(&vertex, patch, mode, 0, frame.as_ref(), &holes);
+                    self.path_patch(&sink, &vertex, patch, mode, 0, frame.as_ref(), &holes);
                 }
             }
         }
+        gl::pop_attrib();
         if !tessellator {
-            gl::pop_attrib();
             gl::polygon_mode(gl::FRONT, saved[0] as u32);
             gl::polygon_mode(gl::BACK, saved[1] as u32);
         }
@@ -731,8 +736,9 @@ impl Nurbs {
     /// exceed GLU_U_STEP cells is quartered first (SGI's rule for views
     /// without perspective; with perspective SGI halves in one direction
     /// only, a rule not worked out yet).
+    #[allow(clippy::too_many_arguments)]
     fn path_patch(
-        &self, pts: &[Vec<Vec<f64>>], patch: Patch, mode: u32, depth: u32, frame: Option<&[Vec<f32>; 4]>,
+        &self, sink: &Sink, pts: &[Vec<Vec<f64>>], patch: Patch, mode: u32, depth: u32, frame: Option<&[Vec<f32>; 4]>,
         holes: &[Vec<[f64; 2]>],
     ) {
         let (u_rows, v_rows) = rows(pts);
@@ -751,7 +757,7 @@ impl Nurbs {
                 (&quarters[1].1, (um, u1), (vm, v1)),
             ];
             for (p, u, v) in parts {
-                self.path_patch(p, Patch { u, v }, mode, depth + 1, None, holes);
+                self.path_patch(sink, p, Patch { u, v }, mode, depth + 1, None, holes);
             }
             return;
         }
@@ -770,9 +776,7 @@ impl Nurbs {
         if gu.len() < 3 || gv.len() < 3 {
             // No inner grid row or column: not SGI's drawing (it has a path of
             // its own for pieces smaller than the tolerance).
-            gl::map_grid2(nu, u0 as f64, u1 as f64, nv, v1 as f64, v0 as f64);
-            gl::eval_mesh2(mode, 0, nu, 0, nv);
-            return;
+            return sink.grid(&gu, &gv, mode);
         }
         let (inner_u, inner_v) = (&gu[1..gu.len() - 1], &gv[1..gv.len() - 1]);
         let (g_top, g_bottom) = (gv[gv.len() - 2], gv[1]);
@@ -787,46 +791,20 @@ impl Nurbs {
             let loops: Vec<Vec<[f64; 2]>> = std::iter::once(frame).chain(holes.iter().cloned()).collect();
             let us: Vec<f64> = gu.iter().map(|&x| x as f64).collect();
             let vs: Vec<f64> = gv.iter().map(|&x| x as f64).collect();
-            return cut_cells(&loops, &us, &vs, 0, mode);
+            return cut_cells(sink, &loops, &us, &vs, 0, mode);
         }
-        zip_edge(&top, inner_u, |s| (s, v1), |s| (s, g_top), false, false);
-        zip_edge(&bottom, inner_u, |s| (s, v0), |s| (s, g_bottom), true, true);
-        zip_edge(&left, inner_v, |s| (u0, s), |s| (g_left, s), false, false);
-        zip_edge(&right, inner_v, |s| (u1, s), |s| (g_right, s), true, true);
+        zip_edge(sink, &top, inner_u, |s| (s, v1), |s| (s, g_top), false, false);
+        zip_edge(sink, &bottom, inner_u, |s| (s, v0), |s| (s, g_bottom), true, true);
+        zip_edge(sink, &left, inner_v, |s| (u0, s), |s| (g_left, s), false, false);
+        zip_edge(sink, &right, inner_v, |s| (u1, s), |s| (g_right, s), true, true);
         if !holes.is_empty() {
             let us: Vec<f64> = inner_u.iter().map(|&x| x as f64).collect();
             let vs: Vec<f64> = inner_v.iter().map(|&x| x as f64).collect();
             if us.len() > 1 && vs.len() > 1 {
-                cut_cells(holes, &us, &vs, 1, mode);
+                cut_cells(sink, holes, &us, &vs, 1, mode);
             }
         } else if nu > 2 && nv > 2 {
-            gl::map_grid2(nu - 2, gu[1] as f64, gu[gu.len() - 2] as f64, nv - 2, gv[gv.len() - 2] as f64, gv[1] as f64);
-            gl::eval_mesh2(mode, 0, nu - 2, 0, nv - 2);
-        }
-    }
-
-    /// GLU_NURBS_TESSELLATOR: the patch's grid as triangle strips of
-    /// evaluated points, through the callbacks (not compared with SGI).
-    #[allow(clippy::type_complexity)]
-    fn tessellate_patch(&self, pieces: &[(u32, usize, [usize; 2], Vec<Vec<Vec<f64>>>)], patch: Patch, nu: i32, nv: i32) {
-        let (nu, nv) = (nu.max(1), nv.max(1));
-        let at = |i: i32, j: i32| {
-            let (s, t) = (i as f64 / nu as f64, j as f64 / nv as f64);
-            let _ = patch;
-            pieces.iter().map(|(target, _, _, p)| (*target, eval_patch(p, s, t))).collect::<Vec<_>>()
-        };
-        for j in 0..nv {
-            self.cb_begin(0x0005);
-            for i in 0..=nu {
-                for (target, p) in at(i, j + 1).into_iter().chain(at(i, j)) {
-                    if is_vertex(target) {
-                        self.cb_vertex(&p);
-                    } else {
-                        self.cb_attribute(target, &p);
-                    }
-                }
-            }
-            self.cb_end();
+            sink.grid(inner_u, inner_v, mode);
         }
     }
 
@@ -873,6 +851,94 @@ impl Nurbs {
             f(v.as_ptr())
         }
     }
+}
+
+/// Where a surface's primitives go: GL's evaluators (glEvalCoord2f, the
+/// grid by glMapGrid2d + glEvalMesh2), or in GLU_NURBS_TESSELLATOR mode the
+/// caller's callbacks with points we evaluate (the piece's maps and domain).
+struct Sink<'a> {
+    nurbs: &'a Nurbs,
+    tess: Option<(&'a [(u32, Vec<Vec<Vec<f64>>>)], Patch)>,
+}
+
+impl Sink<'_> {
+    fn begin(&self, mode: u32) {
+        match self.tess {
+            None => gl::begin(mode),
+            Some(_) => self.nurbs.cb_begin(mode),
+        }
+    }
+    fn end(&self) {
+        match self.tess {
+            None => gl::end(),
+            Some(_) => self.nurbs.cb_end(),
+        }
+    }
+    fn point(&self, u: f32, v: f32) {
+        let Some((maps, patch)) = self.tess else { return gl::eval_coord2(u, v) };
+        let s = (u as f64 - patch.u.0 as f64) / (patch.u.1 as f64 - patch.u.0 as f64);
+        let t = (v as f64 - patch.v.0 as f64) / (patch.v.1 as f64 - patch.v.0 as f64);
+        let mut normal_map = false;
+        for (target, pts) in maps.iter().filter(|m| !is_vertex(m.0)) {
+            normal_map |= matches!(target, 0x0DB2);
+            self.nurbs.cb_attribute(*target, &eval_patch(pts, s, t));
+        }
+        if let Some((_, pts)) = maps.iter().find(|m| is_vertex(m.0)) {
+            if !normal_map {
+                let n = patch_normal(pts, s, t);
+                self.nurbs.cb_attribute(0x0DB2, &n);
+            }
+            self.nurbs.cb_vertex(&eval_patch(pts, s, t));
+        }
+    }
+    /// The grid over `us` × `vs` (ascending). GL: one glMapGrid2d (v from
+    /// the top) and glEvalMesh2. Callbacks: quad strips across the longer
+    /// side, as SGI's tessellator mode sends them (measured).
+    fn grid(&self, us: &[f32], vs: &[f32], mode: u32) {
+        let (nu, nv) = (us.len() - 1, vs.len() - 1);
+        if self.tess.is_none() {
+            gl::map_grid2(nu as i32, us[0] as f64, us[nu] as f64, nv as i32, vs[nv] as f64, vs[0] as f64);
+            return gl::eval_mesh2(mode, 0, nu as i32, 0, nv as i32);
+        }
+        if nu >= nv {
+            for i in 0..nu {
+                self.begin(gl::QUAD_STRIP);
+                for &v in vs {
+                    self.point(us[i], v);
+                    self.point(us[i + 1], v);
+                }
+                self.end();
+            }
+        } else {
+            for j in (0..nv).rev() {
+                self.begin(gl::QUAD_STRIP);
+                for &u in us.iter().rev() {
+                    self.point(u, vs[j]);
+                    self.point(u, vs[j + 1]);
+                }
+                self.end();
+            }
+        }
+    }
+}
+
+/// The unit normal of a Bézier patch at (s, t): ∂P/∂u × ∂P/∂v of the
+/// projected (rational) surface.
+fn patch_normal(pts: &[Vec<Vec<f64>>], s: f64, t: f64) -> Vec<f64> {
+    let h = 1e-6;
+    let proj = |p: Vec<f64>| {
+        let w = if p.len() == 4 && p[3] != 0.0 { p[3] } else { 1.0 };
+        [p[0] / w, p[1] / w, p.get(2).copied().unwrap_or(0.0) / w]
+    };
+    let at = |s: f64, t: f64| proj(eval_patch(pts, s.clamp(0.0, 1.0), t.clamp(0.0, 1.0)));
+    let diff = |a: [f64; 3], b: [f64; 3], d: f64| [(b[0] - a[0]) / d, (b[1] - a[1]) / d, (b[2] - a[2]) / d];
+    let (s0, s1) = ((s - h).max(0.0), (s + h).min(1.0));
+    let (t0, t1) = ((t - h).max(0.0), (t + h).min(1.0));
+    let du = diff(at(s0, t), at(s1, t), s1 - s0);
+    let dv = diff(at(s, t0), at(s, t1), t1 - t0);
+    let n = [du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]];
+    let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    if len > 0.0 { n.iter().map(|x| x / len).collect() } else { vec![0.0, 0.0, 1.0] }
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -1052,19 +1118,19 @@ fn steps(lo: f32, hi: f32, n: i32) -> Vec<f32> {
 /// A grid point level with an edge sample goes with it on the u edges
 /// (`inclusive`), after it on the v edges (measured).
 fn zip_edge(
-    edge: &[f32], grid: &[f32], on_edge: impl Fn(f32) -> (f32, f32), on_grid: impl Fn(f32) -> (f32, f32), reversed: bool,
+    sink: &Sink, edge: &[f32], grid: &[f32], on_edge: impl Fn(f32) -> (f32, f32), on_grid: impl Fn(f32) -> (f32, f32), reversed: bool,
     inclusive: bool,
 ) {
     let fan = |centre: (f32, f32), rim: &mut Vec<(f32, f32)>| {
         if reversed {
             rim.reverse();
         }
-        gl::begin(gl::TRIANGLE_FAN);
-        gl::eval_coord2(centre.0, centre.1);
+        sink.begin(gl::TRIANGLE_FAN);
+        sink.point(centre.0, centre.1);
         for p in rim.iter() {
-            gl::eval_coord2(p.0, p.1);
+            sink.point(p.0, p.1);
         }
-        gl::end();
+        sink.end();
     };
     let n = edge.len() - 1;
     let mut j = 0;
@@ -1176,18 +1242,18 @@ fn trim_loops(nurbs: &Nurbs, loops: &[Vec<TrimPiece>]) -> Option<Vec<Vec<[f64; 2
 /// cell is intersected with the loops by the polygon tessellator (the cell
 /// as one more contour, winding ≥ 2). Everything is drawn as triangles of
 /// glEvalCoord2f, so GL evaluates every map at the same points.
-fn trim_cells(loops: &[Vec<[f64; 2]>], patch: Patch, nu: i32, nv: i32, mode: u32) {
+fn trim_cells(sink: &Sink, loops: &[Vec<[f64; 2]>], patch: Patch, nu: i32, nv: i32, mode: u32) {
     let (u0, u1) = (patch.u.0 as f64, patch.u.1 as f64);
     let (v0, v1) = (patch.v.0 as f64, patch.v.1 as f64);
     let us: Vec<f64> = (0..=nu).map(|i| u0 + (u1 - u0) * i as f64 / nu as f64).collect();
     let vs: Vec<f64> = (0..=nv).map(|j| v0 + (v1 - v0) * j as f64 / nv as f64).collect();
-    cut_cells(loops, &us, &vs, 0, mode)
+    cut_cells(sink, loops, &us, &vs, 0, mode)
 }
 
 /// The cells between consecutive `us` and `vs` inside the region the loops
 /// bound (`base` 1: inside the grid unless inside a hole; 0: inside the
 /// outer loops), drawn as triangles of glEvalCoord2f.
-fn cut_cells(loops: &[Vec<[f64; 2]>], us: &[f64], vs: &[f64], base: i32, mode: u32) {
+fn cut_cells(sink: &Sink, loops: &[Vec<[f64; 2]>], us: &[f64], vs: &[f64], base: i32, mode: u32) {
     let edges: Vec<([f64; 2], [f64; 2])> =
         loops.iter().flat_map(|l| (0..l.len()).map(move |i| (l[i], l[(i + 1) % l.len()]))).collect();
     let winding = |p: [f64; 2]| {
@@ -1223,14 +1289,14 @@ fn cut_cells(loops: &[Vec<[f64; 2]>], us: &[f64], vs: &[f64], base: i32, mode: u
     }
     if mode == gl::LINE {
         for t in &tris {
-            gl::begin(0x0002); // GL_LINE_LOOP
-            t.iter().for_each(|p| gl::eval_coord2(p[0] as f32, p[1] as f32));
-            gl::end();
+            sink.begin(0x0002); // GL_LINE_LOOP
+            t.iter().for_each(|p| sink.point(p[0] as f32, p[1] as f32));
+            sink.end();
         }
     } else if !tris.is_empty() {
-        gl::begin(gl::TRIANGLES);
-        tris.iter().flatten().for_each(|p| gl::eval_coord2(p[0] as f32, p[1] as f32));
-        gl::end();
+        sink.begin(gl::TRIANGLES);
+        tris.iter().flatten().for_each(|p| sink.point(p[0] as f32, p[1] as f32));
+        sink.end();
     }
 }
 

@@ -294,3 +294,30 @@ fn nurbs_domain_distance_and_errors_match_sgi() {
 fn nurbs_path_length_matches_sgi() {
     compare("nurbs_path");
 }
+
+/// GLU_NURBS_TESSELLATOR: the same callbacks in the same order as SGI's
+/// (the edge fans, the inner grid as quad strips across the longer side,
+/// line strips for curves, a normal before every vertex), and the points and
+/// normals we evaluate within 1e-5 of SGI's (it evaluates in floats its own
+/// way, so the last bits differ: measured 9e-7 at most).
+#[test]
+fn nurbs_tessellator_callbacks_match_sgi() {
+    let bits = |w: &str| f32::from_bits(u32::from_str_radix(w, 16).unwrap());
+    let (sgi, ours) = (transcript(&sgi_glu(), "nurbs_tess"), transcript(&our_glu(), "nurbs_tess"));
+    let (a, b): (Vec<&str>, Vec<&str>) = (sgi.lines().collect(), ours.lines().collect());
+    assert!(a.len() > 1000, "SGI's transcript is too short");
+    assert_eq!(a.len(), b.len(), "line counts");
+    let mut worst: f32 = 0.0;
+    for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+        if x.starts_with("cb v ") || x.starts_with("cb n ") {
+            assert_eq!(x[..5], y[..5], "line {}: {x} vs {y}", i + 1);
+            for (p, q) in x.split(' ').skip(2).zip(y.split(' ').skip(2)) {
+                let (p, q) = (bits(p), bits(q));
+                worst = worst.max((p - q).abs() / p.abs().max(1.0));
+            }
+        } else {
+            assert_eq!(x, y, "line {}", i + 1);
+        }
+    }
+    assert!(worst < 1e-5, "evaluated points differ from SGI's by {worst} (relative)");
+}

@@ -1543,6 +1543,25 @@ static void scenario_nurbs_tess(void)
     n_begin_curve(nb);
     n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
     n_end_curve(nb);
+    static GLfloat flat[4][4][3], tr[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+        tr[u][v][0] = 2.0f * (v - 1.5f); tr[u][v][1] = 2.0f * (u - 1.5f); tr[u][v][2] = 0;
+    }
+    for (int k = 0; k < 2; k++) {
+        ortho_view(500, 400, 0.1f);
+        printf("== tessellator %s\n", k ? "transposed" : "flat");
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, k ? &tr[0][0][0] : &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+    }
+    printf("== tessellator dd 2 3\n");
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    n_property(nb, GLU_U_STEP, 2);
+    n_property(nb, GLU_V_STEP, 3);
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
     printf("== tessellator dd\n");
     n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
     n_property(nb, GLU_U_STEP, 3);
