@@ -6,13 +6,14 @@
 //! strided arrays by `ffi`), with trimming loops (piecewise-linear and
 //! NURBS trim curves) inside gluBegin/EndTrim.
 //! Out: GL calls as SGI's GLU makes them. Each B-spline is cut into Bézier
-//! pieces (blossoms at the span ends); every piece becomes glMap1f/glMap2f
+//! pieces by knot insertion in floats, in SGI's order (along u, then v); every piece becomes glMap1f/glMap2f
 //! (the maps given with the vertex map, newest first) and then, inside
 //! glPushAttrib(GL_EVAL_BIT) with the polygon mode set for the display mode
 //! and restored after glPopAttrib:
 //! - GLU_DOMAIN_DISTANCE: one glMapGrid2d/glEvalMesh2 of max(1, ⌊step·range⌋)
-//!   cells per direction (v runs from the top), curves
-//!   ⌊step·range + ½⌋ + 1 segments by glMapGrid1f/glEvalMesh1;
+//!   cells per direction (v runs from the top), curves and patch edges
+//!   max(2, ⌊range / (1/step)⌋ + 1) segments (a float division) by
+//!   glMapGrid1f/glEvalMesh1;
 //! - GLU_PATH_LENGTH and the other methods: with b = (order − 1)·max |ΔP| /
 //!   tolerance over a direction's control rows, P the control points through
 //!   viewport × projection × modelview (floats, SGI's rounding), the piece
@@ -27,18 +28,17 @@
 //!
 //! Measured against SGI's libGLU with `tests/sgi/record.c`: equal
 //! transcripts for everything above (`sgi_compare.rs`, scenarios `nurbs` and
-//! `nurbs_path`: the Red Book surface.c scene at several tolerances and
-//! windows, multi-piece, rational, lit maps, every display mode, errors),
+//! `nurbs_path`, `nurbs_knots`: the Red Book surface.c scene at several
+//! tolerances and windows, multi-piece, rational, lit maps, every display
+//! mode, uniform/non-uniform/unclamped knots, errors),
 //! and for a trim loop that is just the domain's frame. Not equal:
-//! - control points of pieces from non-uniform knots (blossoms in f64, SGI
-//!   inserts knots in floats: last bits differ);
 //! - a piece whose u grid exceeds GLU_U_STEP (100) cells: we quarter it, as
 //!   SGI does without perspective, but with perspective SGI halves in one
 //!   direction only, and it stitches the halves with degenerate fans;
 //! - a piece smaller than the tolerance (no inner grid row): SGI has a path
 //!   of its own, we draw the plain grid;
-//! - curves under GLU_DOMAIN_DISTANCE for some steps (SGI's count also
-//!   depends on GLU_V_STEP in a way not worked out);
+//! - a map given with other knots than the vertex map's (blossoms in f64 on
+//!   the vertex map's pieces; SGI's handling not measured);
 //! - trimming: SGI splits the domain and runs a monotone tessellation with
 //!   row-wise glEvalMesh2; we keep the frame's fans where the outer loop is
 //!   the domain's frame and cut the inner grid cells with the loops by the
@@ -231,6 +231,52 @@ impl Basis {
     fn spans(&self) -> Vec<(usize, f32, f32)> {
         let k = self.order;
         (k - 1..self.points()).filter(|&i| self.knots[i] < self.knots[i + 1]).map(|i| (i, self.knots[i], self.knots[i + 1])).collect()
+    }
+
+    /// Every Bézier piece (start, end, `order` points) by knot insertion in
+    /// floats, as SGI converts (measured bit for bit): the range's end, the
+    /// inner knots from right to left, then its start, each raised to
+    /// multiplicity order − 1 by Boehm's rule Q = (1 − α)·P₋ + α·P with
+    /// α = (x − tⱼ) / (tⱼ₊ₚ − tⱼ).
+    fn bezier_by_insertion(&self, pts: &[Vec<f32>]) -> Vec<(f32, f32, Vec<Vec<f32>>)> {
+        let (k, p) = (self.order, self.order - 1);
+        let mut t = self.knots.clone();
+        let mut q: Vec<Vec<f32>> = pts.to_vec();
+        let (lo, hi) = (t[p], t[t.len() - k]);
+        let mut inner: Vec<f32> = t.iter().copied().filter(|&x| lo < x && x < hi).collect();
+        inner.dedup();
+        let order: Vec<f32> = std::iter::once(hi).chain(inner.into_iter().rev()).chain(std::iter::once(lo)).collect();
+        for x in order {
+            let have = t.iter().filter(|&&y| y == x).count();
+            for _ in have..p {
+                // The span holding x: t[s] <= x < t[s + 1].
+                let Some(s) = (0..t.len() - 1).rev().find(|&i| t[i] <= x && x < t[i + 1]) else { break };
+                if s < p {
+                    break;
+                }
+                let mut out = Vec::with_capacity(q.len() + 1);
+                for j in 0..=q.len() {
+                    if j + p <= s {
+                        out.push(q[j].clone());
+                    } else if j > s {
+                        out.push(q[j - 1].clone());
+                    } else if j < q.len() {
+                        let alpha = (x - t[j]) / (t[j + p] - t[j]);
+                        out.push(q[j - 1].iter().zip(&q[j]).map(|(a, b)| (1.0 - alpha) * a + alpha * b).collect());
+                    } else {
+                        // Past the last point (x at the end of an unclamped
+                        // range): outside every piece, any value will do.
+                        out.push(q[j - 1].clone());
+                    }
+                }
+                q = out;
+                t.insert(s + 1, x);
+            }
+        }
+        (p..t.len() - k)
+            .filter(|&i| t[i] < t[i + 1] && lo <= t[i] && t[i + 1] <= hi)
+            .map(|i| (t[i], t[i + 1], q[i - p..=i].to_vec()))
+            .collect()
     }
 
     /// The Bézier points of the piece on [a, b] inside span `i`: blossoms of
@@ -568,9 +614,12 @@ impl Nurbs {
         if self.props.sampling_method == DOMAIN_DISTANCE {
             let x = step * range;
             let x = if x.is_finite() { x.min(1.0e6) } else { 1.0 };
-            // Grids: whole cells; curves and edges: rounded, plus one.
+            // Grids: whole cells; curves and edges: the range over the step
+            // length (a float division: 2 / (1/7) is 13.99…), plus one.
+            let y = range / (1.0 / step);
+            let y = if y.is_finite() { y.min(1.0e6) } else { 1.0 };
             return match kind {
-                Count::Line => (x + 0.5).floor() as i32 + 1,
+                Count::Line => (y.floor() as i32 + 1).max(2),
                 _ => (x.floor() as i32).max(1),
             };
         }
@@ -974,24 +1023,49 @@ fn span_of(basis: &Basis, a: f32, b: f32) -> Option<usize> {
 }
 
 fn curve_piece(c: &Curve, a: f32, b: f32, span: usize) -> Vec<Vec<f64>> {
+    let pts: Vec<Vec<f32>> = c.points.chunks(c.dims).map(|p| p.to_vec()).collect();
+    if let Some(piece) = c.basis.bezier_by_insertion(&pts).into_iter().find(|p| p.0 == a && p.1 == b) {
+        return piece.2.into_iter().map(|p| p.into_iter().map(f64::from).collect()).collect();
+    }
+    // [a, b] is not one of the curve's own pieces (a map given with other
+    // knots than the vertex map's): blossoms on the span holding it.
     let span = span_of(&c.basis, a, b).unwrap_or(span);
     c.basis.bezier(span, a as f64, b as f64, c.dims, |k| c.points[k * c.dims..(k + 1) * c.dims].iter().map(|&x| x as f64).collect())
 }
 
-/// The Bézier points [i][j] (u index, v index) of surface `s` on the patch.
+/// The Bézier points [i][j] (u index, v index) of surface `s` on the patch:
+/// knot insertion along u for every v index, then along v (SGI's order and
+/// rounding) when the patch is one of the surface's own
+/// pieces, else blossoms.
 fn surface_piece(s: &Surface, patch: Patch, su: usize, sv: usize) -> Vec<Vec<Vec<f64>>> {
-    let nv = s.v.points();
-    let d = s.dims;
-    // First along v for every u row of control points, then along u.
-    let rows: Vec<Vec<Vec<f64>>> = (0..s.u.points())
+    let (nu, nv, d) = (s.u.points(), s.v.points(), s.dims);
+    let (ku, kv) = (s.u.order, s.v.order);
+    let u_pieces = |j: usize| {
+        let col: Vec<Vec<f32>> = (0..nu).map(|i| s.points[(i * nv + j) * d..(i * nv + j + 1) * d].to_vec()).collect();
+        s.u.bezier_by_insertion(&col)
+    };
+    let first = u_pieces(0);
+    if let Some(uk) = first.iter().position(|p| p.0 == patch.u.0 && p.1 == patch.u.1) {
+        let cols: Vec<Vec<Vec<f32>>> = (0..nv).map(|j| u_pieces(j).swap_remove(uk).2).collect();
+        let rows: Vec<Vec<(f32, f32, Vec<Vec<f32>>)>> =
+            (0..ku).map(|i| s.v.bezier_by_insertion(&cols.iter().map(|c| c[i].clone()).collect::<Vec<_>>())).collect();
+        if let Some(vk) = rows[0].iter().position(|p| p.0 == patch.v.0 && p.1 == patch.v.1) {
+            let mut out = vec![vec![Vec::new(); kv]; ku];
+            for (i, row) in rows.iter().enumerate() {
+                for (j, p) in row[vk].2.iter().enumerate() {
+                    out[i][j] = p.iter().map(|&x| x as f64).collect();
+                }
+            }
+            return out;
+        }
+    }
+    let rows: Vec<Vec<Vec<f64>>> = (0..nu)
         .map(|i| {
             s.v.bezier(sv, patch.v.0 as f64, patch.v.1 as f64, d, |j| {
                 s.points[(i * nv + j) * d..(i * nv + j + 1) * d].iter().map(|&x| x as f64).collect()
             })
         })
         .collect();
-    let ku = s.u.order;
-    let kv = s.v.order;
     let mut out = vec![vec![Vec::new(); kv]; ku];
     for j in 0..kv {
         let col = s.u.bezier(su, patch.u.0 as f64, patch.u.1 as f64, d, |i| rows[i][j].clone());

@@ -321,3 +321,12 @@ fn nurbs_tessellator_callbacks_match_sgi() {
     }
     assert!(worst < 1e-5, "evaluated points differ from SGI's by {worst} (relative)");
 }
+
+/// B-splines to Bézier pieces: curves and (rational) surfaces over uniform,
+/// non-uniform, unclamped and multiple-knot vectors of orders 2–4 give
+/// SGI's control points bit for bit (knot insertion in its order and
+/// rounding), and GLU_DOMAIN_DISTANCE curve counts on odd ranges.
+#[test]
+fn nurbs_knot_insertion_matches_sgi() {
+    compare("nurbs_knots");
+}

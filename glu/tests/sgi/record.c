@@ -1572,6 +1572,50 @@ static void scenario_nurbs_tess(void)
     n_delete(nb);
 }
 
+/* B-splines of several knot vectors: the Bezier pieces' control points. */
+static void scenario_nurbs_knots(void)
+{
+    nurbs_syms();
+    static GLfloat cp[12][3];
+    for (int i = 0; i < 12; i++) { cp[i][0] = i * 0.7f - 2; cp[i][1] = (float)((i * 7) % 5) * 0.6f - 1.1f; cp[i][2] = (float)((i * 3) % 4) * 0.45f - 0.7f; }
+    static GLfloat knots[][16] = {
+        {0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4},
+        {0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 8, 8, 8},
+        {0, 0, 0, 1, 2, 3, 4, 5, 5, 5},
+        {0, 0, 0, 0, 0.3f, 0.7f, 1, 1, 1, 1},
+        {0, 0, 0, 0, 0.5f, 0.5f, 1, 1, 1, 1},
+        {0, 1, 2, 3, 4, 5, 6, 7, 8, 9},
+        {-1, -1, -1, 0.25f, 0.5f, 0.5f, 2, 3, 3, 3},
+        {0, 0, 1, 2, 3, 3},
+    };
+    static const int counts[] = {11, 15, 10, 10, 10, 10, 10, 6};
+    static const int orders[] = {4, 4, 3, 4, 4, 4, 3, 2};
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    n_property(nb, GLU_U_STEP, 2);
+    for (int k = 0; k < 8; k++) {
+        printf("== knots %d\n", k);
+        n_begin_curve(nb);
+        n_curve(nb, counts[k], knots[k], 3, &cp[0][0], orders[k], GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+    }
+    /* Surfaces: every pair of the first knot vectors, rational too. */
+    static GLfloat net[15][15][4];
+    for (int i = 0; i < 15; i++) for (int j = 0; j < 15; j++) {
+        net[i][j][0] = i * 0.35f - 1.2f; net[i][j][1] = j * 0.4f - 1.3f;
+        net[i][j][2] = (float)((i * 5 + j * 3) % 7) * 0.21f - 0.6f; net[i][j][3] = 1.0f + (float)((i + 2 * j) % 3) * 0.3f;
+    }
+    for (int a = 0; a < 8; a++) for (int b = 0; b < 8; b += 3) {
+        printf("== surface knots %d x %d\n", a, b);
+        n_begin_surface(nb);
+        n_surface(nb, counts[a], knots[a], counts[b], knots[b], 15 * 4, 4, &net[0][0][0], orders[a], orders[b],
+                  (a + b) % 2 ? GL_MAP2_VERTEX_4 : GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+    }
+    n_delete(nb);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -1601,6 +1645,7 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "nurbs_split2")) scenario_nurbs_split2();
     else if (!strcmp(s, "nurbs_trim")) scenario_nurbs_trim();
     else if (!strcmp(s, "nurbs_tess")) scenario_nurbs_tess();
+    else if (!strcmp(s, "nurbs_knots")) scenario_nurbs_knots();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
