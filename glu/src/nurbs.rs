@@ -389,11 +389,11 @@ impl Nurbs {
                 {
                     p.sampling_method = m
                 }
-                _ => {}
+                _ => self.error(INVALID_VALUE),
             },
-            U_STEP if value >= 0.0 => p.u_step = value,
-            V_STEP if value >= 0.0 => p.v_step = value,
-            U_STEP | V_STEP => {}
+            // SGI keeps a negative step as 0.
+            U_STEP => p.u_step = value.max(0.0),
+            V_STEP => p.v_step = value.max(0.0),
             NURBS_MODE => match value as u32 {
                 m @ (NURBS_TESSELLATOR | NURBS_RENDERER) if value == m as f32 => p.mode = m,
                 _ => self.error(INVALID_ENUM),

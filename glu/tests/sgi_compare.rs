@@ -330,3 +330,11 @@ fn nurbs_tessellator_callbacks_match_sgi() {
 fn nurbs_knot_insertion_matches_sgi() {
     compare("nurbs_knots");
 }
+
+/// gluNurbsProperty: every property with in-range, out-of-range and
+/// nonsense values on a fresh renderer — the error reported (or not) and the
+/// value gluGetNurbsProperty reads back.
+#[test]
+fn nurbs_properties_match_sgi() {
+    compare("nurbs_props");
+}

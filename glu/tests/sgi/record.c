@@ -887,7 +887,7 @@ static void surface_points(void)
         }
 }
 
-static void GLAPIENTRY nurbs_error(GLenum e) { printf("nurbs error %d\n", e); }
+static void GLAPIENTRY nurbs_error(GLenum e) { printf("nurbs error %d\n", e); fflush(stdout); }
 
 static GLUnurbs *(*n_new)(void);
 static void (*n_delete)(GLUnurbs *);
@@ -1616,6 +1616,28 @@ static void scenario_nurbs_knots(void)
     n_delete(nb);
 }
 
+/* Properties: each value on a fresh renderer, with the value read back. */
+static void scenario_nurbs_props(void)
+{
+    nurbs_syms();
+    static const GLenum props[] = {GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_TOLERANCE,
+        GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, 12345};
+    static const float values[] = {-1, 0, 0.5f, 1, 2, 7, 100012, 100240, 100241, 100215, 100216, 100217, 100208, 100209,
+        100161, 100162, 1e30f};
+    for (size_t p = 0; p < sizeof props / sizeof *props; p++)
+        for (size_t v = 0; v < sizeof values / sizeof *values; v++) {
+            GLUnurbs *nb = n_new();
+            n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+            printf("set %d %g:", props[p], values[v]);
+            fflush(stdout);
+            n_property(nb, props[p], values[v]);
+            GLfloat got = -7;
+            n_get(nb, props[p], &got);
+            printf(" get %g\n", got);
+            n_delete(nb);
+        }
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -1646,6 +1668,7 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "nurbs_trim")) scenario_nurbs_trim();
     else if (!strcmp(s, "nurbs_tess")) scenario_nurbs_tess();
     else if (!strcmp(s, "nurbs_knots")) scenario_nurbs_knots();
+    else if (!strcmp(s, "nurbs_props")) scenario_nurbs_props();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
