@@ -685,7 +685,7 @@ pub extern "C" fn gluPwlCurve(n: *mut Nurbs, count: c_int, data: *mut f32, strid
         let dims = match ty {
             nurbs::MAP1_TRIM_2 => 2,
             nurbs::MAP1_TRIM_3 => 3,
-            _ => return n.error(100285),
+            _ => return n.pwl_curve(None),
         };
         if count < 0 {
             return n.error(100283);
@@ -704,6 +704,6 @@ pub extern "C" fn gluPwlCurve(n: *mut Nurbs, count: c_int, data: *mut f32, strid
                 [p[0] as f64 / w, p[1] as f64 / w]
             })
             .collect();
-        n.pwl_curve(points)
+        n.pwl_curve(Some(points))
     })
 }

@@ -334,8 +334,18 @@ pub enum TrimPiece {
 
 enum State {
     Idle,
-    Curve { curves: Vec<Curve> },
-    Surface { surfaces: Vec<Surface>, loops: Vec<Vec<TrimPiece>>, trim: Option<Vec<TrimPiece>> },
+    /// `nested`: surfaces begun inside the curve and not ended yet.
+    Curve { curves: Vec<Curve>, nested: u32 },
+    /// `bad`: a trim loop holds a curve of another type (nothing is drawn);
+    /// `nested`: curves begun inside, `nested_used` whether there were any.
+    Surface {
+        surfaces: Vec<Surface>,
+        loops: Vec<Vec<TrimPiece>>,
+        trim: Option<Vec<TrimPiece>>,
+        bad: bool,
+        nested: u32,
+        nested_used: bool,
+    },
 }
 
 /// Where control points go for sampling: the matrices (column-major) and the viewport.
@@ -434,33 +444,76 @@ impl Nurbs {
         }
     }
 
+    // The call sequence follows SGI's state machine as measured (scenario
+    // `nurbs_sequences`): a misplaced begin restarts, an open trim is closed
+    // by gluEndSurface, a curve or surface begun inside the other is only
+    // counted, and a trim loop that is empty is error 18 (nothing drawn),
+    // one that is not closed or holds a non-trim curve draws nothing.
+
     pub fn begin_surface(&mut self) {
-        match self.state {
+        match &mut self.state {
             State::Idle => {
                 self.auto_load();
-                self.state = State::Surface { surfaces: Vec::new(), loops: Vec::new(), trim: None };
+                self.state = State::Surface {
+                    surfaces: Vec::new(),
+                    loops: Vec::new(),
+                    trim: None,
+                    bad: false,
+                    nested: 0,
+                    nested_used: false,
+                };
             }
-            State::Curve { .. } => self.error(nurbs_error(6)),
-            State::Surface { .. } => self.error(nurbs_error(27)),
+            State::Curve { nested, .. } => {
+                *nested += 1;
+                self.auto_load();
+            }
+            State::Surface { .. } => {
+                self.error(nurbs_error(27));
+                self.auto_load();
+            }
         }
     }
 
     pub fn begin_curve(&mut self) {
-        match self.state {
+        match &mut self.state {
             State::Idle => {
                 self.auto_load();
-                self.state = State::Curve { curves: Vec::new() };
+                self.state = State::Curve { curves: Vec::new(), nested: 0 };
             }
-            State::Curve { .. } => self.error(nurbs_error(6)),
-            State::Surface { .. } => self.error(nurbs_error(27)),
+            State::Curve { .. } => {
+                self.error(nurbs_error(6));
+                self.end_curve();
+                self.begin_curve();
+            }
+            State::Surface { nested, nested_used, .. } => {
+                *nested += 1;
+                *nested_used = true;
+                self.auto_load();
+            }
         }
     }
 
     pub fn end_surface(&mut self) {
+        if let State::Curve { nested, .. } = &mut self.state {
+            if *nested > 0 {
+                *nested -= 1;
+                return;
+            }
+        }
         match std::mem::replace(&mut self.state, State::Idle) {
-            State::Surface { surfaces, loops, trim } => {
-                if trim.is_some() {
+            State::Surface { surfaces, mut loops, trim, bad, nested_used, .. } => {
+                if let Some(open) = trim {
                     self.error(nurbs_error(12));
+                    loops.push(open);
+                }
+                if bad {
+                    return;
+                }
+                if loops.iter().any(|l| l.is_empty()) {
+                    return self.error(nurbs_error(18));
+                }
+                if nested_used && surfaces.is_empty() {
+                    return self.error(nurbs_error(9));
                 }
                 self.draw_surfaces(&surfaces, &loops);
             }
@@ -472,10 +525,16 @@ impl Nurbs {
     }
 
     pub fn end_curve(&mut self) {
+        if let State::Surface { nested, .. } = &mut self.state {
+            if *nested > 0 {
+                *nested -= 1;
+                return;
+            }
+        }
         match std::mem::replace(&mut self.state, State::Idle) {
             // SGI reports an empty curve as NURBS error 9.
-            State::Curve { curves } if curves.is_empty() => self.error(nurbs_error(9)),
-            State::Curve { curves } => self.draw_curves(&curves),
+            State::Curve { curves, .. } if curves.is_empty() => self.error(nurbs_error(9)),
+            State::Curve { curves, .. } => self.draw_curves(&curves),
             other => {
                 self.state = other;
                 self.error(nurbs_error(7));
@@ -486,26 +545,30 @@ impl Nurbs {
     pub fn begin_trim(&mut self) {
         match &mut self.state {
             State::Surface { trim: trim @ None, .. } => *trim = Some(Vec::new()),
-            State::Surface { .. } => self.error(nurbs_error(16)),
-            _ => self.error(nurbs_error(15)),
+            State::Surface { trim, loops, .. } => {
+                loops.push(trim.replace(Vec::new()).unwrap_or_default());
+                self.error(nurbs_error(16));
+            }
+            _ => {
+                self.error(nurbs_error(15));
+                self.begin_surface();
+                self.begin_trim();
+            }
         }
     }
 
     pub fn end_trim(&mut self) {
         match &mut self.state {
-            State::Surface { trim, loops, .. } if trim.is_some() => {
-                let pieces = trim.take().unwrap_or_default();
-                if !pieces.is_empty() {
-                    loops.push(pieces);
-                }
-            }
+            State::Surface { trim, loops, .. } if trim.is_some() => loops.push(trim.take().unwrap_or_default()),
             _ => self.error(nurbs_error(17)),
         }
     }
 
-    pub fn pwl_curve(&mut self, points: Vec<[f64; 2]>) {
-        match &mut self.state {
-            State::Surface { trim: Some(pieces), .. } => pieces.push(TrimPiece::Pwl(points)),
+    /// gluPwlCurve: `points` is None for a type that is not a trim type.
+    pub fn pwl_curve(&mut self, points: Option<Vec<[f64; 2]>>) {
+        match (&mut self.state, points) {
+            (State::Surface { trim: Some(pieces), .. }, Some(points)) => pieces.push(TrimPiece::Pwl(points)),
+            (State::Surface { trim: Some(_), .. }, None) => self.error(nurbs_error(22)),
             _ => self.error(nurbs_error(19)),
         }
     }
@@ -518,8 +581,8 @@ impl Nurbs {
         let trim_target = matches!(curve.target, MAP1_TRIM_2 | MAP1_TRIM_3);
         match &mut self.state {
             State::Surface { trim: Some(pieces), .. } if trim_target => pieces.push(TrimPiece::Curve(curve)),
-            State::Surface { trim: Some(_), .. } => self.error(nurbs_error(14)),
-            State::Curve { curves } if !trim_target => curves.push(curve),
+            State::Surface { trim: Some(_), bad, .. } => *bad = true,
+            State::Curve { curves, .. } if !trim_target => curves.push(curve),
             State::Idle if !trim_target => {
                 self.begin_curve();
                 self.curve(curve);
@@ -634,7 +697,8 @@ impl Nurbs {
     // ---- curves --------------------------------------------------------
 
     fn draw_curves(&self, curves: &[Curve]) {
-        let Some(main) = curves.iter().rev().find(|c| is_vertex(c.target)) else { return };
+        // Without a vertex map SGI draws the newest map alone.
+        let Some(main) = curves.iter().rev().find(|c| is_vertex(c.target)).or(curves.last()) else { return };
         if self.props.mode == NURBS_TESSELLATOR {
             return self.tessellate_curve(curves, main);
         }
@@ -690,8 +754,11 @@ impl Nurbs {
     // ---- surfaces ------------------------------------------------------
 
     fn draw_surfaces(&self, surfaces: &[Surface], loops: &[Vec<TrimPiece>]) {
-        let Some(main) = surfaces.iter().rev().find(|s| is_vertex(s.target)) else { return };
+        let Some(main) = surfaces.iter().rev().find(|s| is_vertex(s.target)).or(surfaces.last()) else { return };
         let mut trims = trim_loops(self, loops);
+        if trims.as_ref().is_some_and(|l| l.len() < loops.len()) {
+            return; // a loop that does not close: SGI draws nothing
+        }
         // A single counter-clockwise loop round the whole domain trims
         // nothing: SGI then takes the loop's points as the edge samples.
         let single = main.u.spans().len() == 1 && main.v.spans().len() == 1;
@@ -1299,9 +1366,14 @@ fn trim_loops(nurbs: &Nurbs, loops: &[Vec<TrimPiece>]) -> Option<Vec<Vec<[f64; 2
                     }
                 }
             }
-            if poly.len() > 1 && poly.first() == poly.last() {
-                poly.pop();
+            let closed = poly.len() > 1 && {
+                let (a, b) = (poly[0], poly[poly.len() - 1]);
+                (a[0] - b[0]).abs() <= 1e-6 && (a[1] - b[1]).abs() <= 1e-6
+            };
+            if !closed {
+                return Vec::new(); // dropped below: the caller draws nothing
             }
+            poly.pop();
             poly
         })
         .filter(|p| p.len() >= 3)

@@ -338,3 +338,12 @@ fn nurbs_knot_insertion_matches_sgi() {
 fn nurbs_properties_match_sgi() {
     compare("nurbs_props");
 }
+
+/// NURBS call sequences, each on a fresh renderer: misplaced begins and
+/// ends, trims outside surfaces, unclosed, empty and doubled trims, curves
+/// of the wrong type in trims, surfaces begun inside curves and the other
+/// way round, maps without a vertex map — SGI's errors and drawing.
+#[test]
+fn nurbs_call_sequences_match_sgi() {
+    compare("nurbs_sequences");
+}
