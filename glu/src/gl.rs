@@ -135,7 +135,7 @@ mod eval_sys {
 
 /// `points` holds `order` points of `stride` floats (the last may be short).
 pub fn map1(target: u32, u1: f32, u2: f32, stride: usize, order: usize, points: &[f32]) {
-    assert!(points.len() >= (order - 1) * stride + 1);
+    assert!(points.len() > (order - 1) * stride);
     unsafe { eval_sys::glMap1f(target, u1, u2, stride as i32, order as i32, points.as_ptr()) }
 }
 /// `points` is u-major: point (i, j) at `i * ustride + j * vstride`.
@@ -144,7 +144,7 @@ pub fn map2(
     target: u32, u: (f32, f32), ustride: usize, uorder: usize, v: (f32, f32), vstride: usize, vorder: usize,
     points: &[f32],
 ) {
-    assert!(points.len() >= (uorder - 1) * ustride + (vorder - 1) * vstride + 1);
+    assert!(points.len() > (uorder - 1) * ustride + (vorder - 1) * vstride);
     unsafe {
         eval_sys::glMap2f(
             target, u.0, u.1, ustride as i32, uorder as i32, v.0, v.1, vstride as i32, vorder as i32, points.as_ptr(),

@@ -23,6 +23,7 @@
 //!   grid (`zip_edge`); curves get ⌊b⌋ + 1 segments (min. 2), a piece halved
 //!   while b exceeds GLU_U_STEP;
 //! - GLU_OUTLINE_PATCH: the piece's four edges as line strips of glEvalCoord2f.
+//!
 //! Errors go to the GLU_ERROR callback as GLU_NURBS_ERRORn (or
 //! GLU_INVALID_ENUM / GLU_INVALID_VALUE for properties).
 //!
@@ -205,7 +206,7 @@ impl Basis {
     /// SGI's checks, in its order: the error number if the knots are unusable.
     pub fn check(&self) -> Option<u32> {
         let (k, n) = (self.order, self.knots.len());
-        if k < 1 || k > MAX_ORDER {
+        if !(1..=MAX_ORDER).contains(&k) {
             return Some(nurbs_error(1));
         }
         if n < 2 * k {
@@ -238,7 +239,7 @@ impl Basis {
     /// inner knots from right to left, then its start, each raised to
     /// multiplicity order − 1 by Boehm's rule Q = (1 − α)·P₋ + α·P with
     /// α = (x − tⱼ) / (tⱼ₊ₚ − tⱼ).
-    fn bezier_by_insertion(&self, pts: &[Vec<f32>]) -> Vec<(f32, f32, Vec<Vec<f32>>)> {
+    fn bezier_by_insertion(&self, pts: &[Vec<f32>]) -> Vec<Piece32> {
         let (k, p) = (self.order, self.order - 1);
         let mut t = self.knots.clone();
         let mut q: Vec<Vec<f32>> = pts.to_vec();
@@ -293,8 +294,9 @@ impl Basis {
                     for r in (l..=p).rev() {
                         let (lo, hi) = (t[i - p + r], t[i + 1 + r - l]);
                         let alpha = if hi > lo { (x - lo) / (hi - lo) } else { 0.0 };
-                        for c in 0..dims {
-                            d[r][c] = (1.0 - alpha) * d[r - 1][c] + alpha * d[r][c];
+                        let (head, tail) = d.split_at_mut(r);
+                        for (x, &y) in tail[0].iter_mut().zip(&head[r - 1]).take(dims) {
+                            *x = (1.0 - alpha) * y + alpha * *x;
                         }
                     }
                 }
@@ -787,7 +789,7 @@ impl Nurbs {
         for &(iu, u0, u1) in &main.u.spans() {
             for &(iv, v0, v1) in &main.v.spans() {
                 let patch = Patch { u: (u0, u1), v: (v0, v1) };
-                let pieces: Vec<(u32, usize, [usize; 2], Vec<Vec<Vec<f64>>>)> = surfaces
+                let pieces: Vec<(u32, usize, [usize; 2], Net)> = surfaces
                     .iter()
                     .rev()
                     .map(|s| {
@@ -974,7 +976,7 @@ impl Nurbs {
 /// caller's callbacks with points we evaluate (the piece's maps and domain).
 struct Sink<'a> {
     nurbs: &'a Nurbs,
-    tess: Option<(&'a [(u32, Vec<Vec<Vec<f64>>>)], Patch)>,
+    tess: Option<(&'a [(u32, Net)], Patch)>,
 }
 
 impl Sink<'_> {
@@ -1057,6 +1059,11 @@ fn patch_normal(pts: &[Vec<Vec<f64>>], s: f64, t: f64) -> Vec<f64> {
     if len > 0.0 { n.iter().map(|x| x / len).collect() } else { vec![0.0, 0.0, 1.0] }
 }
 
+/// A Bézier patch's points, [u index][v index][coordinate].
+type Net = Vec<Vec<Vec<f64>>>;
+/// One Bézier piece of a basis: its range and points.
+type Piece32 = (f32, f32, Vec<Vec<f32>>);
+
 #[derive(Clone, Copy, PartialEq)]
 enum Count {
     GridU,
@@ -1114,7 +1121,7 @@ fn surface_piece(s: &Surface, patch: Patch, su: usize, sv: usize) -> Vec<Vec<Vec
     let first = u_pieces(0);
     if let Some(uk) = first.iter().position(|p| p.0 == patch.u.0 && p.1 == patch.u.1) {
         let cols: Vec<Vec<Vec<f32>>> = (0..nv).map(|j| u_pieces(j).swap_remove(uk).2).collect();
-        let rows: Vec<Vec<(f32, f32, Vec<Vec<f32>>)>> =
+        let rows: Vec<Vec<Piece32>> =
             (0..ku).map(|i| s.v.bezier_by_insertion(&cols.iter().map(|c| c[i].clone()).collect::<Vec<_>>())).collect();
         if let Some(vk) = rows[0].iter().position(|p| p.0 == patch.v.0 && p.1 == patch.v.1) {
             let mut out = vec![vec![Vec::new(); kv]; ku];
