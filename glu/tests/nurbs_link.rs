@@ -52,7 +52,8 @@ fn surface_c_and_trim_c_style_programs_link_and_draw() {
     assert!(n[2] > 20, "too few edge fans: {text}");
     let trimmed = lines.iter().find(|l| l.starts_with("trimmed ")).unwrap_or_else(|| panic!("{text}"));
     let t: Vec<i32> = trimmed.split(' ').filter_map(|w| w.parse().ok()).collect();
-    assert!(t[0] == 1 && t[1] > 20 && t[2] > 500, "trimmed surface: {text}");
+    // The frame as four fans (its pwl has only the corners), the cells as triangles.
+    assert!(t[0] == 1 && t[1] >= 5 && t[2] > 500, "trimmed surface: {text}");
     assert!(lines.contains(&"tolerance 25"), "{text}");
     assert!(lines.contains(&"errors 0"), "{text}");
     assert_eq!(lines.last(), Some(&"error gluBeginSurface() must precede gluEndSurface()"), "{text}");
