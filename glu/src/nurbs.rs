@@ -36,6 +36,10 @@
 //! - a piece whose u grid exceeds GLU_U_STEP (100) cells: we quarter it, as
 //!   SGI does without perspective, but with perspective SGI halves in one
 //!   direction only, and it stitches the halves with degenerate fans;
+//! - GLU_PARAMETRIC_ERROR and the GLU_OBJECT_* methods: the same drawing
+//!   with our own estimate of the counts (see `bound`); SGI's differ (on
+//!   surface.c, tolerance 0.5: 43 × 41 grid cells against our 39 × 40);
+//! - GLU_CULLING is kept but not applied (GL clips what SGI would skip);
 //! - a piece smaller than the tolerance (no inner grid row): SGI has a path
 //!   of its own, we draw the plain grid;
 //! - a map given with other knots than the vertex map's (blossoms in f64 on
@@ -653,23 +657,39 @@ impl Nurbs {
         mul(&vp, &mul(&s.proj, &s.model))
     }
 
-    /// (order − 1) · max |ΔP| / tolerance over consecutive points of the rows.
+    /// (order − 1) · max |ΔP| / tolerance over consecutive points of the
+    /// rows; for the parametric-error methods, the steps that keep a chord
+    /// within the tolerance of the curve, √(max |P''| / (8 · tolerance)) with
+    /// |P''| ≤ (order − 1)(order − 2) · max |Δ²P| (our estimate: SGI's
+    /// counts differ).
     fn bound(&self, rows: &[Vec<&Vec<f64>>]) -> f64 {
+        let parametric = matches!(self.props.sampling_method, PARAMETRIC_ERROR | OBJECT_PARAMETRIC_ERROR);
         let mut max: f32 = 0.0;
         let mut order = 1;
         for row in rows {
             order = row.len();
-            for w in row.windows(2) {
-                let (a, b) = (self.sample_space(w[0]), self.sample_space(w[1]));
-                let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
-                max = max.max((dx * dx + dy * dy).sqrt());
+            let w: Vec<[f32; 2]> = row.iter().map(|p| self.sample_space(p)).collect();
+            if parametric {
+                for t in w.windows(3) {
+                    let (dx, dy) = (t[2][0] - 2.0 * t[1][0] + t[0][0], t[2][1] - 2.0 * t[1][1] + t[0][1]);
+                    max = max.max((dx * dx + dy * dy).sqrt());
+                }
+            } else {
+                for t in w.windows(2) {
+                    let (dx, dy) = (t[0][0] - t[1][0], t[0][1] - t[1][1]);
+                    max = max.max((dx * dx + dy * dy).sqrt());
+                }
             }
         }
-        let tol = match self.props.sampling_method {
-            PARAMETRIC_ERROR | OBJECT_PARAMETRIC_ERROR => self.props.parametric_tolerance,
-            _ => self.props.sampling_tolerance,
-        };
-        if tol > 0.0 { (1.0f32 / (tol / ((order - 1) as f32 * max))) as f64 } else { 1.0e6 }
+        let tol = if parametric { self.props.parametric_tolerance } else { self.props.sampling_tolerance };
+        if tol <= 0.0 {
+            return 1.0e6;
+        }
+        if parametric {
+            let second = (order.saturating_sub(1) * order.saturating_sub(2)) as f64 * max as f64;
+            return (second / (8.0 * tol as f64)).sqrt();
+        }
+        (1.0f32 / (tol / ((order - 1) as f32 * max))) as f64
     }
 
     /// Segments along one direction of a piece whose parameter range is

@@ -1686,6 +1686,28 @@ static void scenario_nurbs_sequences(void)
     }
 }
 
+static void scenario_nurbs_methods(void)
+{
+    nurbs_syms();
+    surface_points();
+    surface_view(500, 500);
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static const GLenum methods[] = {GLU_PARAMETRIC_ERROR, GLU_OBJECT_PATH_LENGTH, GLU_OBJECT_PARAMETRIC_ERROR};
+    for (int m = 0; m < 3; m++) {
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_METHOD, methods[m]);
+        if (methods[m] == GLU_OBJECT_PATH_LENGTH) n_property(nb, GLU_SAMPLING_TOLERANCE, 0.5f);
+        printf("== method %d\n", methods[m]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_begin_curve(nb);
+        n_curve(nb, 8, knots, 12, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+        n_delete(nb);
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -1718,6 +1740,7 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "nurbs_knots")) scenario_nurbs_knots();
     else if (!strcmp(s, "nurbs_props")) scenario_nurbs_props();
     else if (!strcmp(s, "nurbs_sequences")) scenario_nurbs_sequences();
+    else if (!strcmp(s, "nurbs_methods")) scenario_nurbs_methods();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
