@@ -916,221 +916,8 @@ static void nurbs_syms(void)
     n_load = sym("gluLoadSamplingMatrices");
 }
 
-static void scenario_nurbs_explore(void)
-{
-    nurbs_syms();
-    surface_view(500, 500);
-    surface_points();
-    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-    GLUnurbs *nb = n_new();
-    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
-    printf("== surface.c tolerance 25 fill\n");
-    n_property(nb, GLU_SAMPLING_TOLERANCE, 25.0);
-    n_property(nb, GLU_DISPLAY_MODE, GLU_FILL);
-    n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-    n_end_surface(nb);
-    printf("== domain distance 3 5\n");
-    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
-    n_property(nb, GLU_U_STEP, 3);
-    n_property(nb, GLU_V_STEP, 5);
-    n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-    n_end_surface(nb);
-    printf("== curve\n");
-    n_begin_curve(nb);
-    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
-    n_end_curve(nb);
-    n_delete(nb);
-}
 
-static void scenario_nurbs_explore2(void)
-{
-    nurbs_syms();
-    const GLubyte *(*err)(GLenum) = sym("gluErrorString");
-    for (int e = 100251; e <= 100287; e++) printf("string %d %s\n", e, err(e));
-    surface_view(500, 500);
-    surface_points();
-    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-    GLUnurbs *nb = n_new();
-    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
-    static const GLenum props[] = {GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_TOLERANCE,
-        GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, 12345};
-    for (size_t i = 0; i < sizeof props / sizeof *props; i++) {
-        GLfloat v = -7;
-        n_get(nb, props[i], &v);
-        printf("get %d = %g\n", props[i], v);
-    }
-    printf("== bad props\n");
-    n_property(nb, 12345, 1);
-    n_property(nb, GLU_SAMPLING_TOLERANCE, -1);
-    n_property(nb, GLU_SAMPLING_TOLERANCE, 0);
-    n_property(nb, GLU_DISPLAY_MODE, 5);
-    n_property(nb, GLU_SAMPLING_METHOD, 5);
-    n_property(nb, GLU_U_STEP, -2);
-    n_property(nb, GLU_U_STEP, 0);
-    n_property(nb, GLU_PARAMETRIC_TOLERANCE, -2);
-    n_property(nb, GLU_CULLING, 7);
-    n_property(nb, GLU_AUTO_LOAD_MATRIX, 7);
-    n_property(nb, GLU_NURBS_MODE, 7);
-    for (size_t i = 0; i < sizeof props / sizeof *props; i++) {
-        GLfloat v = -7;
-        n_get(nb, props[i], &v);
-        printf("get %d = %g\n", props[i], v);
-    }
-    n_delete(nb);
-    nb = n_new();
-    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
-    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
-    n_property(nb, GLU_U_STEP, 2);
-    n_property(nb, GLU_V_STEP, 2);
-    printf("== end surface without begin\n"); n_end_surface(nb);
-    printf("== end curve without begin\n"); n_end_curve(nb);
-    printf("== surface outside\n"); n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-    printf("== curve outside\n"); n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
-    printf("== begin trim outside\n"); n_begin_trim(nb);
-    printf("== end trim outside\n"); n_end_trim(nb);
-    printf("== empty surface\n"); n_begin_surface(nb); n_end_surface(nb);
-    printf("== empty curve\n"); n_begin_curve(nb); n_end_curve(nb);
-    printf("== begin surface twice\n"); n_begin_surface(nb); n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== order 9\n"); n_begin_surface(nb);
-    GLfloat k9[18] = {0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,1,1};
-    static GLfloat cp9[9 * 9 * 3];
-    n_surface(nb, 18, k9, 18, k9, 27, 3, cp9, 9, 9, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== order 1\n"); n_begin_surface(nb);
-    n_surface(nb, 2, knots, 2, knots, 3, 3, cp9, 1, 1, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== too few knots\n"); n_begin_surface(nb);
-    n_surface(nb, 5, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== decreasing knots\n"); n_begin_surface(nb);
-    GLfloat kd[8] = {0, 0, 0, 0, 1, 0.5, 1, 1};
-    n_surface(nb, 8, kd, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== empty range\n"); n_begin_surface(nb);
-    GLfloat ke[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    n_surface(nb, 8, ke, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== multiplicity\n"); n_begin_surface(nb);
-    GLfloat km[9] = {0, 0, 0, 0, 0, 1, 1, 1, 1};
-    n_surface(nb, 9, km, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== bad type\n"); n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, 12345); n_end_surface(nb);
-    printf("== curve type in surface\n"); n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP1_VERTEX_3); n_end_surface(nb);
-    printf("== surface twice\n"); n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== curve in surface\n"); n_begin_surface(nb);
-    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== end curve in surface\n"); n_begin_surface(nb); n_end_curve(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb);
-    printf("== curve twice\n"); n_begin_curve(nb);
-    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
-    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
-    printf("== surface in curve\n"); n_begin_curve(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3); n_end_curve(nb);
-    printf("== begin curve twice\n"); n_begin_curve(nb); n_begin_curve(nb);
-    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
-    printf("== trim without surface data\n"); n_begin_surface(nb); n_begin_trim(nb);
-    GLfloat pwl[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
-    n_pwl(nb, 5, &pwl[0][0], 2, GLU_MAP1_TRIM_2); n_end_trim(nb); n_end_surface(nb);
-    printf("== pwl outside trim\n"); n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-    n_pwl(nb, 5, &pwl[0][0], 2, GLU_MAP1_TRIM_2); n_end_surface(nb);
-    printf("== end surface in trim\n"); n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-    n_begin_trim(nb); n_pwl(nb, 5, &pwl[0][0], 2, GLU_MAP1_TRIM_2); n_end_surface(nb);
-    printf("== after\n"); n_end_trim(nb); n_end_surface(nb);
-    printf("== negative count\n"); n_begin_curve(nb);
-    n_curve(nb, -8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
-    printf("== stride small\n"); n_begin_curve(nb);
-    n_curve(nb, 8, knots, 2, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
-    printf("== stride 0\n"); n_begin_curve(nb);
-    n_curve(nb, 8, knots, 0, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3); n_end_curve(nb);
-    printf("== curve order 9\n"); n_begin_curve(nb);
-    n_curve(nb, 18, k9, 3, cp9, 9, GL_MAP1_VERTEX_3); n_end_curve(nb);
-    printf("== curve order 8\n"); n_begin_curve(nb);
-    n_curve(nb, 16, k9 + 1, 3, cp9, 8, GL_MAP1_VERTEX_3); n_end_curve(nb);
-    printf("== done\n");
-    n_delete(nb);
-}
 
-static void scenario_nurbs_explore3(void)
-{
-    nurbs_syms();
-    surface_view(500, 500);
-    surface_points();
-    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-    GLfloat k2[8] = {0, 0, 0, 0, 2, 2, 2, 2};
-    GLUnurbs *nb = n_new();
-    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
-    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
-    float steps[] = {1, 2.5, 3.7, 0.3, 7};
-    for (int i = 0; i < 5; i++) {
-        n_property(nb, GLU_U_STEP, steps[i]);
-        n_property(nb, GLU_V_STEP, steps[(i + 1) % 5]);
-        printf("== dd steps %g %g range 1 and 2\n", steps[i], steps[(i + 1) % 5]);
-        n_begin_surface(nb);
-        n_surface(nb, 8, knots, 8, k2, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-        n_end_surface(nb);
-        n_begin_curve(nb);
-        n_curve(nb, 8, k2, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
-        n_end_curve(nb);
-    }
-    printf("== dd multi patch\n");
-    n_property(nb, GLU_U_STEP, 4);
-    n_property(nb, GLU_V_STEP, 3);
-    GLfloat km[9] = {0, 0, 0, 0, 0.5, 1, 1, 1, 1};
-    static GLfloat cp5[5][5][3];
-    for (int u = 0; u < 5; u++) for (int v = 0; v < 5; v++) {
-        cp5[u][v][0] = u * 0.7f - 1.3f; cp5[u][v][1] = v * 0.6f - 1.1f; cp5[u][v][2] = (float)((u * 7 + v * 3) % 5) * 0.3f - 0.5f;
-    }
-    n_begin_surface(nb);
-    n_surface(nb, 9, km, 8, knots, 15, 3, &cp5[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-    n_end_surface(nb);
-    n_begin_curve(nb);
-    n_curve(nb, 9, km, 3, &cp5[0][0][0], 4, GL_MAP1_VERTEX_3);
-    n_end_curve(nb);
-    printf("== dd outline polygon\n");
-    n_property(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON);
-    n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-    n_end_surface(nb);
-    printf("== dd outline patch\n");
-    n_property(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
-    n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-    n_end_surface(nb);
-    n_property(nb, GLU_DISPLAY_MODE, GLU_FILL);
-    printf("== dd normal texture color vertex4\n");
-    static GLfloat cp4[4][4][4];
-    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) for (int k = 0; k < 4; k++)
-        cp4[u][v][k] = k == 3 ? 1.0f + 0.25f * ((u + v) % 3) : surface_cp[u][v][k % 3] * 0.5f;
-    n_begin_surface(nb);
-    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_TEXTURE_COORD_2);
-    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_NORMAL);
-    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_VERTEX_4);
-    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_COLOR_4);
-    n_end_surface(nb);
-    for (int t = 0; t < 4; t++) {
-        float tol[] = {50, 25, 10, 100};
-        n_property(nb, GLU_SAMPLING_METHOD, GLU_PATH_LENGTH);
-        n_property(nb, GLU_SAMPLING_TOLERANCE, tol[t]);
-        printf("== path curve tolerance %g\n", tol[t]);
-        n_begin_curve(nb);
-        n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
-        n_end_curve(nb);
-        n_begin_curve(nb);
-        n_curve(nb, 8, knots, 12, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
-        n_end_curve(nb);
-        n_begin_curve(nb);
-        n_curve(nb, 8, knots, 16, &cp4[0][0][0], 4, GL_MAP1_VERTEX_4);
-        n_end_curve(nb);
-        n_begin_curve(nb);
-        n_curve(nb, 9, km, 3, &cp5[0][0][0], 4, GL_MAP1_VERTEX_3);
-        n_end_curve(nb);
-    }
-    n_delete(nb);
-}
 
 /* Untrimmed surfaces and curves under GLU_DOMAIN_DISTANCE, the property
  * defaults and errors, each error case on a fresh renderer. */
@@ -1332,78 +1119,13 @@ static void scenario_nurbs_path(void)
     }
 }
 
-static void scenario_nurbs_explore4(void)
-{
-    nurbs_syms();
-    surface_points();
-    surface_view(500, 500);
-    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-    float us[] = {100, 7, 3, 1, 0.5};
-    for (int i = 0; i < 5; i++) for (int j = 0; j < 3; j++) {
-        GLUnurbs *nb = n_new();
-        float tol[] = {10, 25, 50};
-        n_property(nb, GLU_SAMPLING_TOLERANCE, tol[j]);
-        n_property(nb, GLU_U_STEP, us[i]);
-        printf("== u_step %g tol %g\n", us[i], tol[j]);
-        n_begin_curve(nb);
-        n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
-        n_end_curve(nb);
-        n_delete(nb);
-    }
-    for (int i = 0; i < 5; i++) {
-        GLUnurbs *nb = n_new();
-        n_property(nb, GLU_SAMPLING_TOLERANCE, 10);
-        n_property(nb, GLU_V_STEP, us[i]);
-        printf("== v_step %g tol 10\n", us[i]);
-        n_begin_curve(nb);
-        n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
-        n_end_curve(nb);
-        n_delete(nb);
-    }
-}
 
-static void scenario_nurbs_explore5(void)
-{
-    nurbs_syms();
-    surface_points();
-    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-    float scales[] = {0.25f, 0.1f, 0.05f, 0.37f};
-    for (int i = 0; i < 4; i++) for (int t = 0; t < 3; t++) {
-        ortho_view(500, 400, scales[i]);
-        GLUnurbs *nb = n_new();
-        float tol[] = {25, 10, 50};
-        n_property(nb, GLU_SAMPLING_TOLERANCE, tol[t]);
-        printf("== ortho scale %g tol %g\n", scales[i], tol[t]);
-        n_begin_surface(nb);
-        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-        n_end_surface(nb);
-        n_delete(nb);
-    }
-}
 
-static void scenario_nurbs_explore6(void)
-{
-    nurbs_syms();
-    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-    static GLfloat flat[4][4][3], tr[4][4][3];
-    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
-        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
-        tr[u][v][0] = 2.0f * (v - 1.5f); tr[u][v][1] = 2.0f * (u - 1.5f); tr[u][v][2] = 0;
-    }
-    float scales[] = {0.25f, 0.1f, 0.3f};
-    int sizes[][2] = {{500, 400}, {500, 500}};
-    for (int z = 0; z < 2; z++) for (int i = 0; i < 3; i++) for (int k = 0; k < 2; k++) {
-        ortho_view(sizes[z][0], sizes[z][1], scales[i]);
-        GLUnurbs *nb = n_new();
-        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
-        printf("== %s view %dx%d scale %g\n", k ? "transposed" : "flat", sizes[z][0], sizes[z][1], scales[i]);
-        n_begin_surface(nb);
-        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, k ? &tr[0][0][0] : &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-        n_end_surface(nb);
-        n_delete(nb);
-    }
-}
 
+/* Measurement scenarios (no test compares them; kept to work out what is
+ * still different, see glu/src/nurbs.rs): a flat patch swept through the
+ * path-length counts' rounding boundaries, patches big enough to be split,
+ * trim.c, and the parametric-error and object-space methods. */
 static void scenario_nurbs_sweep(void)
 {
     nurbs_syms();
@@ -1724,14 +1446,8 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "tess")) scenario_tess();
     else if (!strcmp(s, "tess_abuse")) scenario_tess_abuse();
     else if (!strcmp(s, "tess_regions")) scenario_tess_regions();
-    else if (!strcmp(s, "nurbs_explore")) scenario_nurbs_explore();
-    else if (!strcmp(s, "nurbs_explore2")) scenario_nurbs_explore2();
-    else if (!strcmp(s, "nurbs_explore3")) scenario_nurbs_explore3();
     else if (!strcmp(s, "nurbs")) scenario_nurbs();
     else if (!strcmp(s, "nurbs_path")) scenario_nurbs_path();
-    else if (!strcmp(s, "nurbs_explore4")) scenario_nurbs_explore4();
-    else if (!strcmp(s, "nurbs_explore5")) scenario_nurbs_explore5();
-    else if (!strcmp(s, "nurbs_explore6")) scenario_nurbs_explore6();
     else if (!strcmp(s, "nurbs_sweep")) scenario_nurbs_sweep();
     else if (!strcmp(s, "nurbs_split")) scenario_nurbs_split();
     else if (!strcmp(s, "nurbs_split2")) scenario_nurbs_split2();
