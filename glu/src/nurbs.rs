@@ -33,9 +33,9 @@
 //! tolerances and windows, multi-piece, rational, lit maps, every display
 //! mode, uniform/non-uniform/unclamped knots, errors),
 //! and for a trim loop that is just the domain's frame. Not equal:
-//! - a piece whose u grid exceeds GLU_U_STEP (100) cells: we quarter it, as
-//!   SGI does without perspective, but with perspective SGI halves in one
-//!   direction only, and it stitches the halves with degenerate fans;
+//! - a piece whose u grid exceeds GLU_U_STEP (100) cells: halved across v,
+//!   then across u while still too fine, into SGI's parts with SGI's grids,
+//!   but SGI also stitches the parts with degenerate fans, which we omit;
 //! - GLU_PARAMETRIC_ERROR and the GLU_OBJECT_* methods: the same drawing
 //!   with our own estimate of the counts (see `bound`); SGI's differ (on
 //!   surface.c, tolerance 0.5: 43 × 41 grid cells against our 39 × 40);
@@ -871,9 +871,8 @@ impl Nurbs {
     /// SGI draws it: a grid inset by one cell, evaluated by glEvalMesh2, and
     /// each of the four edges, sampled at its own rate, zipped to the grid's
     /// outer row or column with triangle fans. A part whose u grid would
-    /// exceed GLU_U_STEP cells is quartered first (SGI's rule for views
-    /// without perspective; with perspective SGI halves in one direction
-    /// only, a rule not worked out yet).
+    /// exceed GLU_U_STEP cells is halved first, as SGI does (the grids then
+    /// match SGI's, the fans SGI adds where the halves meet are not made).
     #[allow(clippy::too_many_arguments)]
     fn path_patch(
         &self, sink: &Sink, pts: &[Vec<Vec<f64>>], patch: Patch, mode: u32, depth: u32, frame: Option<&[Vec<f32>; 4]>,
@@ -884,18 +883,22 @@ impl Nurbs {
         let (v0, v1) = patch.v;
         let nu = self.segments(self.props.u_step, u1 - u0, &u_rows, Count::GridU);
         let nv = self.segments(self.props.v_step, v1 - v0, &v_rows, Count::GridV);
-        if depth < 6 && nu as f32 > self.props.u_step {
+        // (Measured: the u grid of ⌊2b⌋ + 2 cells splits once ⌊2b⌋ + 1 > the step.)
+        if depth < 12 && (nu - 1) as f32 > self.props.u_step {
+            // Halved across v, then each half across u if its u grid is
+            // still too fine (SGI's order; only the u count decides).
             let (um, vm) = (0.5 * (u0 + u1), 0.5 * (v0 + v1));
-            let (lo, hi) = split_patch_u(pts);
-            let quarters = [split_patch_v(&lo), split_patch_v(&hi)];
-            let parts = [
-                (&quarters[0].0, (u0, um), (v0, vm)),
-                (&quarters[1].0, (um, u1), (v0, vm)),
-                (&quarters[0].1, (u0, um), (vm, v1)),
-                (&quarters[1].1, (um, u1), (vm, v1)),
-            ];
-            for (p, u, v) in parts {
-                self.path_patch(sink, p, Patch { u, v }, mode, depth + 1, None, holes);
+            let (lo, hi) = split_patch_v(pts);
+            for (half, v) in [(lo, (v0, vm)), (hi, (vm, v1))] {
+                let (half_u_rows, _) = rows(&half);
+                let half_nu = self.segments(self.props.u_step, u1 - u0, &half_u_rows, Count::GridU);
+                if (half_nu - 1) as f32 > self.props.u_step {
+                    let (a, b) = split_patch_u(&half);
+                    self.path_patch(sink, &a, Patch { u: (u0, um), v }, mode, depth + 2, None, holes);
+                    self.path_patch(sink, &b, Patch { u: (um, u1), v }, mode, depth + 2, None, holes);
+                } else {
+                    self.path_patch(sink, &half, Patch { u: (u0, u1), v }, mode, depth + 1, None, holes);
+                }
             }
             return;
         }
