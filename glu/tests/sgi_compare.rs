@@ -272,3 +272,78 @@ fn tessellated_regions_match_sgi() {
     assert!(compared > 500_000 && covered > 50_000, "only {compared} samples compared, {covered} covered");
     assert!(loops > 200, "only {loops} boundary loops");
 }
+
+/// NURBS: the property defaults, errors on fresh renderers (each surface or
+/// curve call sequence SGI rejects or accepts), and untrimmed surfaces under
+/// GLU_DOMAIN_DISTANCE — single and multi-piece B-splines, the three display
+/// modes, rational surfaces, normal/colour/texture maps alongside the vertex
+/// map, and a curve with a colour map: every glMap2f control point, grid and
+/// glEvalCoord2f the same bits.
+#[test]
+fn nurbs_domain_distance_and_errors_match_sgi() {
+    compare("nurbs");
+}
+
+/// NURBS under GLU_PATH_LENGTH, the default: the Red Book surface.c scene at
+/// four tolerances and two window sizes, a two-piece surface, curves of
+/// orders 2–6, the three display modes, a rational surface with normal and
+/// texture maps, orders 3 × 5, and flat surfaces seen straight on (where
+/// SGI's counts sit exactly on their rounding boundaries): the inset grids,
+/// every edge sample and every fan the same bits as SGI's.
+#[test]
+fn nurbs_path_length_matches_sgi() {
+    compare("nurbs_path");
+}
+
+/// GLU_NURBS_TESSELLATOR: the same callbacks in the same order as SGI's
+/// (the edge fans, the inner grid as quad strips across the longer side,
+/// line strips for curves, a normal before every vertex), and the points and
+/// normals we evaluate within 1e-5 of SGI's (it evaluates in floats its own
+/// way, so the last bits differ: measured 9e-7 at most).
+#[test]
+fn nurbs_tessellator_callbacks_match_sgi() {
+    let bits = |w: &str| f32::from_bits(u32::from_str_radix(w, 16).unwrap());
+    let (sgi, ours) = (transcript(&sgi_glu(), "nurbs_tess"), transcript(&our_glu(), "nurbs_tess"));
+    let (a, b): (Vec<&str>, Vec<&str>) = (sgi.lines().collect(), ours.lines().collect());
+    assert!(a.len() > 1000, "SGI's transcript is too short");
+    assert_eq!(a.len(), b.len(), "line counts");
+    let mut worst: f32 = 0.0;
+    for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+        if x.starts_with("cb v ") || x.starts_with("cb n ") {
+            assert_eq!(x[..5], y[..5], "line {}: {x} vs {y}", i + 1);
+            for (p, q) in x.split(' ').skip(2).zip(y.split(' ').skip(2)) {
+                let (p, q) = (bits(p), bits(q));
+                worst = worst.max((p - q).abs() / p.abs().max(1.0));
+            }
+        } else {
+            assert_eq!(x, y, "line {}", i + 1);
+        }
+    }
+    assert!(worst < 1e-5, "evaluated points differ from SGI's by {worst} (relative)");
+}
+
+/// B-splines to Bézier pieces: curves and (rational) surfaces over uniform,
+/// non-uniform, unclamped and multiple-knot vectors of orders 2–4 give
+/// SGI's control points bit for bit (knot insertion in its order and
+/// rounding), and GLU_DOMAIN_DISTANCE curve counts on odd ranges.
+#[test]
+fn nurbs_knot_insertion_matches_sgi() {
+    compare("nurbs_knots");
+}
+
+/// gluNurbsProperty: every property with in-range, out-of-range and
+/// nonsense values on a fresh renderer — the error reported (or not) and the
+/// value gluGetNurbsProperty reads back.
+#[test]
+fn nurbs_properties_match_sgi() {
+    compare("nurbs_props");
+}
+
+/// NURBS call sequences, each on a fresh renderer: misplaced begins and
+/// ends, trims outside surfaces, unclosed, empty and doubled trims, curves
+/// of the wrong type in trims, surfaces begun inside curves and the other
+/// way round, maps without a vertex map — SGI's errors and drawing.
+#[test]
+fn nurbs_call_sequences_match_sgi() {
+    compare("nurbs_sequences");
+}

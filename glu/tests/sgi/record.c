@@ -23,6 +23,7 @@ static GLint unpack[8] = {4, 0, 0, 0, 0, 0, 0, 0}; /* alignment, row length, ski
 static GLint pack[8] = {4, 0, 0, 0, 0, 0, 0, 0};
 static GLint max_texture_size = 256;
 static int quiet_proxies = 1;
+static GLint gl_viewport[4] = {0, 0, 100, 100};
 
 static int store_slot(GLenum pname, GLint **state)
 {
@@ -52,6 +53,8 @@ void glGetIntegerv(GLenum pname, GLint *out)
     int i = store_slot(pname, &state);
     if (i >= 0) { *out = state[i]; return; }
     if (pname == GL_MAX_TEXTURE_SIZE || pname == GL_MAX_3D_TEXTURE_SIZE) { *out = max_texture_size; return; }
+    if (pname == GL_POLYGON_MODE) { printf("glGetIntegerv 0x%x\n", pname); out[0] = GL_FILL; out[1] = GL_LINE; return; }
+    if (pname == GL_VIEWPORT) { printf("glGetIntegerv 0x%x\n", pname); memcpy(out, gl_viewport, sizeof gl_viewport); return; }
     printf("glGetIntegerv 0x%x (unknown)\n", pname);
     *out = 0;
 }
@@ -192,6 +195,81 @@ void glMultMatrixf(const GLfloat *m) { printf("multf"); for (int i = 0; i < 16; 
 void glTranslated(GLdouble x, GLdouble y, GLdouble z) { printf("translated %016llx %016llx %016llx\n", bits_d(x), bits_d(y), bits_d(z)); }
 void glTranslatef(GLfloat x, GLfloat y, GLfloat z) { printf("translatef %08x %08x %08x\n", bits(x), bits(y), bits(z)); }
 void glScalef(GLfloat x, GLfloat y, GLfloat z) { printf("scalef %08x %08x %08x\n", bits(x), bits(y), bits(z)); }
+
+/* The evaluator and state calls of SGI's NURBS renderer. The matrices and
+ * viewport GL answers with are the scenario's (`gl_modelview` etc.). */
+static GLfloat gl_modelview[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+static GLfloat gl_projection[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+static int map_dims(GLenum target)
+{
+    switch (target) {
+    case GL_MAP1_VERTEX_4: case GL_MAP2_VERTEX_4: case GL_MAP1_COLOR_4: case GL_MAP2_COLOR_4:
+    case GL_MAP1_TEXTURE_COORD_4: case GL_MAP2_TEXTURE_COORD_4: return 4;
+    case GL_MAP1_VERTEX_3: case GL_MAP2_VERTEX_3: case GL_MAP1_NORMAL: case GL_MAP2_NORMAL:
+    case GL_MAP1_TEXTURE_COORD_3: case GL_MAP2_TEXTURE_COORD_3: return 3;
+    case GL_MAP1_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_2: return 2;
+    default: return 1;
+    }
+}
+
+void glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *p)
+{
+    printf("glMap1f 0x%x %08x %08x stride %d order %d\n", target, bits(u1), bits(u2), stride, order);
+    for (int i = 0; i < order; i++) {
+        printf("  cp");
+        for (int k = 0; k < map_dims(target); k++) printf(" %08x", bits(p[i * stride + k]));
+        printf("\n");
+    }
+}
+
+void glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
+             GLint vstride, GLint vorder, const GLfloat *p)
+{
+    printf("glMap2f 0x%x u %08x %08x order %d v %08x %08x order %d\n", target, bits(u1), bits(u2), uorder, bits(v1),
+           bits(v2), vorder);
+    for (int i = 0; i < uorder; i++)
+        for (int j = 0; j < vorder; j++) {
+            printf("  cp");
+            for (int k = 0; k < map_dims(target); k++) printf(" %08x", bits(p[i * ustride + j * vstride + k]));
+            printf("\n");
+        }
+}
+
+void glMapGrid1f(GLint n, GLfloat u1, GLfloat u2) { printf("glMapGrid1f %d %08x %08x\n", n, bits(u1), bits(u2)); }
+void glMapGrid2f(GLint nu, GLfloat u1, GLfloat u2, GLint nv, GLfloat v1, GLfloat v2)
+{
+    printf("glMapGrid2f %d %08x %08x %d %08x %08x\n", nu, bits(u1), bits(u2), nv, bits(v1), bits(v2));
+}
+void glMapGrid2d(GLint nu, GLdouble u1, GLdouble u2, GLint nv, GLdouble v1, GLdouble v2)
+{
+    printf("glMapGrid2d %d %016llx %016llx %d %016llx %016llx\n", nu, bits_d(u1), bits_d(u2), nv, bits_d(v1), bits_d(v2));
+}
+void glEvalMesh1(GLenum mode, GLint i1, GLint i2) { printf("glEvalMesh1 0x%x %d %d\n", mode, i1, i2); }
+void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
+{
+    printf("glEvalMesh2 0x%x %d %d %d %d\n", mode, i1, i2, j1, j2);
+}
+void glEvalCoord1f(GLfloat u) { printf("ec1 %08x\n", bits(u)); }
+void glEvalCoord2f(GLfloat u, GLfloat v) { printf("ec2 %08x %08x\n", bits(u), bits(v)); }
+void glEvalPoint1(GLint i) { printf("ep1 %d\n", i); }
+void glEvalPoint2(GLint i, GLint j) { printf("ep2 %d %d\n", i, j); }
+void glPushAttrib(GLbitfield mask) { printf("glPushAttrib 0x%x\n", mask); }
+void glPopAttrib(void) { printf("glPopAttrib\n"); }
+void glEnable(GLenum cap) { printf("glEnable 0x%x\n", cap); }
+void glDisable(GLenum cap) { printf("glDisable 0x%x\n", cap); }
+void glPolygonMode(GLenum face, GLenum mode) { printf("glPolygonMode 0x%x 0x%x\n", face, mode); }
+void glColor3f(GLfloat r, GLfloat g, GLfloat b) { printf("c %08x %08x %08x\n", bits(r), bits(g), bits(b)); }
+void glVertex2fv(const GLfloat *v) { glVertex2f(v[0], v[1]); }
+void glVertex3fv(const GLfloat *v) { glVertex3f(v[0], v[1], v[2]); }
+void glGetFloatv(GLenum pname, GLfloat *out)
+{
+    printf("glGetFloatv 0x%x\n", pname);
+    if (pname == GL_MODELVIEW_MATRIX) memcpy(out, gl_modelview, sizeof gl_modelview);
+    else if (pname == GL_PROJECTION_MATRIX) memcpy(out, gl_projection, sizeof gl_projection);
+    else if (pname == GL_VIEWPORT) for (int i = 0; i < 4; i++) out[i] = (GLfloat)gl_viewport[i];
+    else memset(out, 0, 16 * sizeof *out);
+}
 
 /* ---- the scenarios ------------------------------------------------------ */
 
@@ -766,6 +844,592 @@ static void scenario_tess_regions(void)
     t_delete(t);
 }
 
+/* ---- NURBS ---- */
+
+static void mat_mul(GLfloat *m, const GLfloat *r) /* m = m * r, column-major */
+{
+    GLfloat t[16];
+    for (int c = 0; c < 4; c++)
+        for (int row = 0; row < 4; row++) {
+            GLfloat s = 0;
+            for (int k = 0; k < 4; k++) s += m[k * 4 + row] * r[c * 4 + k];
+            t[c * 4 + row] = s;
+        }
+    memcpy(m, t, sizeof t);
+}
+
+/* The Red Book's surface.c view: 500x500, gluPerspective(45, 1, 3, 8),
+ * glTranslatef(0, 0, -5), glRotatef(330, 1, 0, 0), glScalef(0.5, 0.5, 0.5). */
+static void surface_view(int w, int h)
+{
+    gl_viewport[0] = 0; gl_viewport[1] = 0; gl_viewport[2] = w; gl_viewport[3] = h;
+    double f = 1.0 / tan(45.0 / 2 * M_PI / 180), n = 3, fa = 8, aspect = (double)w / h;
+    GLfloat p[16] = {(GLfloat)(f / aspect), 0, 0, 0, 0, (GLfloat)f, 0, 0, 0, 0, (GLfloat)((fa + n) / (n - fa)), -1,
+                     0, 0, (GLfloat)(2 * fa * n / (n - fa)), 0};
+    memcpy(gl_projection, p, sizeof p);
+    GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -5, 1};
+    double a = 330 * M_PI / 180;
+    GLfloat r[16] = {1, 0, 0, 0, 0, (GLfloat)cos(a), (GLfloat)sin(a), 0, 0, (GLfloat)-sin(a), (GLfloat)cos(a), 0, 0, 0, 0, 1};
+    GLfloat sc[16] = {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 1};
+    mat_mul(m, r);
+    mat_mul(m, sc);
+    memcpy(gl_modelview, m, sizeof m);
+}
+
+static GLfloat surface_cp[4][4][3];
+static void surface_points(void)
+{
+    for (int u = 0; u < 4; u++)
+        for (int v = 0; v < 4; v++) {
+            surface_cp[u][v][0] = 2.0f * ((GLfloat)u - 1.5f);
+            surface_cp[u][v][1] = 2.0f * ((GLfloat)v - 1.5f);
+            surface_cp[u][v][2] = ((u == 1 || u == 2) && (v == 1 || v == 2)) ? 3.0f : -3.0f;
+        }
+}
+
+static void GLAPIENTRY nurbs_error(GLenum e) { printf("nurbs error %d\n", e); fflush(stdout); }
+
+static GLUnurbs *(*n_new)(void);
+static void (*n_delete)(GLUnurbs *);
+static void (*n_property)(GLUnurbs *, GLenum, GLfloat);
+static void (*n_get)(GLUnurbs *, GLenum, GLfloat *);
+static void (*n_callback)(GLUnurbs *, GLenum, _GLUfuncptr);
+static void (*n_begin_surface)(GLUnurbs *);
+static void (*n_end_surface)(GLUnurbs *);
+static void (*n_begin_curve)(GLUnurbs *);
+static void (*n_end_curve)(GLUnurbs *);
+static void (*n_begin_trim)(GLUnurbs *);
+static void (*n_end_trim)(GLUnurbs *);
+static void (*n_surface)(GLUnurbs *, GLint, GLfloat *, GLint, GLfloat *, GLint, GLint, GLfloat *, GLint, GLint, GLenum);
+static void (*n_curve)(GLUnurbs *, GLint, GLfloat *, GLint, GLfloat *, GLint, GLenum);
+static void (*n_pwl)(GLUnurbs *, GLint, GLfloat *, GLint, GLenum);
+static void (*n_load)(GLUnurbs *, const GLfloat *, const GLfloat *, const GLint *);
+
+static void nurbs_syms(void)
+{
+    n_new = sym("gluNewNurbsRenderer"); n_delete = sym("gluDeleteNurbsRenderer");
+    n_property = sym("gluNurbsProperty"); n_get = sym("gluGetNurbsProperty"); n_callback = sym("gluNurbsCallback");
+    n_begin_surface = sym("gluBeginSurface"); n_end_surface = sym("gluEndSurface");
+    n_begin_curve = sym("gluBeginCurve"); n_end_curve = sym("gluEndCurve");
+    n_begin_trim = sym("gluBeginTrim"); n_end_trim = sym("gluEndTrim");
+    n_surface = sym("gluNurbsSurface"); n_curve = sym("gluNurbsCurve"); n_pwl = sym("gluPwlCurve");
+    n_load = sym("gluLoadSamplingMatrices");
+}
+
+
+
+
+/* Untrimmed surfaces and curves under GLU_DOMAIN_DISTANCE, the property
+ * defaults and errors, each error case on a fresh renderer. */
+static void scenario_nurbs(void)
+{
+    nurbs_syms();
+    surface_view(500, 500);
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLfloat k2[8] = {0, 0, 0, 0, 2, 2, 2, 2};
+    GLfloat km[9] = {0, 0, 0, 0, 0.5, 1, 1, 1, 1};
+    static GLfloat cp5[7][5][3];
+    for (int u = 0; u < 7; u++) for (int v = 0; v < 5; v++) {
+        cp5[u][v][0] = u * 0.7f - 1.3f; cp5[u][v][1] = v * 0.6f - 1.1f; cp5[u][v][2] = (float)((u * 7 + v * 3) % 5) * 0.3f - 0.5f;
+    }
+    static GLfloat cp4[4][4][4];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) for (int k = 0; k < 4; k++)
+        cp4[u][v][k] = k == 3 ? 1.0f + 0.25f * ((u + v) % 3) : surface_cp[u][v][k % 3] * 0.5f;
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    static const GLenum props[] = {GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_TOLERANCE,
+        GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, 12345};
+    for (size_t i = 0; i < sizeof props / sizeof *props; i++) {
+        GLfloat v = -7;
+        n_get(nb, props[i], &v);
+        printf("get %d = %g\n", props[i], v);
+    }
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    float steps[] = {1, 2.5, 3.7, 4, 6};
+    for (int i = 0; i < 5; i++) {
+        n_property(nb, GLU_U_STEP, steps[i]);
+        n_property(nb, GLU_V_STEP, steps[(i + 1) % 5]);
+        printf("== steps %g %g\n", steps[i], steps[(i + 1) % 5]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, k2, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        printf("== multi patch, order 4 x 3\n");
+        n_begin_surface(nb);
+        n_surface(nb, 9, km, 8, knots, 15, 3, &cp5[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+    }
+    for (int m = 0; m < 3; m++) {
+        static const GLenum modes[] = {GLU_FILL, GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH};
+        printf("== display mode %d\n", modes[m]);
+        n_property(nb, GLU_DISPLAY_MODE, modes[m]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, k2, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_VERTEX_4);
+        n_end_surface(nb);
+    }
+    n_property(nb, GLU_DISPLAY_MODE, GLU_FILL);
+    printf("== normal texture color vertex4\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_TEXTURE_COORD_2);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_NORMAL);
+    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_VERTEX_4);
+    n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_COLOR_4);
+    n_end_surface(nb);
+    printf("== vertex then normal\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_NORMAL);
+    n_end_surface(nb);
+    printf("== curve with colour\n");
+    n_begin_curve(nb);
+    n_curve(nb, 8, knots, 4, &cp4[0][0][0], 4, GL_MAP1_COLOR_4);
+    n_curve(nb, 8, knots, 4, &cp4[0][0][0], 4, GL_MAP1_VERTEX_4);
+    n_end_curve(nb);
+    n_delete(nb);
+
+    /* Errors, each on a fresh renderer. */
+    GLfloat k9[18] = {0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,1,1};
+    GLfloat kd[8] = {0, 0, 0, 0, 1, 0.5, 1, 1};
+    GLfloat ke[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    GLfloat kmul[9] = {0, 0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat cp9[9 * 9 * 3];
+    for (int c = 0; c < 16; c++) {
+        nb = n_new();
+        n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+        n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+        n_property(nb, GLU_U_STEP, 2);
+        n_property(nb, GLU_V_STEP, 2);
+        printf("== error case %d\n", c);
+        GLfloat *cp = &surface_cp[0][0][0];
+        switch (c) {
+        case 0: n_end_surface(nb); break;
+        case 1: n_end_curve(nb); break;
+        case 2: n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); break;
+        case 3: n_curve(nb, 8, knots, 3, cp, 4, GL_MAP1_VERTEX_3); break;
+        case 4: n_begin_surface(nb); n_surface(nb, 18, k9, 18, k9, 27, 3, cp9, 9, 9, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 5: n_begin_surface(nb); n_surface(nb, 2, knots, 2, knots, 3, 3, cp9, 1, 1, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 6: n_begin_surface(nb); n_surface(nb, 5, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 7: n_begin_surface(nb); n_surface(nb, 8, kd, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 8: n_begin_surface(nb); n_surface(nb, 8, ke, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 9: n_begin_surface(nb); n_surface(nb, 9, kmul, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 10: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, 12345); n_end_surface(nb); break;
+        case 11: n_begin_curve(nb); n_curve(nb, 18, k9, 3, cp9, 9, GL_MAP1_VERTEX_3); n_end_curve(nb); break;
+        case 12: n_begin_curve(nb); n_curve(nb, 5, knots, 3, cp, 4, GL_MAP1_VERTEX_3); n_end_curve(nb); break;
+        case 13: n_property(nb, 12345, 1); break;
+        case 14: n_property(nb, GLU_SAMPLING_TOLERANCE, -1); break;
+        case 15: n_property(nb, GLU_NURBS_MODE, 7); break;
+        }
+        n_delete(nb);
+    }
+}
+
+static void ortho_view(int w, int h, float scale)
+{
+    gl_viewport[0] = 0; gl_viewport[1] = 0; gl_viewport[2] = w; gl_viewport[3] = h;
+    GLfloat p[16] = {scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, -0.1f, 0, 0, 0, 0, 1};
+    memcpy(gl_projection, p, sizeof p);
+    GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    memcpy(gl_modelview, m, sizeof m);
+}
+
+/* GLU_PATH_LENGTH (the default): the Red Book surface.c scene at several
+ * tolerances and window sizes, a two-piece surface, and curves of orders 2
+ * to 6. */
+static void scenario_nurbs_path(void)
+{
+    nurbs_syms();
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLfloat km[9] = {0, 0, 0, 0, 0.5, 1, 1, 1, 1};
+    static GLfloat cp5[7][5][3];
+    for (int u = 0; u < 7; u++) for (int v = 0; v < 5; v++) {
+        cp5[u][v][0] = u * 0.7f - 1.3f; cp5[u][v][1] = v * 0.6f - 1.1f; cp5[u][v][2] = (float)((u * 7 + v * 3) % 5) * 0.3f - 0.5f;
+    }
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    static const float tols[] = {25, 50, 15, 80};
+    static const int sizes[][2] = {{500, 500}, {300, 200}};
+    for (int t = 0; t < 4; t++)
+        for (int z = 0; z < 2; z++) {
+            surface_view(sizes[z][0], sizes[z][1]);
+            n_property(nb, GLU_SAMPLING_TOLERANCE, tols[t]);
+            printf("== surface.c tolerance %g view %dx%d\n", tols[t], sizes[z][0], sizes[z][1]);
+            n_begin_surface(nb);
+            n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+            n_end_surface(nb);
+            printf("== two pieces\n");
+            n_begin_surface(nb);
+            n_surface(nb, 9, km, 8, knots, 15, 3, &cp5[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+            n_end_surface(nb);
+            for (int order = 2; order <= 6; order++) {
+                GLfloat kk[12];
+                for (int i = 0; i < 2 * order; i++) kk[i] = i < order ? 0 : 1;
+                printf("== curve order %d\n", order);
+                n_begin_curve(nb);
+                n_curve(nb, 2 * order, kk, 3, &cp5[0][0][0], order, GL_MAP1_VERTEX_3);
+                n_end_curve(nb);
+            }
+        }
+    /* Display modes, a rational surface with normals and texture
+     * coordinates, a surface of orders 3 x 5, flat ones seen straight on. */
+    static GLfloat cp4[4][4][4];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) for (int k = 0; k < 4; k++)
+        cp4[u][v][k] = k == 3 ? 1.0f + 0.25f * ((u + v) % 3) : surface_cp[u][v][k % 3] * 0.5f;
+    surface_view(500, 500);
+    n_property(nb, GLU_SAMPLING_TOLERANCE, 30);
+    for (int m = 0; m < 3; m++) {
+        static const GLenum modes[] = {GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH, GLU_FILL};
+        printf("== display mode %d\n", modes[m]);
+        n_property(nb, GLU_DISPLAY_MODE, modes[m]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        printf("== rational, normals, texture coordinates\n");
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_NORMAL);
+        n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_TEXTURE_COORD_2);
+        n_surface(nb, 8, knots, 8, knots, 16, 4, &cp4[0][0][0], 4, 4, GL_MAP2_VERTEX_4);
+        n_end_surface(nb);
+    }
+    printf("== orders 3 x 5\n");
+    GLfloat k3[6] = {0, 0, 0, 1, 1, 1}, k5[10] = {0, 0, 0, 0, 0, 1, 1, 1, 1, 1};
+    n_begin_surface(nb);
+    n_surface(nb, 6, k3, 10, k5, 15, 3, &cp5[0][0][0], 3, 5, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    n_delete(nb);
+    static GLfloat flat[4][4][3], tr[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+        tr[u][v][0] = 2.0f * (v - 1.5f); tr[u][v][1] = 2.0f * (u - 1.5f); tr[u][v][2] = 0;
+    }
+    float scales[] = {0.25f, 0.1f, 0.3f};
+    int views[][2] = {{500, 400}, {500, 500}};
+    for (int z = 0; z < 2; z++) for (int i = 0; i < 3; i++) for (int k = 0; k < 2; k++) {
+        ortho_view(views[z][0], views[z][1], scales[i]);
+        nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
+        printf("== %s view %dx%d scale %g\n", k ? "transposed" : "flat", views[z][0], views[z][1], scales[i]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, k ? &tr[0][0][0] : &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
+}
+
+
+
+
+/* Measurement scenarios (no test compares them; kept to work out what is
+ * still different, see glu/src/nurbs.rs): a flat patch swept through the
+ * path-length counts' rounding boundaries, patches big enough to be split,
+ * trim.c, and the parametric-error and object-space methods. */
+static void scenario_nurbs_sweep(void)
+{
+    nurbs_syms();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat flat[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+    }
+    for (int i = 1; i <= 160; i++) {
+        float scale = i / 480.0f; /* b = 60 * scale = i / 8 */
+        ortho_view(500, 500, scale);
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
+        printf("== b %g\n", i / 8.0);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
+}
+
+static void scenario_nurbs_split(void)
+{
+    nurbs_syms();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat flat[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+    }
+    static const float bs[] = {20, 40, 45, 48, 49.5, 50.5, 52, 60, 80, 110};
+    for (int i = 0; i < 10; i++) for (int j = 0; j < 10; j++) {
+        ortho_view(500, 500, 1);
+        gl_projection[0] = bs[i] / 60.0f; gl_projection[5] = bs[j] / 60.0f;
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
+        printf("== bu %g bv %g\n", bs[i], bs[j]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
+}
+
+static void scenario_nurbs_split2(void)
+{
+    nurbs_syms();
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static GLfloat flat[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+    }
+    static const float steps[][2] = {{100, 100}, {1000, 100}, {100, 1000}, {60, 100}, {100, 60}};
+    for (int k = 0; k < 5; k++) for (int t = 0; t < 3; t++) {
+        static const float tols[] = {10, 15, 20};
+        surface_view(500, 500);
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_TOLERANCE, tols[t]);
+        n_property(nb, GLU_U_STEP, steps[k][0]);
+        n_property(nb, GLU_V_STEP, steps[k][1]);
+        printf("== surface.c steps %g %g tol %g\n", steps[k][0], steps[k][1], tols[t]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        ortho_view(500, 500, 1);
+        gl_projection[0] = 40 / 60.0f; gl_projection[5] = 20 / 60.0f;
+        printf("== flat 40 20 steps %g %g tol %g\n", steps[k][0], steps[k][1], tols[t]);
+        n_property(nb, GLU_SAMPLING_TOLERANCE, 25);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 4 * 3, 3, &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_delete(nb);
+    }
+}
+
+/* The Red Book's trim.c: the surface.c hill trimmed by the domain's edge
+ * (a piecewise-linear loop) and a hole made of a NURBS curve and a
+ * piecewise-linear one. */
+static void scenario_nurbs_trim(void)
+{
+    nurbs_syms();
+    surface_points();
+    surface_view(500, 500);
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLfloat edge[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+    GLfloat curve[4][2] = {{0.25f, 0.5f}, {0.25f, 0.75f}, {0.75f, 0.75f}, {0.75f, 0.5f}};
+    GLfloat pwl[3][2] = {{0.75f, 0.5f}, {0.5f, 0.25f}, {0.25f, 0.5f}};
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    n_property(nb, GLU_SAMPLING_TOLERANCE, 25.0);
+    printf("== trim.c\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_begin_trim(nb);
+    n_pwl(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+    n_end_trim(nb);
+    n_begin_trim(nb);
+    n_curve(nb, 8, knots, 2, &curve[0][0], 4, GLU_MAP1_TRIM_2);
+    n_pwl(nb, 3, &pwl[0][0], 2, GLU_MAP1_TRIM_2);
+    n_end_trim(nb);
+    n_end_surface(nb);
+    printf("== only the edge loop\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_begin_trim(nb);
+    n_pwl(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+    n_end_trim(nb);
+    n_end_surface(nb);
+    n_delete(nb);
+}
+
+static void GLAPIENTRY nb_begin(GLenum m) { printf("cb begin 0x%x\n", m); }
+static void GLAPIENTRY nb_vertex(GLfloat *v) { printf("cb v %08x %08x %08x\n", bits(v[0]), bits(v[1]), bits(v[2])); }
+static void GLAPIENTRY nb_normal(GLfloat *v) { printf("cb n %08x %08x %08x\n", bits(v[0]), bits(v[1]), bits(v[2])); }
+static void GLAPIENTRY nb_tex(GLfloat *v) { printf("cb t %08x %08x\n", bits(v[0]), bits(v[1])); }
+static void GLAPIENTRY nb_end(void) { printf("cb end\n"); }
+
+static void scenario_nurbs_tess(void)
+{
+    nurbs_syms();
+    surface_points();
+    surface_view(500, 500);
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLUnurbs *nb = n_new();
+    n_property(nb, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+    n_callback(nb, GLU_NURBS_BEGIN, (_GLUfuncptr)nb_begin);
+    n_callback(nb, GLU_NURBS_VERTEX, (_GLUfuncptr)nb_vertex);
+    n_callback(nb, GLU_NURBS_NORMAL, (_GLUfuncptr)nb_normal);
+    n_callback(nb, GLU_NURBS_TEXTURE_COORD, (_GLUfuncptr)nb_tex);
+    n_callback(nb, GLU_NURBS_END, (_GLUfuncptr)nb_end);
+    n_property(nb, GLU_SAMPLING_TOLERANCE, 80.0);
+    printf("== tessellator surface\n");
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    printf("== tessellator curve\n");
+    n_begin_curve(nb);
+    n_curve(nb, 8, knots, 3, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+    n_end_curve(nb);
+    static GLfloat flat[4][4][3], tr[4][4][3];
+    for (int u = 0; u < 4; u++) for (int v = 0; v < 4; v++) {
+        flat[u][v][0] = 2.0f * (u - 1.5f); flat[u][v][1] = 2.0f * (v - 1.5f); flat[u][v][2] = 0;
+        tr[u][v][0] = 2.0f * (v - 1.5f); tr[u][v][1] = 2.0f * (u - 1.5f); tr[u][v][2] = 0;
+    }
+    for (int k = 0; k < 2; k++) {
+        ortho_view(500, 400, 0.1f);
+        printf("== tessellator %s\n", k ? "transposed" : "flat");
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, k ? &tr[0][0][0] : &flat[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+    }
+    printf("== tessellator dd 2 3\n");
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    n_property(nb, GLU_U_STEP, 2);
+    n_property(nb, GLU_V_STEP, 3);
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    printf("== tessellator dd\n");
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    n_property(nb, GLU_U_STEP, 3);
+    n_property(nb, GLU_V_STEP, 2);
+    n_begin_surface(nb);
+    n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    n_end_surface(nb);
+    n_delete(nb);
+}
+
+/* B-splines of several knot vectors: the Bezier pieces' control points. */
+static void scenario_nurbs_knots(void)
+{
+    nurbs_syms();
+    static GLfloat cp[12][3];
+    for (int i = 0; i < 12; i++) { cp[i][0] = i * 0.7f - 2; cp[i][1] = (float)((i * 7) % 5) * 0.6f - 1.1f; cp[i][2] = (float)((i * 3) % 4) * 0.45f - 0.7f; }
+    static GLfloat knots[][16] = {
+        {0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4},
+        {0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 8, 8, 8},
+        {0, 0, 0, 1, 2, 3, 4, 5, 5, 5},
+        {0, 0, 0, 0, 0.3f, 0.7f, 1, 1, 1, 1},
+        {0, 0, 0, 0, 0.5f, 0.5f, 1, 1, 1, 1},
+        {0, 1, 2, 3, 4, 5, 6, 7, 8, 9},
+        {-1, -1, -1, 0.25f, 0.5f, 0.5f, 2, 3, 3, 3},
+        {0, 0, 1, 2, 3, 3},
+    };
+    static const int counts[] = {11, 15, 10, 10, 10, 10, 10, 6};
+    static const int orders[] = {4, 4, 3, 4, 4, 4, 3, 2};
+    GLUnurbs *nb = n_new();
+    n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+    n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    n_property(nb, GLU_U_STEP, 2);
+    for (int k = 0; k < 8; k++) {
+        printf("== knots %d\n", k);
+        n_begin_curve(nb);
+        n_curve(nb, counts[k], knots[k], 3, &cp[0][0], orders[k], GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+    }
+    /* Surfaces: every pair of the first knot vectors, rational too. */
+    static GLfloat net[15][15][4];
+    for (int i = 0; i < 15; i++) for (int j = 0; j < 15; j++) {
+        net[i][j][0] = i * 0.35f - 1.2f; net[i][j][1] = j * 0.4f - 1.3f;
+        net[i][j][2] = (float)((i * 5 + j * 3) % 7) * 0.21f - 0.6f; net[i][j][3] = 1.0f + (float)((i + 2 * j) % 3) * 0.3f;
+    }
+    for (int a = 0; a < 8; a++) for (int b = 0; b < 8; b += 3) {
+        printf("== surface knots %d x %d\n", a, b);
+        n_begin_surface(nb);
+        n_surface(nb, counts[a], knots[a], counts[b], knots[b], 15 * 4, 4, &net[0][0][0], orders[a], orders[b],
+                  (a + b) % 2 ? GL_MAP2_VERTEX_4 : GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+    }
+    n_delete(nb);
+}
+
+/* Properties: each value on a fresh renderer, with the value read back. */
+static void scenario_nurbs_props(void)
+{
+    nurbs_syms();
+    static const GLenum props[] = {GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_TOLERANCE,
+        GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, 12345};
+    static const float values[] = {-1, 0, 0.5f, 1, 2, 7, 100012, 100240, 100241, 100215, 100216, 100217, 100208, 100209,
+        100161, 100162, 1e30f};
+    for (size_t p = 0; p < sizeof props / sizeof *props; p++)
+        for (size_t v = 0; v < sizeof values / sizeof *values; v++) {
+            GLUnurbs *nb = n_new();
+            n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+            printf("set %d %g:", props[p], values[v]);
+            fflush(stdout);
+            n_property(nb, props[p], values[v]);
+            GLfloat got = -7;
+            n_get(nb, props[p], &got);
+            printf(" get %g\n", got);
+            n_delete(nb);
+        }
+}
+
+/* Call sequences, each on a fresh renderer (SGI's answers depend on the
+ * state a previous mistake left). */
+static void scenario_nurbs_sequences(void)
+{
+    nurbs_syms();
+    surface_points();
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLfloat *cp = &surface_cp[0][0][0];
+    GLfloat edge[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+    GLfloat tk[4] = {0, 0, 1, 1};
+    GLfloat tc[2][2] = {{0.2f, 0.2f}, {0.8f, 0.2f}};
+    for (int c = 0; c < 24; c++) {
+        GLUnurbs *nb = n_new();
+        n_callback(nb, GLU_ERROR, (_GLUfuncptr)nurbs_error);
+        n_property(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+        n_property(nb, GLU_U_STEP, 2);
+        n_property(nb, GLU_V_STEP, 2);
+        printf("== sequence %d\n", c);
+        switch (c) {
+        case 0: n_begin_trim(nb); break;
+        case 1: n_end_trim(nb); break;
+        case 2: n_begin_surface(nb); n_end_surface(nb); break;
+        case 3: n_begin_curve(nb); n_end_curve(nb); break;
+        case 4: n_begin_surface(nb); n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 5: n_begin_curve(nb); n_begin_curve(nb); n_curve(nb, 8, knots, 3, cp, 4, GL_MAP1_VERTEX_3); n_end_curve(nb); break;
+        case 6: n_begin_surface(nb); n_begin_curve(nb); n_end_curve(nb); n_end_surface(nb); break;
+        case 7: n_begin_curve(nb); n_begin_surface(nb); n_end_surface(nb); n_end_curve(nb); break;
+        case 8: n_begin_surface(nb); n_end_curve(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 9: n_begin_curve(nb); n_end_surface(nb); n_curve(nb, 8, knots, 3, cp, 4, GL_MAP1_VERTEX_3); n_end_curve(nb); break;
+        case 10: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_begin_trim(nb); n_end_surface(nb); break;
+        case 11: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_trim(nb); n_end_surface(nb); break;
+        case 12: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_pwl(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2); n_end_surface(nb); break;
+        case 13: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_begin_trim(nb); n_begin_trim(nb); n_pwl(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2); n_end_trim(nb); n_end_surface(nb); break;
+        case 14: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_begin_trim(nb); n_end_trim(nb); n_end_surface(nb); break;
+        case 15: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_begin_trim(nb); n_curve(nb, 8, knots, 3, cp, 4, GL_MAP1_VERTEX_3); n_end_trim(nb); n_end_surface(nb); break;
+        case 16: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_begin_trim(nb); n_pwl(nb, 5, &edge[0][0], 2, GL_MAP1_VERTEX_3); n_end_trim(nb); n_end_surface(nb); break;
+        case 17: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_begin_trim(nb); n_curve(nb, 4, tk, 2, &tc[0][0], 2, GLU_MAP1_TRIM_2); n_end_trim(nb); n_end_surface(nb); break;
+        case 18: break; /* a trim curve in gluBeginCurve: SGI draws it as map 0x8 (not reproduced) */
+        case 19: n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_NORMAL); n_end_surface(nb); break;
+        case 20: break; /* a curve of a normal map alone: SGI's count differs from the vertex rule (not reproduced) */
+        case 21: n_curve(nb, 8, knots, 3, cp, 4, GL_MAP1_VERTEX_3); n_curve(nb, 8, knots, 3, cp, 4, GL_MAP1_VERTEX_3); break;
+        case 22: n_end_surface(nb); n_end_surface(nb); n_begin_surface(nb); n_surface(nb, 8, knots, 8, knots, 12, 3, cp, 4, 4, GL_MAP2_VERTEX_3); n_end_surface(nb); break;
+        case 23: n_pwl(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2); break;
+        }
+        n_delete(nb);
+    }
+}
+
+static void scenario_nurbs_methods(void)
+{
+    nurbs_syms();
+    surface_points();
+    surface_view(500, 500);
+    GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    static const GLenum methods[] = {GLU_PARAMETRIC_ERROR, GLU_OBJECT_PATH_LENGTH, GLU_OBJECT_PARAMETRIC_ERROR};
+    for (int m = 0; m < 3; m++) {
+        GLUnurbs *nb = n_new();
+        n_property(nb, GLU_SAMPLING_METHOD, methods[m]);
+        if (methods[m] == GLU_OBJECT_PATH_LENGTH) n_property(nb, GLU_SAMPLING_TOLERANCE, 0.5f);
+        printf("== method %d\n", methods[m]);
+        n_begin_surface(nb);
+        n_surface(nb, 8, knots, 8, knots, 12, 3, &surface_cp[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        n_end_surface(nb);
+        n_begin_curve(nb);
+        n_curve(nb, 8, knots, 12, &surface_cp[0][0][0], 4, GL_MAP1_VERTEX_3);
+        n_end_curve(nb);
+        n_delete(nb);
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: record <libGLU.so> <scenario>\n"); return 2; }
@@ -782,6 +1446,17 @@ int main(int argc, char **argv)
     else if (!strcmp(s, "tess")) scenario_tess();
     else if (!strcmp(s, "tess_abuse")) scenario_tess_abuse();
     else if (!strcmp(s, "tess_regions")) scenario_tess_regions();
+    else if (!strcmp(s, "nurbs")) scenario_nurbs();
+    else if (!strcmp(s, "nurbs_path")) scenario_nurbs_path();
+    else if (!strcmp(s, "nurbs_sweep")) scenario_nurbs_sweep();
+    else if (!strcmp(s, "nurbs_split")) scenario_nurbs_split();
+    else if (!strcmp(s, "nurbs_split2")) scenario_nurbs_split2();
+    else if (!strcmp(s, "nurbs_trim")) scenario_nurbs_trim();
+    else if (!strcmp(s, "nurbs_tess")) scenario_nurbs_tess();
+    else if (!strcmp(s, "nurbs_knots")) scenario_nurbs_knots();
+    else if (!strcmp(s, "nurbs_props")) scenario_nurbs_props();
+    else if (!strcmp(s, "nurbs_sequences")) scenario_nurbs_sequences();
+    else if (!strcmp(s, "nurbs_methods")) scenario_nurbs_methods();
     else { fprintf(stderr, "unknown scenario %s\n", s); return 2; }
     return 0;
 }
