@@ -49,7 +49,7 @@
 
 use glam::{Mat3, Vec3, Vec4};
 
-use super::pow::pow;
+use super::pow::{self, pow_at_least_one_by, pow_by};
 use super::{unit_and_length, LightingSetup, NormalMode, PreparedLight, MAX_WEIGHT, MIN_ATTENUATION_DENOMINATOR};
 use super::{DIRECTIONAL, DIRECTIONAL_SPOT, POSITIONAL, POSITIONAL_ATT, POSITIONAL_ATT_SPOT, POSITIONAL_SPOT};
 use crate::state::lighting::{ColorMaterialMode, LightingState, Material};
@@ -151,6 +151,8 @@ pub struct Sums {
     ambient: [Lanes; 3],
     diffuse: [[Lanes; 3]; 2],
     specular: [[Lanes; 3]; 2],
+    /// Lanes where some vector's |v|² was not a normal finite f32 (all ones).
+    odd: [u32; BLOCK],
 }
 
 /// Arrays the normals and the view vectors of a block are made in.
@@ -180,7 +182,16 @@ pub struct Scratch {
     m: [MaterialLanes; 2],
     /// What `m` is a broadcast of, if anything.
     m_of: Option<[Material; 2]>,
+    /// The shininess of every lane of each face, if one.
+    shininess_of: Option<[f32; 2]>,
+    /// [`pow::CONSTANTS`], each as lanes.
+    pow_constants: PowConstants,
 }
+
+/// [`pow::CONSTANTS`], each as lanes: constants LLVM cannot keep in
+/// registers it then reads as memory operands of the arithmetic instead of
+/// broadcasting them again at each use (see the module doc).
+pub type PowConstants = [Lanes; pow::COUNT];
 
 impl Scratch {
     pub fn new() -> Box<Self> {
@@ -192,11 +203,13 @@ impl Scratch {
             color: [ZERO; 4],
             tracks: [None; 2],
             shaded: ShadedLanes { color: [[ZERO; 4]; 2], specular: [[ZERO; 3]; 2] },
-            sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2] },
+            sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2], odd: [0; BLOCK] },
             temps: Temps { d: [ZERO; 3], distance: ZERO },
             view: [ZERO; 3],
             m: [m, m],
             m_of: None,
+            shininess_of: None,
+            pow_constants: pow::CONSTANTS.map(|c| [c; BLOCK]),
         })
     }
 }
@@ -207,6 +220,7 @@ impl Scratch {
         self.g = Geometry { eye: eye.to_array().map(|x| [x; BLOCK]), normal: normal.to_array().map(|x| [x; BLOCK]) };
         self.m = [MaterialLanes::splat(&m[0]), MaterialLanes::splat(&m[1])];
         self.m_of = None;
+        self.shininess_of = Some([m[0].shininess, m[1].shininess]);
         self.tracks = [None; 2];
     }
 
@@ -261,13 +275,24 @@ fn unit_lanes_cold(v: &[Lanes; 3], len: usize, unit: &mut [Lanes; 3], length: &m
     }
 }
 
+/// What the powers of a block read.
+#[derive(Copy, Clone)]
+struct Powers<'a> {
+    /// The shininess of each face per lane.
+    shininess: [&'a Lanes; 2],
+    /// The shininess of every lane and face where that is one value ≥ 1
+    /// (else 0): then the specular powers are [`pow_at_least_one_by`]s.
+    uniform: f32,
+    constants: &'a PowConstants,
+}
+
 /// The sums of the first `len` lanes into `sums` (the back face's only
-/// when `TWO`; `shininess` per face).
+/// when `TWO`).
 #[inline(always)]
 fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     setup: &LightingSetup,
     g: &Geometry,
-    shininess: [&Lanes; 2],
+    powers: Powers,
     len: usize,
     sums: &mut Sums,
     view: &mut [Lanes; 3],
@@ -282,10 +307,10 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
             }
         }
     }
-    if !all_lights::<LOCAL, SPEC, TWO, false>(setup, g, view, shininess, len, sums) {
+    if !all_lights::<LOCAL, SPEC, TWO, false>(setup, g, view, powers, len, sums) {
         // Some vector's |v|² under- or overflowed f32: the block again, every
         // vector through `unit_and_length` (the same values where it did not).
-        all_lights::<LOCAL, SPEC, TWO, true>(setup, g, view, shininess, len, sums);
+        all_lights::<LOCAL, SPEC, TWO, true>(setup, g, view, powers, len, sums);
     }
 }
 
@@ -297,7 +322,7 @@ fn all_lights<const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT:
     setup: &LightingSetup,
     g: &Geometry,
     view: &[Lanes; 3],
-    shininess: [&Lanes; 2],
+    powers: Powers,
     len: usize,
     sums: &mut Sums,
 ) -> bool {
@@ -310,23 +335,26 @@ fn all_lights<const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT:
                 sums.specular[f][c][i] = 0.0;
             }
         }
+        sums.odd[i] = 0;
     }
     let k = &setup.kinds;
     let l = &setup.lights;
-    let mut ok = true;
     macro_rules! kind {
         ($kind:expr, $pos:literal, $att:literal, $spot:literal) => {
             for light in &l[k[$kind].0 as usize..k[$kind].1 as usize] {
-                ok &= if EXACT {
-                    light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums)
-                } else {
-                    light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums)
-                };
+                // Both powers (where the light has them) with exponents ≥ 1.
+                let fast = (!SPEC || powers.uniform >= 1.0) && (!$spot || light.spot_exponent >= 1.0);
+                match (EXACT, fast) {
+                    (true, true) => light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO, true>(light, g, view, powers, len, sums),
+                    (true, false) => light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO, false>(light, g, view, powers, len, sums),
+                    (false, true) => light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO, true>(light, g, view, powers, len, sums),
+                    (false, false) => light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO, false>(light, g, view, powers, len, sums),
+                }
             }
         };
     }
     for_each_light_kind!(kind);
-    ok
+    EXACT || sums.odd[..len].iter().fold(0, |a, &o| a | o) == 0
 }
 
 /// `(v / |v|, |v|)` of one lane as [`unit_and_length`] computes it where
@@ -351,56 +379,58 @@ fn unit_lane<const EXACT: bool>(v: [f32; 3]) -> ([f32; 3], f32, f32) {
 /// LLVM vectorized none of its loops. False if some lane's |v|² under- or
 /// overflowed (see [`all_lights`]).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const FAST: bool>(
     l: &PreparedLight,
     g: &Geometry,
     view: &[Lanes; 3],
-    shininess: [&Lanes; 2],
+    powers: Powers,
     len: usize,
     sums: &mut Sums,
-) -> bool {
-    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, false>(l, g, view, shininess, len, sums)
+) {
+    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, FAST, false>(l, g, view, powers, len, sums)
 }
 
 /// [`light_lanes`] with every vector through [`unit_and_length`] (not
 /// vectorized; blocks with an odd vector only).
 #[cold]
 #[inline(never)]
-fn light_lanes_exact<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+fn light_lanes_exact<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const FAST: bool>(
     l: &PreparedLight,
     g: &Geometry,
     view: &[Lanes; 3],
-    shininess: [&Lanes; 2],
+    powers: Powers,
     len: usize,
     sums: &mut Sums,
-) -> bool {
-    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, true>(l, g, view, shininess, len, sums)
+) {
+    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, FAST, true>(l, g, view, powers, len, sums)
 }
 
 #[inline(always)]
-fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT: bool>(
+fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const FAST: bool, const EXACT: bool>(
     l: &PreparedLight,
     g: &Geometry,
     view: &[Lanes; 3],
-    shininess: [&Lanes; 2],
+    powers: Powers,
     len: usize,
     sums: &mut Sums,
-) -> bool {
+) {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
+    let Powers { shininess, uniform, constants } = powers;
     let p = l.position.to_array();
     let [k0, k1, k2] = l.attenuation;
     let s = l.spot_direction.to_array();
     let (ambient, diffuse, specular) = (l.ambient.to_array(), l.diffuse.to_array(), l.specular.to_array());
     let n = &g.normal;
-    // Whether every |v|² was ≥ the least normal f32 (false for NaN), and
-    // below ∞: two accumulations of one comparison each, which stay two
-    // vector compares (together LLVM makes them an integer class test).
-    let (mut not_small, mut not_large) = (true, true);
     for i in 0..len {
+        let c = |k: usize| constants[k][i];
+        // All ones where some |v|² is below the least normal f32, NaN or ∞;
+        // or-ed into `sums.odd`, not reduced to one flag here: LLVM
+        // interleaves loops with reductions four times, and then spills
+        // (tori_8lights: 268 instructions per light and 8 lanes, not 200).
+        let mut odd = 0u32;
         let (vp, distance) = if POS {
             let (vp, distance, len2) = unit_lane::<EXACT>([p[0] - g.eye[0][i], p[1] - g.eye[1][i], p[2] - g.eye[2][i]]);
-            not_small &= len2 >= f32::MIN_POSITIVE;
-            not_large &= len2 < f32::INFINITY;
+            odd |= mask(!(len2 >= f32::MIN_POSITIVE) | !(len2 < f32::INFINITY));
             (vp, distance)
         } else {
             (p, 0.0)
@@ -412,7 +442,7 @@ fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LO
         }
         if SPOT {
             let cos = ((-vp[0]) * s[0] + (-vp[1]) * s[1] + (-vp[2]) * s[2]).max(0.0);
-            let p = pow(cos, l.spot_exponent);
+            let p = if FAST { pow_at_least_one_by(cos, l.spot_exponent, &c) } else { pow_by(cos, l.spot_exponent, &c) };
             f *= if cos >= l.spot_cos_cutoff { p } else { 0.0 };
         }
         for c in 0..3 {
@@ -440,23 +470,28 @@ fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LO
                 let v = if LOCAL { [view[0][i], view[1][i], view[2][i]] } else { [0.0, 0.0, 1.0] };
                 let (half, _, len2) = unit_lane::<EXACT>([vp[0] + v[0], vp[1] + v[1], vp[2] + v[2]]);
                 // VP and the view vector are unit or caught above: |h|² ≤ 4.
-                not_small &= len2 >= f32::MIN_POSITIVE;
+                odd |= mask(!(len2 >= f32::MIN_POSITIVE));
                 half
             } else {
                 l.half.to_array()
             };
             // The faces are lit by turns (n·VP > 0 or < 0): one power a lane.
             let n_dot_h = n[0][i] * half[0] + n[1][i] * half[1] + n[2][i] * half[2];
-            let (x, y) = if TWO {
-                // The exponent by products, exact for finite shininess: a
-                // select of the two loads would become a gather.
-                let b = if back { 1.0 } else { 0.0 };
-                let x = if back { (-n_dot_h).max(0.0) } else { n_dot_h.max(0.0) };
-                (x, shininess[0][i] * (1.0 - b) + shininess[1][i] * b)
+            let x = if TWO && back { (-n_dot_h).max(0.0) } else { n_dot_h.max(0.0) };
+            let p = if FAST {
+                pow_at_least_one_by(x, uniform, &c)
             } else {
-                (n_dot_h.max(0.0), shininess[0][i])
+                let y = if TWO {
+                    // The exponent by products, exact for finite shininess: a
+                    // select of the two loads would become a gather.
+                    let b = if back { 1.0 } else { 0.0 };
+                    shininess[0][i] * (1.0 - b) + shininess[1][i] * b
+                } else {
+                    shininess[0][i]
+                };
+                pow_by(x, y, &c)
             };
-            let w = (f * pow(x, y)).min(MAX_WEIGHT);
+            let w = (f * p).min(MAX_WEIGHT);
             for c in 0..3 {
                 let s = sums.specular[0][c][i];
                 sums.specular[0][c][i] = if front { s + w * specular[c] } else { s };
@@ -468,8 +503,16 @@ fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LO
                 }
             }
         }
+        if !EXACT && (POS || (SPEC && LOCAL)) {
+            sums.odd[i] |= odd;
+        }
     }
-    not_small && not_large
+}
+
+/// All ones for true, 0 for false (a vector compare's own result).
+#[inline(always)]
+fn mask(b: bool) -> u32 {
+    0u32.wrapping_sub(b as u32)
 }
 
 /// Clamps to [0, 1]; NaN becomes 0 (as the scalar `clamp01`).
@@ -517,8 +560,13 @@ fn combine(setup: &LightingSetup, m: &FaceMaterial, s: &Sums, f: usize, len: usi
 /// Without `TWO` only the front colours are made (the back ones are them).
 #[inline(always)]
 pub fn shade_block<const LOCAL: bool, const SPEC: bool, const TWO: bool>(setup: &LightingSetup, scratch: &mut Scratch, len: usize) {
-    let Scratch { g, m, sums, temps, view, shaded, color, tracks, .. } = scratch;
-    light_sums::<LOCAL, SPEC, TWO>(setup, g, [&m[0].shininess, &m[1].shininess], len, sums, view, temps);
+    let Scratch { g, m, sums, temps, view, shaded, color, tracks, shininess_of, pow_constants, .. } = scratch;
+    let uniform = match *shininess_of {
+        Some([front, back]) if (!TWO || front == back) && front >= 1.0 => front,
+        _ => 0.0,
+    };
+    let powers = Powers { shininess: [&m[0].shininess, &m[1].shininess], uniform, constants: pow_constants };
+    light_sums::<LOCAL, SPEC, TWO>(setup, g, powers, len, sums, view, temps);
     combine(setup, &m[0].tracking(tracks[0], color), sums, 0, len, shaded);
     if TWO {
         combine(setup, &m[1].tracking(tracks[1], color), sums, 1, len, shaded);
@@ -560,7 +608,7 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
         let os = &mut out[start..n.min(start + BLOCK)];
         let live = vs.len();
         let len = (live.div_ceil(WIDTH) * WIDTH).min(BLOCK);
-        let Scratch { g, raw, w, color, tracks, temps, m, m_of, .. } = &mut *scratch;
+        let Scratch { g, raw, w, color, tracks, temps, m, m_of, shininess_of, .. } = &mut *scratch;
         // (Zipped with 0..BLOCK: no bounds checks.)
         for ((v, o), i) in vs.iter().zip(os.iter()).zip(0..BLOCK) {
             let (e, normal) = (o.eye, v.attribs.normal);
@@ -625,12 +673,14 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
                 }
             }
             *m_of = None;
+            *shininess_of = None;
         } else {
             let materials = state.materials_at(first);
             if *m_of != Some(*materials) {
                 *m = [MaterialLanes::splat(&materials[0]), MaterialLanes::splat(&materials[1])];
                 *m_of = Some(*materials);
             }
+            *shininess_of = Some([materials[0].shininess, materials[1].shininess]);
         }
         *tracks = match cm {
             Some((faces, mode)) => faces.map(|on| on.then_some(mode)),

@@ -22,6 +22,12 @@
 //! (n⊙ĥ)^128 needs it. exp2: t = k + r with k = round(t) (by the 1.5·2^23
 //! trick, whose sum also holds k in its low bits), 2^r by its Taylor
 //! series to r⁷ on [−½, ½] (truncation < 6e-9), 2^k built from bits.
+//!
+//! Two forms: [`pow_by`] for any exponent in [0, 128], and
+//! [`pow_at_least_one_by`] for exponents ≥ 1 (the usual shininess and spot
+//! exponents), which leaves out what only y = 0, x = 0 and subnormal x need
+//! and is otherwise the same operations. Both take their constants through
+//! a function (see [`CONSTANTS`]).
 
 /// 1.5·2^23: t + MAGIC rounds t to an integer k held in the low mantissa bits.
 const MAGIC: f32 = 12_582_912.0;
@@ -47,54 +53,171 @@ const E5: f32 = 0.001_333_355_8;
 const E6: f32 = 0.000_154_035_3;
 const E7: f32 = 0.000_015_252_734;
 
+/// Every constant the functions below use, by index (`K_*`; integers as
+/// their bits). They are read through a function `c(index)` so that a lane
+/// loop can take them from arrays with one value per lane
+/// ([`super::block`]), which LLVM folds into the arithmetic as memory
+/// operands: as splat constants, too many to stay in registers next to the
+/// rest of a light's loop, each was broadcast again at every use (tori_8lights:
+/// 16 of the ~70 instructions of a power).
+pub const CONSTANTS: [f32; COUNT] = [
+    f32::MIN_POSITIVE,
+    TWO_POW_23,
+    f32::from_bits(SQRT_HALF_BITS as u32),
+    f32::from_bits(0x007f_ffff),
+    f32::from_bits(23),
+    1.0,
+    2.0,
+    L1,
+    L3,
+    L5,
+    L7,
+    L9,
+    f32::INFINITY,
+    f32::NEG_INFINITY,
+    -127.0,
+    128.0,
+    MAGIC,
+    // (k_bits + 127) << 23 with k_bits = bits(t + MAGIC) − bits(MAGIC), as
+    // bits(t + MAGIC) << 23 plus this (wrapping: the same bits).
+    f32::from_bits((127i32.wrapping_sub(MAGIC.to_bits() as i32) << 23) as u32),
+    E1,
+    E2,
+    E3,
+    E4,
+    E5,
+    E6,
+    E7,
+];
+pub const COUNT: usize = 25;
+const K_MIN_POSITIVE: usize = 0;
+const K_TWO_POW_23: usize = 1;
+const K_SQRT_HALF_BITS: usize = 2;
+const K_MANTISSA_MASK: usize = 3;
+const K_23: usize = 4;
+const K_ONE: usize = 5;
+const K_TWO: usize = 6;
+const K_L: [usize; 5] = [7, 8, 9, 10, 11];
+const K_INFINITY: usize = 12;
+const K_NEG_INFINITY: usize = 13;
+const K_MINUS_127: usize = 14;
+const K_128: usize = 15;
+const K_MAGIC: usize = 16;
+const K_SCALE_BIAS: usize = 17;
+const K_E: [usize; 7] = [18, 19, 20, 21, 22, 23, 24];
+
+/// The constant `k` of [`CONSTANTS`].
+#[cfg(test)] // (the lanes use the `_by` forms)
+#[inline(always)]
+fn constant(k: usize) -> f32 {
+    CONSTANTS[k]
+}
+
+/// log2 of the mantissa m in [√½, √2) of `bits` (bits of x minus those of
+/// √½) and the exponent e.
+#[inline(always)]
+fn split_log2(bits: i32, c: &impl Fn(usize) -> f32) -> (i32, f32) {
+    let sqrt_half = c(K_SQRT_HALF_BITS).to_bits() as i32;
+    let e = bits >> 23;
+    let m = f32::from_bits(((bits & c(K_MANTISSA_MASK).to_bits() as i32) + sqrt_half) as u32);
+    let f = m - c(K_ONE);
+    let s = f / (c(K_TWO) + f);
+    let s2 = s * s;
+    let (l1, l3, l5, l7, l9) = (c(K_L[0]), c(K_L[1]), c(K_L[2]), c(K_L[3]), c(K_L[4]));
+    (e, s * (l1 + s2 * (l3 + s2 * (l5 + s2 * (l7 + s2 * l9)))))
+}
+
 /// log2 x for x ≥ 0: −∞ at 0, +∞ at +∞ (NaN gives an arbitrary finite value).
+#[cfg(test)] // (the lanes use the `_by` forms)
 #[inline(always)]
 pub fn log2(x: f32) -> f32 {
-    let tiny = x < f32::MIN_POSITIVE;
-    let scaled = if tiny { x * TWO_POW_23 } else { x };
-    let bits = (scaled.to_bits() as i32).wrapping_sub(SQRT_HALF_BITS);
-    let e = (bits >> 23) - if tiny { 23 } else { 0 };
-    let m = f32::from_bits(((bits & 0x007f_ffff) + SQRT_HALF_BITS) as u32);
-    let f = m - 1.0;
-    let s = f / (2.0 + f);
-    let s2 = s * s;
-    let log2_m = s * (L1 + s2 * (L3 + s2 * (L5 + s2 * (L7 + s2 * L9))));
+    log2_by(x, &constant)
+}
+
+#[inline(always)]
+fn log2_by(x: f32, c: &impl Fn(usize) -> f32) -> f32 {
+    let tiny = x < c(K_MIN_POSITIVE);
+    let scaled = if tiny { x * c(K_TWO_POW_23) } else { x };
+    let bits = (scaled.to_bits() as i32).wrapping_sub(c(K_SQRT_HALF_BITS).to_bits() as i32);
+    let (e, log2_m) = split_log2(bits, c);
+    let e = e - if tiny { c(K_23).to_bits() as i32 } else { 0 };
     let r = e as f32 + log2_m;
     if x == 0.0 {
-        f32::NEG_INFINITY
-    } else if x == f32::INFINITY {
-        f32::INFINITY
+        c(K_NEG_INFINITY)
+    } else if x == c(K_INFINITY) {
+        c(K_INFINITY)
     } else {
         r
     }
 }
 
 /// 2^t: 0 for t ≤ −127 (and NaN), +∞ from t ≥ 127.5.
+#[cfg(test)] // (the lanes use the `_by` forms)
 #[inline(always)]
 pub fn exp2(t: f32) -> f32 {
+    exp2_by(t, &constant)
+}
+
+#[inline(always)]
+fn exp2_by(t: f32, c: &impl Fn(usize) -> f32) -> f32 {
     // Written as selects so that they become maxps/minps (NaN → −127).
-    let t = if t > -127.0 { t } else { -127.0 };
-    let t = if t < 128.0 { t } else { 128.0 };
-    let shifted = t + MAGIC;
-    let k = shifted - MAGIC;
+    let (lo, hi) = (c(K_MINUS_127), c(K_128));
+    let t = if t > lo { t } else { lo };
+    let t = if t < hi { t } else { hi };
+    let magic = c(K_MAGIC);
+    let shifted = t + magic;
+    let k = shifted - magic;
     let r = t - k;
-    let k_bits = (shifted.to_bits() as i32).wrapping_sub(MAGIC.to_bits() as i32);
     // k in [−127, 128]: biased exponent 0 gives 0.0, 255 gives +∞.
-    let scale = f32::from_bits(((k_bits + 127) << 23) as u32);
-    let p = 1.0 + r * (E1 + r * (E2 + r * (E3 + r * (E4 + r * (E5 + r * (E6 + r * E7))))));
+    let scale = f32::from_bits(((shifted.to_bits() as i32) << 23).wrapping_add(c(K_SCALE_BIAS).to_bits() as i32) as u32);
+    // (Not `K_E.map(c)`: that call is not inlined, and the lane loop not vectorized.)
+    let (e1, e2, e3, e4, e5, e6, e7) = (c(K_E[0]), c(K_E[1]), c(K_E[2]), c(K_E[3]), c(K_E[4]), c(K_E[5]), c(K_E[6]));
+    let p = c(K_ONE) + r * (e1 + r * (e2 + r * (e3 + r * (e4 + r * (e5 + r * (e6 + r * e7))))));
     p * scale
 }
 
 /// x^y for x ≥ 0 and finite y ≥ 0 (see the module doc); 0⁰ = 1.
+#[cfg(test)] // (the lanes use the `_by` forms)
 #[inline(always)]
 pub fn pow(x: f32, y: f32) -> f32 {
+    pow_by(x, y, &constant)
+}
+
+/// [`pow`] with its constants from `c` (see [`CONSTANTS`]).
+#[inline(always)]
+pub fn pow_by(x: f32, y: f32, c: &impl Fn(usize) -> f32) -> f32 {
     // y = 0 with log2 x = ±∞ gives NaN here, replaced by 1.
-    let r = exp2(y * log2(x));
+    let r = exp2_by(y * log2_by(x, c), c);
     if y == 0.0 {
-        1.0
+        c(K_ONE)
     } else {
         r
     }
+}
+
+/// x^y for x ≥ 0 and 1 ≤ y ≤ 128, constants from `c`: [`pow`] wherever x
+/// is a normal f32 or +∞ (the same operations), and 0 for x below 2^-126,
+/// where x^y < 2^-126 too (pow gives 0 or a subnormal there). Without the
+/// cases y = 0, x = 0 and subnormal x it needs ~10 instructions fewer
+/// (a select on x instead of four).
+#[inline(always)]
+pub fn pow_at_least_one_by(x: f32, y: f32, c: &impl Fn(usize) -> f32) -> f32 {
+    // +∞ splits into e = 128, m = 1: y·128 ≥ 128, and exp2 gives +∞.
+    let bits = (x.to_bits() as i32).wrapping_sub(c(K_SQRT_HALF_BITS).to_bits() as i32);
+    let (e, log2_m) = split_log2(bits, c);
+    let r = exp2_by(y * (e as f32 + log2_m), c);
+    if x < c(K_MIN_POSITIVE) {
+        0.0
+    } else {
+        r
+    }
+}
+
+/// [`pow_at_least_one_by`] with the constants themselves.
+#[cfg(test)] // (the lanes use the `_by` forms)
+#[inline(always)]
+pub fn pow_at_least_one(x: f32, y: f32) -> f32 {
+    pow_at_least_one_by(x, y, &constant)
 }
 
 #[cfg(test)]
@@ -148,6 +271,29 @@ mod tests {
             }
         }
         println!("pow: worst absolute {worst_abs:?}, worst relative/(1+|t|) {worst_rel:?}");
+    }
+
+    /// `pow_at_least_one` is `pow`, bit for bit, for normal x and +∞, and
+    /// 0 below 2^-126, where `pow` is below 2^-126 too; the lanes' form
+    /// (constants by index) is the same function.
+    #[test]
+    fn pow_at_least_one_is_pow_above_the_subnormals() {
+        let ys: Vec<f32> = ys().into_iter().filter(|&y| y >= 1.0).collect();
+        let mut xs = xs();
+        xs.extend([1.5, 3.0, 1e30, f32::MAX, f32::INFINITY, 0.0]);
+        for x in xs {
+            for &y in &ys {
+                let (want, got) = (pow(x, y), pow_at_least_one(x, y));
+                if x >= f32::MIN_POSITIVE {
+                    assert_eq!(got.to_bits(), want.to_bits(), "{x:e}^{y}");
+                } else {
+                    assert_eq!(got, 0.0);
+                    assert!(want < f32::MIN_POSITIVE, "{x:e}^{y}");
+                }
+                let lanes = [CONSTANTS; 3];
+                assert_eq!(pow_by(x, y, &|k| lanes[1][k]).to_bits(), want.to_bits());
+            }
+        }
     }
 
     #[test]
