@@ -153,6 +153,8 @@ pub struct Sums {
     specular: [[Lanes; 3]; 2],
     /// Lanes where some vector's |v|² was not a normal finite f32 (all ones).
     odd: [u32; BLOCK],
+    /// The last light's attenuation × spot factor.
+    factor: Lanes,
 }
 
 /// Arrays the normals and the view vectors of a block are made in.
@@ -193,6 +195,16 @@ pub struct Scratch {
 /// broadcasting them again at each use (see the module doc).
 pub type PowConstants = [Lanes; pow::COUNT];
 
+/// [`pow::CONSTANTS`] as lanes (a loop: `map` with a closure was a call per
+/// constant, ~34 000 instructions for each `Scratch`).
+fn pow_constants() -> PowConstants {
+    let mut lanes = [ZERO; pow::COUNT];
+    for (l, c) in lanes.iter_mut().zip(pow::CONSTANTS) {
+        *l = [c; BLOCK];
+    }
+    lanes
+}
+
 impl Scratch {
     pub fn new() -> Box<Self> {
         let m = MaterialLanes::splat(&Material::default());
@@ -203,13 +215,13 @@ impl Scratch {
             color: [ZERO; 4],
             tracks: [None; 2],
             shaded: ShadedLanes { color: [[ZERO; 4]; 2], specular: [[ZERO; 3]; 2] },
-            sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2], odd: [0; BLOCK] },
+            sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2], odd: [0; BLOCK], factor: ZERO },
             temps: Temps { d: [ZERO; 3], distance: ZERO },
             view: [ZERO; 3],
             m: [m, m],
             m_of: None,
             shininess_of: None,
-            pow_constants: pow::CONSTANTS.map(|c| [c; BLOCK]),
+            pow_constants: pow_constants(),
         })
     }
 }
@@ -292,7 +304,7 @@ struct Powers<'a> {
 fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     setup: &LightingSetup,
     g: &Geometry,
-    powers: Powers,
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
     view: &mut [Lanes; 3],
@@ -307,9 +319,10 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
             }
         }
     }
-    if !all_lights::<LOCAL, SPEC, TWO, false>(setup, g, view, powers, len, sums) {
+    if !setup.finite_colours || !all_lights::<LOCAL, SPEC, TWO, false>(setup, g, view, powers, len, sums) {
         // Some vector's |v|² under- or overflowed f32: the block again, every
-        // vector through `unit_and_length` (the same values where it did not).
+        // vector through `unit_and_length` (the same values where it did
+        // not). Light colours that are not finite go this way at once.
         all_lights::<LOCAL, SPEC, TWO, true>(setup, g, view, powers, len, sums);
     }
 }
@@ -322,7 +335,7 @@ fn all_lights<const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT:
     setup: &LightingSetup,
     g: &Geometry,
     view: &[Lanes; 3],
-    powers: Powers,
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
 ) -> bool {
@@ -335,26 +348,33 @@ fn all_lights<const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT:
                 sums.specular[f][c][i] = 0.0;
             }
         }
-        sums.odd[i] = 0;
     }
     let k = &setup.kinds;
     let l = &setup.lights;
+    // Only VP of positional lights and a local viewer's h can be odd.
+    let checked = !EXACT && ((LOCAL && SPEC) || k[POSITIONAL].0 < k[POSITIONAL_ATT_SPOT].1);
+    if checked {
+        sums.odd[..len].fill(0);
+    }
     macro_rules! kind {
         ($kind:expr, $pos:literal, $att:literal, $spot:literal) => {
             for light in &l[k[$kind].0 as usize..k[$kind].1 as usize] {
                 // Both powers (where the light has them) with exponents ≥ 1.
-                let fast = (!SPEC || powers.uniform >= 1.0) && (!$spot || light.spot_exponent >= 1.0);
+                let fast = (SPEC || $spot) && (!SPEC || powers.uniform >= 1.0) && (!$spot || light.spot_exponent >= 1.0);
                 match (EXACT, fast) {
                     (true, true) => light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO, true>(light, g, view, powers, len, sums),
                     (true, false) => light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO, false>(light, g, view, powers, len, sums),
                     (false, true) => light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO, true>(light, g, view, powers, len, sums),
                     (false, false) => light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO, false>(light, g, view, powers, len, sums),
                 }
+                if light.ambient != Vec3::ZERO {
+                    ambient_lanes::<{ $att || $spot }>(light, len, sums);
+                }
             }
         };
     }
     for_each_light_kind!(kind);
-    EXACT || sums.odd[..len].iter().fold(0, |a, &o| a | o) == 0
+    !checked || sums.odd[..len].iter().fold(0, |a, &o| a | o) == 0
 }
 
 /// `(v / |v|, |v|)` of one lane as [`unit_and_length`] computes it where
@@ -383,7 +403,7 @@ fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: 
     l: &PreparedLight,
     g: &Geometry,
     view: &[Lanes; 3],
-    powers: Powers,
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
 ) {
@@ -398,7 +418,7 @@ fn light_lanes_exact<const POS: bool, const ATT: bool, const SPOT: bool, const L
     l: &PreparedLight,
     g: &Geometry,
     view: &[Lanes; 3],
-    powers: Powers,
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
 ) {
@@ -410,16 +430,16 @@ fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LO
     l: &PreparedLight,
     g: &Geometry,
     view: &[Lanes; 3],
-    powers: Powers,
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
 ) {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
-    let Powers { shininess, uniform, constants } = powers;
+    let Powers { shininess, uniform, constants } = *powers;
     let p = l.position.to_array();
     let [k0, k1, k2] = l.attenuation;
     let s = l.spot_direction.to_array();
-    let (ambient, diffuse, specular) = (l.ambient.to_array(), l.diffuse.to_array(), l.specular.to_array());
+    let (diffuse, specular) = (l.diffuse.to_array(), l.specular.to_array());
     let n = &g.normal;
     for i in 0..len {
         let c = |k: usize| constants[k][i];
@@ -445,25 +465,16 @@ fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LO
             let p = if FAST { pow_at_least_one_by(cos, l.spot_exponent, &c) } else { pow_by(cos, l.spot_exponent, &c) };
             f *= if cos >= l.spot_cos_cutoff { p } else { 0.0 };
         }
-        for c in 0..3 {
-            sums.ambient[c][i] += f * ambient[c];
+        if ATT || SPOT {
+            // (The ambient terms, where the light has them: `ambient_lanes`.)
+            sums.factor[i] = f;
         }
         let n_dot_l = n[0][i] * vp[0] + n[1][i] * vp[1] + n[2][i] * vp[2];
         let front = n_dot_l > 0.0;
         let back = TWO && n_dot_l < 0.0;
-        // Selects, not products with a 0/1 mask: an infinite light colour
-        // must not turn an unlit lane's sum into NaN.
-        let w_front = (f * n_dot_l).min(MAX_WEIGHT);
-        for c in 0..3 {
-            let s = sums.diffuse[0][c][i];
-            sums.diffuse[0][c][i] = if front { s + w_front * diffuse[c] } else { s };
-        }
+        add_if::<EXACT>(&mut sums.diffuse[0], i, front, (f * n_dot_l).min(MAX_WEIGHT), diffuse);
         if TWO {
-            let w_back = (f * -n_dot_l).min(MAX_WEIGHT);
-            for c in 0..3 {
-                let s = sums.diffuse[1][c][i];
-                sums.diffuse[1][c][i] = if back { s + w_back * diffuse[c] } else { s };
-            }
+            add_if::<EXACT>(&mut sums.diffuse[1], i, back, (f * -n_dot_l).min(MAX_WEIGHT), diffuse);
         }
         if SPEC {
             let half = if POS || LOCAL {
@@ -492,19 +503,54 @@ fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LO
                 pow_by(x, y, &c)
             };
             let w = (f * p).min(MAX_WEIGHT);
-            for c in 0..3 {
-                let s = sums.specular[0][c][i];
-                sums.specular[0][c][i] = if front { s + w * specular[c] } else { s };
-            }
+            add_if::<EXACT>(&mut sums.specular[0], i, front, w, specular);
             if TWO {
-                for c in 0..3 {
-                    let s = sums.specular[1][c][i];
-                    sums.specular[1][c][i] = if back { s + w * specular[c] } else { s };
-                }
+                add_if::<EXACT>(&mut sums.specular[1], i, back, w, specular);
             }
         }
         if !EXACT && (POS || (SPEC && LOCAL)) {
             sums.odd[i] |= odd;
+        }
+    }
+}
+
+/// `sum + w·colour` in lane `i` where `lit`, else `sum` as it was. With
+/// `SELECT` by a select of the sums (two masked loads and a masked store
+/// per channel, as LLVM makes it); without, by adding 0·colour where not
+/// lit, the same values for a finite colour (s + ±0 = s, and sums are never
+/// −0) and a load, a product, a sum and a store per channel. Light colours
+/// that are not finite (0·∞ = NaN) take the `SELECT` form
+/// ([`LightingSetup::finite_colours`]).
+#[inline(always)]
+fn add_if<const SELECT: bool>(sum: &mut [Lanes; 3], i: usize, lit: bool, w: f32, colour: [f32; 3]) {
+    if SELECT {
+        for c in 0..3 {
+            let s = sum[c][i];
+            sum[c][i] = if lit { s + w * colour[c] } else { s };
+        }
+    } else {
+        let w = if lit { w } else { 0.0 };
+        for c in 0..3 {
+            sum[c][i] += w * colour[c];
+        }
+    }
+}
+
+/// Adds light `l`'s ambient terms to the first `len` lanes of
+/// `sums.ambient`, its factor (attenuation × spot) from `sums.factor` when
+/// `VARYING` (else 1). A loop of its own, after the light's: most lights
+/// have no ambient colour (GL's default), and then none runs (adding f·0
+/// would change nothing: f is finite and ≥ 0). Not inlined: the bounds of
+/// its loops, computed ahead of the light loop, cost ~80 instructions a
+/// kind and block even where no light has an ambient colour.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn ambient_lanes<const VARYING: bool>(l: &PreparedLight, len: usize, sums: &mut Sums) {
+    let len = len.min(BLOCK); // (no bounds checks in the loops)
+    let a = l.ambient.to_array();
+    for c in 0..3 {
+        for i in 0..len {
+            let f = if VARYING { sums.factor[i] } else { 1.0 };
+            sums.ambient[c][i] += f * a[c];
         }
     }
 }
@@ -566,7 +612,7 @@ pub fn shade_block<const LOCAL: bool, const SPEC: bool, const TWO: bool>(setup: 
         _ => 0.0,
     };
     let powers = Powers { shininess: [&m[0].shininess, &m[1].shininess], uniform, constants: pow_constants };
-    light_sums::<LOCAL, SPEC, TWO>(setup, g, powers, len, sums, view, temps);
+    light_sums::<LOCAL, SPEC, TWO>(setup, g, &powers, len, sums, view, temps);
     combine(setup, &m[0].tracking(tracks[0], color), sums, 0, len, shaded);
     if TWO {
         combine(setup, &m[1].tracking(tracks[1], color), sums, 1, len, shaded);
@@ -693,10 +739,12 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
         for (o, i) in os.iter_mut().zip(0..BLOCK) {
             let rgba = |c: &[Lanes; 4]| Vec4::new(c[0][i], c[1][i], c[2][i], c[3][i]);
             let rgb = |c: &[Lanes; 3]| Vec4::new(c[0][i], c[1][i], c[2][i], 0.0);
-            o.set_vec4(attr::COLOR, rgba(&s.color[0]));
-            o.set_vec4(attr::BACK_COLOR, rgba(&s.color[back]));
-            o.set_vec4(attr::SPECULAR, rgb(&s.specular[0]));
-            o.set_vec4(attr::BACK_SPECULAR, rgb(&s.specular[back]));
+            // (One-sided: the front vectors again, not gathered twice.)
+            let (color, specular) = (rgba(&s.color[0]), rgb(&s.specular[0]));
+            o.set_vec4(attr::COLOR, color);
+            o.set_vec4(attr::BACK_COLOR, if TWO { rgba(&s.color[back]) } else { color });
+            o.set_vec4(attr::SPECULAR, specular);
+            o.set_vec4(attr::BACK_SPECULAR, if TWO { rgb(&s.specular[back]) } else { specular });
         }
     }
 }
@@ -800,6 +848,42 @@ mod tests {
         shade_batch::<true, true, true, false>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
         check(&setup, &state, &vertices, &out);
         assert!(out.iter().all(|o| o.attrs[..16].iter().all(|x| x.is_finite())));
+    }
+
+    /// An infinite light colour leaves the faces it does not light alone
+    /// (0·∞ would be NaN, and the colour 0): the block takes the select
+    /// form of the sums then.
+    #[test]
+    fn infinite_light_colours_do_not_reach_unlit_faces() {
+        let mut state = LightingState::default();
+        let mut light = Light::initial(0);
+        light.diffuse = Vec4::new(f32::INFINITY, 1.0, f32::INFINITY, 1.0);
+        light.specular = Vec4::splat(f32::INFINITY);
+        state.lights[0] = light;
+        state.model.two_side = true;
+        state.materials = [Material { specular: Vec4::new(0.5, 0.5, 0.5, 1.0), shininess: 10.0, ..Material::default() }; 2];
+        let mut enabled = [false; 8];
+        enabled[0] = true;
+        let setup = LightingSetup::new(&state, enabled, None);
+        assert!(!setup.finite_colours);
+        let mut vertices = Vec::new();
+        let mut out = Vec::new();
+        for i in 0..12 {
+            let mut v = SubmittedVertex { position: Vec4::ZERO, attribs: Default::default() };
+            // Light 0 shines along −z: +z normals lit in front, −z at the back.
+            v.attribs.normal = if i % 2 == 0 { Vec3::Z } else { -Vec3::Z };
+            vertices.push(v);
+            let mut o = ClipVertex::ZERO;
+            o.eye = Vec4::new(0.1 * i as f32, 0.0, -3.0, 1.0);
+            out.push(o);
+        }
+        shade_batch::<false, true, true, false>(&setup, &state, &Mat3::IDENTITY, NormalMode::AsIs, &vertices, &mut out);
+        check(&setup, &state, &vertices, &out);
+        for (i, o) in out.iter().enumerate() {
+            // The unlit face: the scene ambient on the material ambient, 0.2 · 0.2.
+            let unlit = if i % 2 == 0 { attr::BACK_COLOR } else { attr::COLOR };
+            assert_eq!(o.attrs[unlit..unlit + 3], [0.2f32 * 0.2; 3], "vertex {i}");
+        }
     }
 
     fn check(setup: &LightingSetup, state: &LightingState, vertices: &[SubmittedVertex], out: &[ClipVertex]) {

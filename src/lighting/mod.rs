@@ -166,6 +166,9 @@ pub struct LightingSetup {
     separate_specular: bool,
     /// Whether any specular term can be non-zero in this draw.
     specular: bool,
+    /// Whether every enabled light's diffuse and specular colour is finite
+    /// (the lanes add 0·colour for unlit faces only then).
+    finite_colours: bool,
     /// Colour material: which faces (front, back) and which property.
     color_material: Option<([bool; 2], ColorMaterialMode)>,
 }
@@ -312,6 +315,7 @@ impl LightingSetup {
             two_side: model.two_side,
             separate_specular: model.separate_specular,
             specular: any_light_specular && material_specular,
+            finite_colours: lights[..n].iter().all(|l| l.diffuse.is_finite() && l.specular.is_finite()),
             color_material,
         }
     }
