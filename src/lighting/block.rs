@@ -450,7 +450,9 @@ fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LO
         let mut odd = 0u32;
         let (vp, distance) = if POS {
             let (vp, distance, len2) = unit_lane::<EXACT>([p[0] - g.eye[0][i], p[1] - g.eye[1][i], p[2] - g.eye[2][i]]);
-            odd |= mask(!(len2 >= f32::MIN_POSITIVE) | !(len2 < f32::INFINITY));
+            // (The bounds read as lanes: as constants, LLVM makes the two
+            // compares an integer class test of ten instructions.)
+            odd |= mask(!(len2 >= c(pow::K_MIN_POSITIVE)) | !(len2 < c(pow::K_INFINITY)));
             (vp, distance)
         } else {
             (p, 0.0)
@@ -481,7 +483,7 @@ fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LO
                 let v = if LOCAL { [view[0][i], view[1][i], view[2][i]] } else { [0.0, 0.0, 1.0] };
                 let (half, _, len2) = unit_lane::<EXACT>([vp[0] + v[0], vp[1] + v[1], vp[2] + v[2]]);
                 // VP and the view vector are unit or caught above: |h|² ≤ 4.
-                odd |= mask(!(len2 >= f32::MIN_POSITIVE));
+                odd |= mask(!(len2 >= c(pow::K_MIN_POSITIVE)));
                 half
             } else {
                 l.half.to_array()

@@ -90,7 +90,7 @@ pub const CONSTANTS: [f32; COUNT] = [
     E7,
 ];
 pub const COUNT: usize = 25;
-const K_MIN_POSITIVE: usize = 0;
+pub const K_MIN_POSITIVE: usize = 0;
 const K_TWO_POW_23: usize = 1;
 const K_SQRT_HALF_BITS: usize = 2;
 const K_MANTISSA_MASK: usize = 3;
@@ -98,7 +98,7 @@ const K_23: usize = 4;
 const K_ONE: usize = 5;
 const K_TWO: usize = 6;
 const K_L: [usize; 5] = [7, 8, 9, 10, 11];
-const K_INFINITY: usize = 12;
+pub const K_INFINITY: usize = 12;
 const K_NEG_INFINITY: usize = 13;
 const K_MINUS_127: usize = 14;
 const K_128: usize = 15;
