@@ -11,7 +11,10 @@
 //! ([`light_lanes`]: VP, attenuation, spot, h, both faces' terms) with
 //! selects instead of branches and no calls, which LLVM's loop vectorizer
 //! turns into SSE (4 wide) or, in the AVX2+FMA build `multiversion` makes,
-//! 8-wide code; the powers use [`super::pow`] instead of libm's `powf`.
+//! 8-wide code; the powers use [`super::pow`] instead of libm's `powf`,
+//! with its constants read from lanes ([`PowConstants`]). A light's ambient
+//! term is a loop of its own ([`ambient_lanes`]), run only for lights
+//! with an ambient colour (GL's default is black).
 //! Measured on the way (callgrind, tori_8lights): blocks of exactly 8 lanes
 //! were vectorized only in part (LLVM unrolls such loops completely first,
 //! and the SLP vectorizer matched few of the unrolled bodies); with the
@@ -21,7 +24,19 @@
 //! done in several passes through temporary arrays, whose last loop chose
 //! between the faces' shininess arrays per lane (LLVM made that a gather
 //! and the loop 4 wide), cost ~64 instructions per light and vertex where
-//! the one 8-wide loop costs ~30.
+//! the one 8-wide loop costs ~30. Later (session 6, per light and 8 lanes,
+//! tori_8lights' directional / positional attenuated / spot loops: 212 /
+//! 250 / 339 → 150 / 190 / 272 instructions): pow's ~25 splat constants,
+//! too many for the registers beside a light's loop, were broadcast again
+//! at each use (16 instructions a power; read as lanes they fold into the
+//! arithmetic as memory operands); the checks for odd vectors were two
+//! bool reductions, which made LLVM interleave one loop four times and
+//! spill (now or-ed into [`Sums`]`::odd`, their bounds read as lanes so
+//! that LLVM does not fuse the compares into a ten-instruction integer
+//! class test); unlit faces selected their sums (masked loads and stores)
+//! where adding 0·colour gives the same values; the ambient terms of black
+//! light ambients were added. Tried and dropped: two lights of a kind per
+//! loop (sums loaded once for both): more spills, tori_8lights +2.6 M.
 //!
 //! Everything per draw stays decided once per batch, as in the scalar
 //! equation: the light kinds (no attenuation for directional lights, no spot
@@ -30,12 +45,17 @@
 //! const parameters; the infinite-viewer half vector of a directional light
 //! is the setup's. The operations and their order are those of the scalar
 //! equation in `lighting/mod.rs` (which Phong shading still uses), so
-//! results differ from it only by the powers. Two rare cases leave the
-//! lanes: vectors whose |v|² under- or overflows f32 (then the block's
-//! lights are done again with every vector through [`unit_and_length`]),
+//! results differ from it only by the powers (exponents ≥ 1 of a block
+//! with one shininess, and spot exponents ≥ 1, take [`pow_at_least_one_by`],
+//! which is [`pow_by`] except for x below 2^-126). Three rare cases leave
+//! the lanes' fast form: vectors whose |v|² under- or overflows f32 (then
+//! the block's lights are done again with every vector through
+//! [`unit_and_length`]), light colours that are not finite (the same pass,
+//! whose sums take selects: 0·∞ would be NaN),
 //! and blocks whose vertices have different material snapshots (glMaterial
-//! inside glBegin/glEnd: then the materials are gathered lane by lane; a
-//! block of one snapshot is a broadcast). Colour material reads the
+//! inside glBegin/glEnd: then the materials are gathered lane by lane and
+//! the specular powers take [`pow_by`] with each lane's shininess; a block
+//! of one snapshot is a broadcast). Colour material reads the
 //! current colours' lanes in place of the tracked properties.
 //!
 //! tori_8lights (62 400 vertices a frame, 8 lights, two-sided, local
@@ -44,8 +64,9 @@
 //! by vertex with libm's powf, 97.4 M in blocks of separate passes
 //! (program 555.7 M), and takes 50.8 M with one loop per light, the setup
 //! kept between draws, gathers without bounds checks and four-float
-//! stores of the results (program 508.8 M); sphere_1light 3.6 → 1.9 →
-//! 1.45 M.
+//! stores of the results (program 508.8 M), and 43.3 M after the session-6
+//! changes above (program 397.1 → 389.6 M); sphere_1light 3.6 → 1.9 →
+//! 1.45 → 1.37 M (program 101.96 → 101.87 M).
 
 use glam::{Mat3, Vec3, Vec4};
 
