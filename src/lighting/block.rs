@@ -11,7 +11,10 @@
 //! ([`light_lanes`]: VP, attenuation, spot, h, both faces' terms) with
 //! selects instead of branches and no calls, which LLVM's loop vectorizer
 //! turns into SSE (4 wide) or, in the AVX2+FMA build `multiversion` makes,
-//! 8-wide code; the powers use [`super::pow`] instead of libm's `powf`.
+//! 8-wide code; the powers use [`super::pow`] instead of libm's `powf`,
+//! with its constants read from lanes ([`PowConstants`]). A light's ambient
+//! term is a loop of its own ([`ambient_lanes`]), run only for lights
+//! with an ambient colour (GL's default is black).
 //! Measured on the way (callgrind, tori_8lights): blocks of exactly 8 lanes
 //! were vectorized only in part (LLVM unrolls such loops completely first,
 //! and the SLP vectorizer matched few of the unrolled bodies); with the
@@ -21,7 +24,19 @@
 //! done in several passes through temporary arrays, whose last loop chose
 //! between the faces' shininess arrays per lane (LLVM made that a gather
 //! and the loop 4 wide), cost ~64 instructions per light and vertex where
-//! the one 8-wide loop costs ~30.
+//! the one 8-wide loop costs ~30. Later (session 6, per light and 8 lanes,
+//! tori_8lights' directional / positional attenuated / spot loops: 212 /
+//! 250 / 339 → 150 / 190 / 272 instructions): pow's ~25 splat constants,
+//! too many for the registers beside a light's loop, were broadcast again
+//! at each use (16 instructions a power; read as lanes they fold into the
+//! arithmetic as memory operands); the checks for odd vectors were two
+//! bool reductions, which made LLVM interleave one loop four times and
+//! spill (now or-ed into [`Sums`]`::odd`, their bounds read as lanes so
+//! that LLVM does not fuse the compares into a ten-instruction integer
+//! class test); unlit faces selected their sums (masked loads and stores)
+//! where adding 0·colour gives the same values; the ambient terms of black
+//! light ambients were added. Tried and dropped: two lights of a kind per
+//! loop (sums loaded once for both): more spills, tori_8lights +2.6 M.
 //!
 //! Everything per draw stays decided once per batch, as in the scalar
 //! equation: the light kinds (no attenuation for directional lights, no spot
@@ -30,12 +45,17 @@
 //! const parameters; the infinite-viewer half vector of a directional light
 //! is the setup's. The operations and their order are those of the scalar
 //! equation in `lighting/mod.rs` (which Phong shading still uses), so
-//! results differ from it only by the powers. Two rare cases leave the
-//! lanes: vectors whose |v|² under- or overflows f32 (then the block's
-//! lights are done again with every vector through [`unit_and_length`]),
+//! results differ from it only by the powers (exponents ≥ 1 of a block
+//! with one shininess, and spot exponents ≥ 1, take [`pow_at_least_one_by`],
+//! which is [`pow_by`] except for x below 2^-126). Three rare cases leave
+//! the lanes' fast form: vectors whose |v|² under- or overflows f32 (then
+//! the block's lights are done again with every vector through
+//! [`unit_and_length`]), light colours that are not finite (the same pass,
+//! whose sums take selects: 0·∞ would be NaN),
 //! and blocks whose vertices have different material snapshots (glMaterial
-//! inside glBegin/glEnd: then the materials are gathered lane by lane; a
-//! block of one snapshot is a broadcast). Colour material reads the
+//! inside glBegin/glEnd: then the materials are gathered lane by lane and
+//! the specular powers take [`pow_by`] with each lane's shininess; a block
+//! of one snapshot is a broadcast). Colour material reads the
 //! current colours' lanes in place of the tracked properties.
 //!
 //! tori_8lights (62 400 vertices a frame, 8 lights, two-sided, local
@@ -44,12 +64,13 @@
 //! by vertex with libm's powf, 97.4 M in blocks of separate passes
 //! (program 555.7 M), and takes 50.8 M with one loop per light, the setup
 //! kept between draws, gathers without bounds checks and four-float
-//! stores of the results (program 508.8 M); sphere_1light 3.6 → 1.9 →
-//! 1.45 M.
+//! stores of the results (program 508.8 M), and 43.3 M after the session-6
+//! changes above (program 397.1 → 389.6 M); sphere_1light 3.6 → 1.9 →
+//! 1.45 → 1.37 M (program 101.96 → 101.87 M).
 
 use glam::{Mat3, Vec3, Vec4};
 
-use super::pow::pow;
+use super::pow::{self, pow_at_least_one_by, pow_by};
 use super::{unit_and_length, LightingSetup, NormalMode, PreparedLight, MAX_WEIGHT, MIN_ATTENUATION_DENOMINATOR};
 use super::{DIRECTIONAL, DIRECTIONAL_SPOT, POSITIONAL, POSITIONAL_ATT, POSITIONAL_ATT_SPOT, POSITIONAL_SPOT};
 use crate::state::lighting::{ColorMaterialMode, LightingState, Material};
@@ -151,6 +172,10 @@ pub struct Sums {
     ambient: [Lanes; 3],
     diffuse: [[Lanes; 3]; 2],
     specular: [[Lanes; 3]; 2],
+    /// Lanes where some vector's |v|² was not a normal finite f32 (all ones).
+    odd: [u32; BLOCK],
+    /// The last light's attenuation × spot factor.
+    factor: Lanes,
 }
 
 /// Arrays the normals and the view vectors of a block are made in.
@@ -180,6 +205,25 @@ pub struct Scratch {
     m: [MaterialLanes; 2],
     /// What `m` is a broadcast of, if anything.
     m_of: Option<[Material; 2]>,
+    /// The shininess of every lane of each face, if one.
+    shininess_of: Option<[f32; 2]>,
+    /// [`pow::CONSTANTS`], each as lanes.
+    pow_constants: PowConstants,
+}
+
+/// [`pow::CONSTANTS`], each as lanes: constants LLVM cannot keep in
+/// registers it then reads as memory operands of the arithmetic instead of
+/// broadcasting them again at each use (see the module doc).
+pub type PowConstants = [Lanes; pow::COUNT];
+
+/// [`pow::CONSTANTS`] as lanes (a loop: `map` with a closure was a call per
+/// constant, ~34 000 instructions for each `Scratch`).
+fn pow_constants() -> PowConstants {
+    let mut lanes = [ZERO; pow::COUNT];
+    for (l, c) in lanes.iter_mut().zip(pow::CONSTANTS) {
+        *l = [c; BLOCK];
+    }
+    lanes
 }
 
 impl Scratch {
@@ -192,11 +236,13 @@ impl Scratch {
             color: [ZERO; 4],
             tracks: [None; 2],
             shaded: ShadedLanes { color: [[ZERO; 4]; 2], specular: [[ZERO; 3]; 2] },
-            sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2] },
+            sums: Sums { ambient: [ZERO; 3], diffuse: [[ZERO; 3]; 2], specular: [[ZERO; 3]; 2], odd: [0; BLOCK], factor: ZERO },
             temps: Temps { d: [ZERO; 3], distance: ZERO },
             view: [ZERO; 3],
             m: [m, m],
             m_of: None,
+            shininess_of: None,
+            pow_constants: pow_constants(),
         })
     }
 }
@@ -207,6 +253,7 @@ impl Scratch {
         self.g = Geometry { eye: eye.to_array().map(|x| [x; BLOCK]), normal: normal.to_array().map(|x| [x; BLOCK]) };
         self.m = [MaterialLanes::splat(&m[0]), MaterialLanes::splat(&m[1])];
         self.m_of = None;
+        self.shininess_of = Some([m[0].shininess, m[1].shininess]);
         self.tracks = [None; 2];
     }
 
@@ -261,13 +308,24 @@ fn unit_lanes_cold(v: &[Lanes; 3], len: usize, unit: &mut [Lanes; 3], length: &m
     }
 }
 
+/// What the powers of a block read.
+#[derive(Copy, Clone)]
+struct Powers<'a> {
+    /// The shininess of each face per lane.
+    shininess: [&'a Lanes; 2],
+    /// The shininess of every lane and face where that is one value ≥ 1
+    /// (else 0): then the specular powers are [`pow_at_least_one_by`]s.
+    uniform: f32,
+    constants: &'a PowConstants,
+}
+
 /// The sums of the first `len` lanes into `sums` (the back face's only
-/// when `TWO`; `shininess` per face).
+/// when `TWO`).
 #[inline(always)]
 fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
     setup: &LightingSetup,
     g: &Geometry,
-    shininess: [&Lanes; 2],
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
     view: &mut [Lanes; 3],
@@ -282,10 +340,11 @@ fn light_sums<const LOCAL: bool, const SPEC: bool, const TWO: bool>(
             }
         }
     }
-    if !all_lights::<LOCAL, SPEC, TWO, false>(setup, g, view, shininess, len, sums) {
+    if !setup.finite_colours || !all_lights::<LOCAL, SPEC, TWO, false>(setup, g, view, powers, len, sums) {
         // Some vector's |v|² under- or overflowed f32: the block again, every
-        // vector through `unit_and_length` (the same values where it did not).
-        all_lights::<LOCAL, SPEC, TWO, true>(setup, g, view, shininess, len, sums);
+        // vector through `unit_and_length` (the same values where it did
+        // not). Light colours that are not finite go this way at once.
+        all_lights::<LOCAL, SPEC, TWO, true>(setup, g, view, powers, len, sums);
     }
 }
 
@@ -297,7 +356,7 @@ fn all_lights<const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT:
     setup: &LightingSetup,
     g: &Geometry,
     view: &[Lanes; 3],
-    shininess: [&Lanes; 2],
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
 ) -> bool {
@@ -313,20 +372,30 @@ fn all_lights<const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT:
     }
     let k = &setup.kinds;
     let l = &setup.lights;
-    let mut ok = true;
+    // Only VP of positional lights and a local viewer's h can be odd.
+    let checked = !EXACT && ((LOCAL && SPEC) || k[POSITIONAL].0 < k[POSITIONAL_ATT_SPOT].1);
+    if checked {
+        sums.odd[..len].fill(0);
+    }
     macro_rules! kind {
         ($kind:expr, $pos:literal, $att:literal, $spot:literal) => {
             for light in &l[k[$kind].0 as usize..k[$kind].1 as usize] {
-                ok &= if EXACT {
-                    light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums)
-                } else {
-                    light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO>(light, g, view, shininess, len, sums)
-                };
+                // Both powers (where the light has them) with exponents ≥ 1.
+                let fast = (SPEC || $spot) && (!SPEC || powers.uniform >= 1.0) && (!$spot || light.spot_exponent >= 1.0);
+                match (EXACT, fast) {
+                    (true, true) => light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO, true>(light, g, view, powers, len, sums),
+                    (true, false) => light_lanes_exact::<$pos, $att, $spot, LOCAL, SPEC, TWO, false>(light, g, view, powers, len, sums),
+                    (false, true) => light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO, true>(light, g, view, powers, len, sums),
+                    (false, false) => light_lanes::<$pos, $att, $spot, LOCAL, SPEC, TWO, false>(light, g, view, powers, len, sums),
+                }
+                if light.ambient != Vec3::ZERO {
+                    ambient_lanes::<{ $att || $spot }>(light, len, sums);
+                }
             }
         };
     }
     for_each_light_kind!(kind);
-    ok
+    !checked || sums.odd[..len].iter().fold(0, |a, &o| a | o) == 0
 }
 
 /// `(v / |v|, |v|)` of one lane as [`unit_and_length`] computes it where
@@ -351,56 +420,60 @@ fn unit_lane<const EXACT: bool>(v: [f32; 3]) -> ([f32; 3], f32, f32) {
 /// LLVM vectorized none of its loops. False if some lane's |v|² under- or
 /// overflowed (see [`all_lights`]).
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+fn light_lanes<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const FAST: bool>(
     l: &PreparedLight,
     g: &Geometry,
     view: &[Lanes; 3],
-    shininess: [&Lanes; 2],
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
-) -> bool {
-    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, false>(l, g, view, shininess, len, sums)
+) {
+    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, FAST, false>(l, g, view, powers, len, sums)
 }
 
 /// [`light_lanes`] with every vector through [`unit_and_length`] (not
 /// vectorized; blocks with an odd vector only).
 #[cold]
 #[inline(never)]
-fn light_lanes_exact<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool>(
+fn light_lanes_exact<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const FAST: bool>(
     l: &PreparedLight,
     g: &Geometry,
     view: &[Lanes; 3],
-    shininess: [&Lanes; 2],
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
-) -> bool {
-    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, true>(l, g, view, shininess, len, sums)
+) {
+    light_lanes_impl::<POS, ATT, SPOT, LOCAL, SPEC, TWO, FAST, true>(l, g, view, powers, len, sums)
 }
 
 #[inline(always)]
-fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const EXACT: bool>(
+fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LOCAL: bool, const SPEC: bool, const TWO: bool, const FAST: bool, const EXACT: bool>(
     l: &PreparedLight,
     g: &Geometry,
     view: &[Lanes; 3],
-    shininess: [&Lanes; 2],
+    powers: &Powers,
     len: usize,
     sums: &mut Sums,
-) -> bool {
+) {
     let len = len.min(BLOCK); // (no bounds checks in the loops)
+    let Powers { shininess, uniform, constants } = *powers;
     let p = l.position.to_array();
     let [k0, k1, k2] = l.attenuation;
     let s = l.spot_direction.to_array();
-    let (ambient, diffuse, specular) = (l.ambient.to_array(), l.diffuse.to_array(), l.specular.to_array());
+    let (diffuse, specular) = (l.diffuse.to_array(), l.specular.to_array());
     let n = &g.normal;
-    // Whether every |v|² was ≥ the least normal f32 (false for NaN), and
-    // below ∞: two accumulations of one comparison each, which stay two
-    // vector compares (together LLVM makes them an integer class test).
-    let (mut not_small, mut not_large) = (true, true);
     for i in 0..len {
+        let c = |k: usize| constants[k][i];
+        // All ones where some |v|² is below the least normal f32, NaN or ∞;
+        // or-ed into `sums.odd`, not reduced to one flag here: LLVM
+        // interleaves loops with reductions four times, and then spills
+        // (tori_8lights: 268 instructions per light and 8 lanes, not 200).
+        let mut odd = 0u32;
         let (vp, distance) = if POS {
             let (vp, distance, len2) = unit_lane::<EXACT>([p[0] - g.eye[0][i], p[1] - g.eye[1][i], p[2] - g.eye[2][i]]);
-            not_small &= len2 >= f32::MIN_POSITIVE;
-            not_large &= len2 < f32::INFINITY;
+            // (The bounds read as lanes: as constants, LLVM makes the two
+            // compares an integer class test of ten instructions.)
+            odd |= mask(!(len2 >= c(pow::K_MIN_POSITIVE)) | !(len2 < c(pow::K_INFINITY)));
             (vp, distance)
         } else {
             (p, 0.0)
@@ -412,64 +485,103 @@ fn light_lanes_impl<const POS: bool, const ATT: bool, const SPOT: bool, const LO
         }
         if SPOT {
             let cos = ((-vp[0]) * s[0] + (-vp[1]) * s[1] + (-vp[2]) * s[2]).max(0.0);
-            let p = pow(cos, l.spot_exponent);
+            let p = if FAST { pow_at_least_one_by(cos, l.spot_exponent, &c) } else { pow_by(cos, l.spot_exponent, &c) };
             f *= if cos >= l.spot_cos_cutoff { p } else { 0.0 };
         }
-        for c in 0..3 {
-            sums.ambient[c][i] += f * ambient[c];
+        if ATT || SPOT {
+            // (The ambient terms, where the light has them: `ambient_lanes`.)
+            sums.factor[i] = f;
         }
         let n_dot_l = n[0][i] * vp[0] + n[1][i] * vp[1] + n[2][i] * vp[2];
         let front = n_dot_l > 0.0;
         let back = TWO && n_dot_l < 0.0;
-        // Selects, not products with a 0/1 mask: an infinite light colour
-        // must not turn an unlit lane's sum into NaN.
-        let w_front = (f * n_dot_l).min(MAX_WEIGHT);
-        for c in 0..3 {
-            let s = sums.diffuse[0][c][i];
-            sums.diffuse[0][c][i] = if front { s + w_front * diffuse[c] } else { s };
-        }
+        add_if::<EXACT>(&mut sums.diffuse[0], i, front, (f * n_dot_l).min(MAX_WEIGHT), diffuse);
         if TWO {
-            let w_back = (f * -n_dot_l).min(MAX_WEIGHT);
-            for c in 0..3 {
-                let s = sums.diffuse[1][c][i];
-                sums.diffuse[1][c][i] = if back { s + w_back * diffuse[c] } else { s };
-            }
+            add_if::<EXACT>(&mut sums.diffuse[1], i, back, (f * -n_dot_l).min(MAX_WEIGHT), diffuse);
         }
         if SPEC {
             let half = if POS || LOCAL {
                 let v = if LOCAL { [view[0][i], view[1][i], view[2][i]] } else { [0.0, 0.0, 1.0] };
                 let (half, _, len2) = unit_lane::<EXACT>([vp[0] + v[0], vp[1] + v[1], vp[2] + v[2]]);
                 // VP and the view vector are unit or caught above: |h|² ≤ 4.
-                not_small &= len2 >= f32::MIN_POSITIVE;
+                odd |= mask(!(len2 >= c(pow::K_MIN_POSITIVE)));
                 half
             } else {
                 l.half.to_array()
             };
             // The faces are lit by turns (n·VP > 0 or < 0): one power a lane.
             let n_dot_h = n[0][i] * half[0] + n[1][i] * half[1] + n[2][i] * half[2];
-            let (x, y) = if TWO {
-                // The exponent by products, exact for finite shininess: a
-                // select of the two loads would become a gather.
-                let b = if back { 1.0 } else { 0.0 };
-                let x = if back { (-n_dot_h).max(0.0) } else { n_dot_h.max(0.0) };
-                (x, shininess[0][i] * (1.0 - b) + shininess[1][i] * b)
+            let x = if TWO && back { (-n_dot_h).max(0.0) } else { n_dot_h.max(0.0) };
+            let p = if FAST {
+                pow_at_least_one_by(x, uniform, &c)
             } else {
-                (n_dot_h.max(0.0), shininess[0][i])
+                let y = if TWO {
+                    // The exponent by products, exact for finite shininess: a
+                    // select of the two loads would become a gather.
+                    let b = if back { 1.0 } else { 0.0 };
+                    shininess[0][i] * (1.0 - b) + shininess[1][i] * b
+                } else {
+                    shininess[0][i]
+                };
+                pow_by(x, y, &c)
             };
-            let w = (f * pow(x, y)).min(MAX_WEIGHT);
-            for c in 0..3 {
-                let s = sums.specular[0][c][i];
-                sums.specular[0][c][i] = if front { s + w * specular[c] } else { s };
-            }
+            let w = (f * p).min(MAX_WEIGHT);
+            add_if::<EXACT>(&mut sums.specular[0], i, front, w, specular);
             if TWO {
-                for c in 0..3 {
-                    let s = sums.specular[1][c][i];
-                    sums.specular[1][c][i] = if back { s + w * specular[c] } else { s };
-                }
+                add_if::<EXACT>(&mut sums.specular[1], i, back, w, specular);
             }
         }
+        if !EXACT && (POS || (SPEC && LOCAL)) {
+            sums.odd[i] |= odd;
+        }
     }
-    not_small && not_large
+}
+
+/// `sum + w·colour` in lane `i` where `lit`, else `sum` as it was. With
+/// `SELECT` by a select of the sums (two masked loads and a masked store
+/// per channel, as LLVM makes it); without, by adding 0·colour where not
+/// lit, the same values for a finite colour (s + ±0 = s, and sums are never
+/// −0) and a load, a product, a sum and a store per channel. Light colours
+/// that are not finite (0·∞ = NaN) take the `SELECT` form
+/// ([`LightingSetup::finite_colours`]).
+#[inline(always)]
+fn add_if<const SELECT: bool>(sum: &mut [Lanes; 3], i: usize, lit: bool, w: f32, colour: [f32; 3]) {
+    if SELECT {
+        for c in 0..3 {
+            let s = sum[c][i];
+            sum[c][i] = if lit { s + w * colour[c] } else { s };
+        }
+    } else {
+        let w = if lit { w } else { 0.0 };
+        for c in 0..3 {
+            sum[c][i] += w * colour[c];
+        }
+    }
+}
+
+/// Adds light `l`'s ambient terms to the first `len` lanes of
+/// `sums.ambient`, its factor (attenuation × spot) from `sums.factor` when
+/// `VARYING` (else 1). A loop of its own, after the light's: most lights
+/// have no ambient colour (GL's default), and then none runs (adding f·0
+/// would change nothing: f is finite and ≥ 0). Not inlined: the bounds of
+/// its loops, computed ahead of the light loop, cost ~80 instructions a
+/// kind and block even where no light has an ambient colour.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn ambient_lanes<const VARYING: bool>(l: &PreparedLight, len: usize, sums: &mut Sums) {
+    let len = len.min(BLOCK); // (no bounds checks in the loops)
+    let a = l.ambient.to_array();
+    for c in 0..3 {
+        for i in 0..len {
+            let f = if VARYING { sums.factor[i] } else { 1.0 };
+            sums.ambient[c][i] += f * a[c];
+        }
+    }
+}
+
+/// All ones for true, 0 for false (a vector compare's own result).
+#[inline(always)]
+fn mask(b: bool) -> u32 {
+    0u32.wrapping_sub(b as u32)
 }
 
 /// Clamps to [0, 1]; NaN becomes 0 (as the scalar `clamp01`).
@@ -517,8 +629,13 @@ fn combine(setup: &LightingSetup, m: &FaceMaterial, s: &Sums, f: usize, len: usi
 /// Without `TWO` only the front colours are made (the back ones are them).
 #[inline(always)]
 pub fn shade_block<const LOCAL: bool, const SPEC: bool, const TWO: bool>(setup: &LightingSetup, scratch: &mut Scratch, len: usize) {
-    let Scratch { g, m, sums, temps, view, shaded, color, tracks, .. } = scratch;
-    light_sums::<LOCAL, SPEC, TWO>(setup, g, [&m[0].shininess, &m[1].shininess], len, sums, view, temps);
+    let Scratch { g, m, sums, temps, view, shaded, color, tracks, shininess_of, pow_constants, .. } = scratch;
+    let uniform = match *shininess_of {
+        Some([front, back]) if (!TWO || front == back) && front >= 1.0 => front,
+        _ => 0.0,
+    };
+    let powers = Powers { shininess: [&m[0].shininess, &m[1].shininess], uniform, constants: pow_constants };
+    light_sums::<LOCAL, SPEC, TWO>(setup, g, &powers, len, sums, view, temps);
     combine(setup, &m[0].tracking(tracks[0], color), sums, 0, len, shaded);
     if TWO {
         combine(setup, &m[1].tracking(tracks[1], color), sums, 1, len, shaded);
@@ -560,7 +677,7 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
         let os = &mut out[start..n.min(start + BLOCK)];
         let live = vs.len();
         let len = (live.div_ceil(WIDTH) * WIDTH).min(BLOCK);
-        let Scratch { g, raw, w, color, tracks, temps, m, m_of, .. } = &mut *scratch;
+        let Scratch { g, raw, w, color, tracks, temps, m, m_of, shininess_of, .. } = &mut *scratch;
         // (Zipped with 0..BLOCK: no bounds checks.)
         for ((v, o), i) in vs.iter().zip(os.iter()).zip(0..BLOCK) {
             let (e, normal) = (o.eye, v.attribs.normal);
@@ -625,12 +742,14 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
                 }
             }
             *m_of = None;
+            *shininess_of = None;
         } else {
             let materials = state.materials_at(first);
             if *m_of != Some(*materials) {
                 *m = [MaterialLanes::splat(&materials[0]), MaterialLanes::splat(&materials[1])];
                 *m_of = Some(*materials);
             }
+            *shininess_of = Some([materials[0].shininess, materials[1].shininess]);
         }
         *tracks = match cm {
             Some((faces, mode)) => faces.map(|on| on.then_some(mode)),
@@ -643,10 +762,12 @@ fn shade_batch_in<const LOCAL: bool, const SPEC: bool, const TWO: bool, const CM
         for (o, i) in os.iter_mut().zip(0..BLOCK) {
             let rgba = |c: &[Lanes; 4]| Vec4::new(c[0][i], c[1][i], c[2][i], c[3][i]);
             let rgb = |c: &[Lanes; 3]| Vec4::new(c[0][i], c[1][i], c[2][i], 0.0);
-            o.set_vec4(attr::COLOR, rgba(&s.color[0]));
-            o.set_vec4(attr::BACK_COLOR, rgba(&s.color[back]));
-            o.set_vec4(attr::SPECULAR, rgb(&s.specular[0]));
-            o.set_vec4(attr::BACK_SPECULAR, rgb(&s.specular[back]));
+            // (One-sided: the front vectors again, not gathered twice.)
+            let (color, specular) = (rgba(&s.color[0]), rgb(&s.specular[0]));
+            o.set_vec4(attr::COLOR, color);
+            o.set_vec4(attr::BACK_COLOR, if TWO { rgba(&s.color[back]) } else { color });
+            o.set_vec4(attr::SPECULAR, specular);
+            o.set_vec4(attr::BACK_SPECULAR, if TWO { rgb(&s.specular[back]) } else { specular });
         }
     }
 }
@@ -750,6 +871,42 @@ mod tests {
         shade_batch::<true, true, true, false>(&setup, &state, &Mat3::IDENTITY, NormalMode::Normalize, &vertices, &mut out);
         check(&setup, &state, &vertices, &out);
         assert!(out.iter().all(|o| o.attrs[..16].iter().all(|x| x.is_finite())));
+    }
+
+    /// An infinite light colour leaves the faces it does not light alone
+    /// (0·∞ would be NaN, and the colour 0): the block takes the select
+    /// form of the sums then.
+    #[test]
+    fn infinite_light_colours_do_not_reach_unlit_faces() {
+        let mut state = LightingState::default();
+        let mut light = Light::initial(0);
+        light.diffuse = Vec4::new(f32::INFINITY, 1.0, f32::INFINITY, 1.0);
+        light.specular = Vec4::splat(f32::INFINITY);
+        state.lights[0] = light;
+        state.model.two_side = true;
+        state.materials = [Material { specular: Vec4::new(0.5, 0.5, 0.5, 1.0), shininess: 10.0, ..Material::default() }; 2];
+        let mut enabled = [false; 8];
+        enabled[0] = true;
+        let setup = LightingSetup::new(&state, enabled, None);
+        assert!(!setup.finite_colours);
+        let mut vertices = Vec::new();
+        let mut out = Vec::new();
+        for i in 0..12 {
+            let mut v = SubmittedVertex { position: Vec4::ZERO, attribs: Default::default() };
+            // Light 0 shines along −z: +z normals lit in front, −z at the back.
+            v.attribs.normal = if i % 2 == 0 { Vec3::Z } else { -Vec3::Z };
+            vertices.push(v);
+            let mut o = ClipVertex::ZERO;
+            o.eye = Vec4::new(0.1 * i as f32, 0.0, -3.0, 1.0);
+            out.push(o);
+        }
+        shade_batch::<false, true, true, false>(&setup, &state, &Mat3::IDENTITY, NormalMode::AsIs, &vertices, &mut out);
+        check(&setup, &state, &vertices, &out);
+        for (i, o) in out.iter().enumerate() {
+            // The unlit face: the scene ambient on the material ambient, 0.2 · 0.2.
+            let unlit = if i % 2 == 0 { attr::BACK_COLOR } else { attr::COLOR };
+            assert_eq!(o.attrs[unlit..unlit + 3], [0.2f32 * 0.2; 3], "vertex {i}");
+        }
     }
 
     fn check(setup: &LightingSetup, state: &LightingState, vertices: &[SubmittedVertex], out: &[ClipVertex]) {
