@@ -14,11 +14,15 @@
 //! 1. the levels from λ (first level, second level, 8-bit weight) in selects;
 //! 2. per level, the fixed-point coordinates on both axes with the level's
 //!    size taken per fragment (levels are complete: size = max(base size >>
-//!    (level − base), 1)), and the four texel indices;
-//! 3. the gather of four packed RGBA8 texels, from one level when the
-//!    group's fragments share it (λ changes slowly), else lane by lane. A
-//!    level of 2ᵏ texels is indexed through a mask, so no bounds check is
-//!    left (about 4 instructions a texel);
+//!    (level − base), 1), a power of two), and the indices of two texel
+//!    pairs;
+//! 3. the gather of two pairs of packed RGBA8 texels a fragment from the
+//!    level's [`TexelPair`]s (texel x and its right neighbour, REPEAT's wrap
+//!    included; CLAMP_TO_EDGE's x0 = x1 at an edge is a select), from one
+//!    level when the group's fragments share it, else lane by lane. A level
+//!    has 2ᵏ pairs and is indexed through a mask, so no bounds check is left
+//!    (about 4 instructions a pair). The pairs are made once per image, on
+//!    first use: twice the texels' memory, for half the loads;
 //! 4. the lerps, two channels at a time in the 16-bit halves of a u32
 //!    (R, B and G, A): llvmpipe's a + ⌊(w·(b − a) + 128) / 256⌋ is
 //!    ⌊(a·(256 − w) + b·w + 128) / 256⌋, whose sums stay below 2¹⁶; then
@@ -29,11 +33,15 @@
 //! 1234 M instructions before this file (channel-by-channel i32 lerps per
 //! run of fragments on equal levels, usize index products, a libm log2f for
 //! every quad), 641 M with the two-channel lanes and planar texels, 516 M
-//! with groups of 8 and masked gathers, 487 M with the levels per group.
-//! Of those, this file is about 85 instructions a fragment (most sample two
-//! levels), over a third of it the scalar gather of 8 texels.
+//! with groups of 8 and masked gathers, 487 M with the levels per group,
+//! 461 M with texel pairs (and the λ loop made to vectorize again).
+//! Of those, this file is about 75 instructions a fragment (most sample two
+//! levels), a quarter of it the scalar gather of 2 × 8 pairs.
+
+use std::sync::Arc;
 
 use crate::fragment::{LANES, SPAN_MAX};
+use crate::texture::image::TexelPair;
 use crate::texture::sample::{clamp_select, floor_index, round_index, MipFilter, Sampler, SamplerParams, Wrap};
 
 const N: usize = SPAN_MAX;
@@ -138,40 +146,47 @@ fn axis<const REPEAT: bool>(s: f32, n: u32) -> (u32, u32, u32) {
     }
 }
 
-/// The base level's size and border: a level's size is max(base size >>
-/// (level − base), 1) ([`Sampler::bilinear_levels_apply`] checked it).
+/// The base level's size as powers of two: a level's size is max(base
+/// size >> (level − base), 1) ([`Sampler::bilinear_levels_apply`] checked it).
 #[derive(Copy, Clone)]
 struct Geometry {
     base: u32,
-    w0: u32,
-    h0: u32,
-    border: u32,
+    /// log2 of the base level's width and height.
+    lw0: u32,
+    lh0: u32,
 }
 
-/// The stored texels of `level` (none if it is missing: then zeros).
-#[inline(always)]
-fn texels(sampler: &Sampler, level: u32) -> &[[u8; 4]] {
-    sampler.level(0, level as usize).map_or(&[], |lv| lv.raw().0)
+/// The inner image of a 2D level as horizontal pairs of texels: entry y·w
+/// + x holds texel (x, y) (low half) and ((x + 1) mod w, y) (high half).
+/// `texels` are stored with rows of `row` and a border of `border`; missing
+/// texels read as zeros.
+pub fn texel_pairs(texels: &[[u8; 4]], row: usize, border: usize, w: usize, h: usize) -> Vec<TexelPair> {
+    let mut out = Vec::with_capacity(w * h);
+    for y in 0..h {
+        let start = (y + border) * row + border;
+        match texels.get(start..start + w) {
+            Some(r) if w > 0 => {
+                let next = r[1..].iter().chain(&r[..1]);
+                out.extend(r.iter().zip(next).map(|(a, b)| [u32::from_le_bytes(*a), u32::from_le_bytes(*b)]));
+            }
+            _ => out.resize(out.len() + w, [0; 2]),
+        }
+    }
+    out
 }
 
-/// The texels at `idx` of one level, into `out`. A level of 2ᵏ texels (no
-/// border) is indexed through a mask, so the compiler drops the bounds
-/// checks (the indices are in range by construction); others are clamped.
+/// The pairs at `idx` (two rows) of one level, into `out`. A level has 2ᵏ
+/// entries, indexed through a mask, so the compiler drops the bounds checks
+/// (the indices are in range by construction).
 #[inline(always)]
-fn gather(tex: &[[u8; 4]], idx: &[[u32; G]; 4], out: &mut [[u32; G]; 4]) {
+fn gather(tex: &[TexelPair], idx: &[[u32; G]; 2], out: &mut [[TexelPair; G]; 2]) {
     let len = tex.len();
     if len.is_power_of_two() {
         let mask = len - 1;
         let tex = &tex[..=mask];
-        for k in 0..4 {
+        for k in 0..2 {
             for j in 0..G {
-                out[k][j] = u32::from_le_bytes(tex[idx[k][j] as usize & mask]);
-            }
-        }
-    } else if let Some(last) = len.checked_sub(1) {
-        for k in 0..4 {
-            for j in 0..G {
-                out[k][j] = u32::from_le_bytes(tex[(idx[k][j] as usize).min(last)]);
+                out[k][j] = tex[idx[k][j] as usize & mask];
             }
         }
     }
@@ -180,54 +195,62 @@ fn gather(tex: &[[u8; 4]], idx: &[[u32; G]; 4], out: &mut [[u32; G]; 4]) {
 /// Passes 2–4 for a group of fragments, each on its level `level[j]`:
 /// the bilinear result as even and odd channel pairs.
 #[inline(always)]
-fn filter_group<const RS: bool, const RT: bool>(
-    sampler: &Sampler,
-    g: Geometry,
-    s: &[f32; G],
-    t: &[f32; G],
-    level: &[u32; G],
-) -> ([u32; G], [u32; G]) {
-    let mut idx = [[0u32; G]; 4];
+fn filter_group<const RS: bool, const RT: bool>(levels: &[Arc<[TexelPair]>], g: Geometry, s: &[f32; G], t: &[f32; G], level: &[u32; G]) -> ([u32; G], [u32; G]) {
+    let mut idx = [[0u32; G]; 2];
     let (mut fx, mut fy) = ([0u32; G], [0u32; G]);
-    let b = g.border;
+    // x0 = x1 (CLAMP_TO_EDGE at an edge): a row's two texels are both x0.
+    let mut same = [false; G];
     for j in 0..G {
         let shift = level[j].wrapping_sub(g.base);
-        let w = g.w0.wrapping_shr(shift).max(1);
-        let h = g.h0.wrapping_shr(shift).max(1);
-        let (x0, x1, wx) = axis::<RS>(s[j], w);
-        let (y0, y1, wy) = axis::<RT>(t[j], h);
-        // Stored index (y + b)·row + x + b, row = level width + 2·border.
-        let row = w + 2 * b;
-        let (r0, r1) = ((y0 + b) * row + b, (y1 + b) * row + b);
-        (idx[0][j], idx[1][j], idx[2][j], idx[3][j]) = (r0 + x0, r0 + x1, r1 + x0, r1 + x1);
+        let (lw, lh) = (g.lw0.saturating_sub(shift), g.lh0.saturating_sub(shift));
+        let (x0, x1, wx) = axis::<RS>(s[j], 1 << lw);
+        let (y0, y1, wy) = axis::<RT>(t[j], 1 << lh);
+        (idx[0][j], idx[1][j]) = ((y0 << lw) + x0, (y1 << lw) + x0);
+        same[j] = x0 == x1;
         (fx[j], fy[j]) = (wx, wy);
     }
     // The gather: the only scalar pass.
-    let mut q = [[0u32; G]; 4];
+    let mut q = [[[0u32; 2]; G]; 2];
+    // The level's pairs, by index from the base (a missing one has none).
+    let pairs = |l: u32| -> &[TexelPair] { levels.get(l.wrapping_sub(g.base) as usize).map_or(&[], |p| p) };
     if level.iter().all(|&l| l == level[0]) {
-        gather(texels(sampler, level[0]), &idx, &mut q);
+        gather(pairs(level[0]), &idx, &mut q);
     } else {
-        // Fragments on other levels than their neighbours' (rare: λ
-        // changes slowly), lane by lane.
+        // Fragments on other levels than their neighbours' (λ changes
+        // slowly, but the levels of a group often differ on small
+        // triangles), lane by lane.
         for j in 0..G {
-            let tex = texels(sampler, level[j]);
-            let len = tex.len();
-            if len.is_power_of_two() {
-                let mask = len - 1;
+            let tex = pairs(level[j]);
+            if tex.len().is_power_of_two() {
+                let mask = tex.len() - 1;
                 let tex = &tex[..=mask];
-                for k in 0..4 {
-                    q[k][j] = u32::from_le_bytes(tex[idx[k][j] as usize & mask]);
+                for k in 0..2 {
+                    q[k][j] = tex[idx[k][j] as usize & mask];
                 }
-            } else if let Some(last) = len.checked_sub(1) {
-                for k in 0..4 {
-                    q[k][j] = u32::from_le_bytes(tex[(idx[k][j] as usize).min(last)]);
-                }
+            }
+        }
+    }
+    // black_box: the pairs then go through memory and come apart in vector
+    // shuffles; without it LLVM kept them in scalar registers and inserted
+    // the halves one by one (~50 instructions more a group).
+    let q = std::hint::black_box(q);
+    // The four texels apart: row 0's (x0, x1), row 1's.
+    let mut tx = [[0u32; G]; 4];
+    for j in 0..G {
+        [tx[0][j], tx[1][j]] = q[0][j];
+        [tx[2][j], tx[3][j]] = q[1][j];
+    }
+    if !RS {
+        // REPEAT's pairs are (x0, x1) as stored.
+        for j in 0..G {
+            if same[j] {
+                (tx[1][j], tx[3][j]) = (tx[0][j], tx[2][j]);
             }
         }
     }
     let (mut even, mut odd) = ([0u32; G], [0u32; G]);
     for j in 0..G {
-        let (a, bb, c, d) = (q[0][j], q[1][j], q[2][j], q[3][j]);
+        let (a, bb, c, d) = (tx[0][j], tx[1][j], tx[2][j], tx[3][j]);
         let (wx, wy) = (fx[j], fy[j]);
         even[j] = lerp_pair(lerp_pair(a & LO, bb & LO, wx), lerp_pair(c & LO, d & LO, wx), wy);
         odd[j] = lerp_pair(lerp_pair((a >> 8) & LO, (bb >> 8) & LO, wx), lerp_pair((c >> 8) & LO, (d >> 8) & LO, wx), wy);
@@ -258,18 +281,18 @@ fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f3
         Some(l) => (l, sampler.params.mip),
         None => (&[0.0; N], MipFilter::None),
     };
-    let base = sampler.base_level();
-    let [w0, h0, _] = base.size();
-    let g = Geometry { base: sampler.params.base_level as u32, w0: w0 as u32, h0: h0 as u32, border: base.raw().2 as u32 };
+    let [w0, h0, _] = sampler.base_level().size();
+    let tables = sampler.level_pairs();
+    let g = Geometry { base: sampler.params.base_level as u32, lw0: w0.trailing_zeros(), lh0: h0.trailing_zeros() };
     const INV: f32 = 1.0 / 255.0;
     for k in 0..groups {
         let r = k * G..k * G + G;
         let group = |a: &[f32; N]| -> [f32; G] { a[r.clone()].try_into().expect("a group") };
         let (sg, tg) = (&group(s), &group(t));
         let [first, second, weight] = levels(&sampler.params, mip, &group(lambda));
-        let (mut even, mut odd) = filter_group::<RS, RT>(sampler, g, sg, tg, &first);
+        let (mut even, mut odd) = filter_group::<RS, RT>(tables, g, sg, tg, &first);
         if first != second {
-            let (e2, o2) = filter_group::<RS, RT>(sampler, g, sg, tg, &second);
+            let (e2, o2) = filter_group::<RS, RT>(tables, g, sg, tg, &second);
             for j in 0..G {
                 even[j] = lerp_pair(even[j], e2[j], weight[j]);
                 odd[j] = lerp_pair(odd[j], o2[j], weight[j]);
@@ -288,7 +311,8 @@ fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f3
 mod tests {
     use super::*;
     use crate::state::texture::TextureTarget;
-    use crate::texture::sample::{choose_levels, Filter, LevelChoice};
+    use crate::texture::image::TexelPair;
+use crate::texture::sample::{choose_levels, Filter, LevelChoice};
     use crate::texture::{BaseFormat, TexImage};
 
     fn image(w: usize, h: usize, texels: Vec<[u8; 4]>) -> TexImage {
@@ -298,6 +322,40 @@ mod tests {
     /// `out`'s fragment `i` as [`Sampler::sample`] gives it.
     fn texel(out: &SpanTexels, i: usize) -> [f32; 4] {
         std::array::from_fn(|ch| out[ch][i])
+    }
+
+    #[test]
+    fn pairs_hold_each_texel_and_its_right_neighbour() {
+        // 4 × 2 inner texels inside a border of 1 (stored 6 × 4).
+        let stored: Vec<[u8; 4]> = (0..24u8).map(|i| [i, 100 + i, 0, 255]).collect();
+        let packed = |i: usize| u32::from_le_bytes(stored[i]);
+        let pairs = texel_pairs(&stored, 6, 1, 4, 2);
+        assert_eq!(pairs.len(), 8);
+        for y in 0..2 {
+            for x in 0..4 {
+                assert_eq!(pairs[y * 4 + x], [packed((y + 1) * 6 + x + 1), packed((y + 1) * 6 + (x + 1) % 4 + 1)]);
+            }
+        }
+        // Texels that are not there read as zeros.
+        assert_eq!(texel_pairs(&stored[..10], 6, 1, 4, 2), vec![[0; 2]; 8]);
+    }
+
+    #[test]
+    fn changed_texels_get_new_pairs_and_old_levels_keep_theirs() {
+        let mut img = image(2, 2, vec![[1, 0, 0, 0], [2, 0, 0, 0], [3, 0, 0, 0], [4, 0, 0, 0]]);
+        let before = crate::texture::sample::Level::new(&img, 2).unwrap();
+        assert_eq!(before.pairs()[0], [1, 2]);
+        img.texels_mut()[1] = [9, 0, 0, 0];
+        let after = crate::texture::sample::Level::new(&img, 2).unwrap();
+        assert_eq!(after.pairs()[0], [1, 9]);
+        assert_eq!(before.pairs()[0], [1, 2]);
+        // A level made before the change but asked for its pairs only after
+        // it still pairs the texels it holds.
+        let mut img = image(2, 1, vec![[5, 0, 0, 0], [6, 0, 0, 0]]);
+        let early = crate::texture::sample::Level::new(&img, 2).unwrap();
+        img.texels_mut()[0] = [7, 0, 0, 0];
+        assert_eq!(early.pairs()[0], [5, 6]);
+        assert_eq!(crate::texture::sample::Level::new(&img, 2).unwrap().pairs()[0], [7, 6]);
     }
 
     #[test]

@@ -11,7 +11,7 @@
 
 use crate::consts::*;
 use crate::error::{GlError, GlResult};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// The base internal format: which components a texture has (GL 2.1 table 3.15);
 /// the texture environment's functions depend on it.
@@ -285,12 +285,60 @@ pub struct TexImage {
     /// stored components ([`InternalFormat::stored`]), so glGetTexImage
     /// returns them whole. Empty otherwise: the bytes then determine them.
     pub wide: Vec<[u16; 4]>,
+    /// The texels in horizontal pairs for the bilinear span path, made on
+    /// its first use (see [`TexelPairs`]).
+    pub pairs: TexelPairs,
+}
+
+/// An image's texels as horizontal pairs, for `texture::bilinear`: entry
+/// y·w + x (inner w × h image, no border) holds texel (x, y) in its low 32
+/// bits and texel ((x + 1) mod w, y) in its high ones ([`TexelPair`]), so one load fetches
+/// a row of a bilinear footprint. Made by the first sampler that needs it
+/// and shared with the image's clones and the levels made from it; a
+/// change to the texels detaches it ([`TexImage::texels_mut`]). Derived
+/// data: any two compare equal.
+#[derive(Clone, Default)]
+pub struct TexelPairs(Arc<OnceLock<Arc<[TexelPair]>>>);
+
+/// Texel (x, y) and texel ((x + 1) mod w, y), packed RGBA8 (little-endian).
+pub type TexelPair = [u32; 2];
+
+impl TexelPairs {
+    /// The pairs, made by `make` if nobody made them yet.
+    #[inline]
+    pub fn get_or_init(&self, make: impl FnOnce() -> Vec<TexelPair>) -> Arc<[TexelPair]> {
+        self.0.get_or_init(|| make().into()).clone()
+    }
+
+    /// Forgets the pairs before the texels change: emptied in place when
+    /// nothing else holds them, else replaced (a level of a waiting draw
+    /// keeps the old ones, which match the texels it keeps).
+    fn detach(&mut self) {
+        match Arc::get_mut(&mut self.0) {
+            Some(cell) => {
+                cell.take();
+            }
+            None => *self = TexelPairs::default(),
+        }
+    }
+}
+
+impl PartialEq for TexelPairs {
+    fn eq(&self, _: &TexelPairs) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for TexelPairs {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.get().is_some() { "TexelPairs(made)" } else { "TexelPairs(none)" })
+    }
 }
 
 impl TexImage {
     pub fn new(width: usize, height: usize, depth: usize, border: usize, internal_format: u32, base: BaseFormat, texels: Vec<[u8; 4]>) -> Self {
         debug_assert_eq!(texels.len(), width * height * depth);
-        Self { width, height, depth, border, internal_format, base, texels: Arc::new(texels), wide: Vec::new() }
+        Self { width, height, depth, border, internal_format, base, texels: Arc::new(texels), wide: Vec::new(), pairs: TexelPairs::default() }
     }
 
     /// An image of `format` with every texel the stored form of `fill`.
@@ -307,6 +355,7 @@ impl TexImage {
             base: format.base,
             texels: Arc::new(vec![format.widen(stored); n]),
             wide,
+            pairs: TexelPairs::default(),
         }
     }
 
@@ -318,6 +367,7 @@ impl TexImage {
     /// The texels, to change them: copied first if a waiting draw shares them.
     #[inline]
     pub fn texels_mut(&mut self) -> &mut Vec<[u8; 4]> {
+        self.pairs.detach();
         Arc::make_mut(&mut self.texels)
     }
 

@@ -125,6 +125,8 @@ pub struct Level {
     /// Stored row and slice lengths in texels.
     row: usize,
     slice: usize,
+    /// The image's texel pairs (2D levels, the bilinear span path).
+    pairs: crate::texture::image::TexelPairs,
 }
 
 /// Levels are equal when they read the same stored texels (the same
@@ -151,7 +153,7 @@ impl Level {
         if image.texels.len() < image.width * image.height * image.depth || image.width == 0 {
             return None;
         }
-        Some(Level { texels: image.texels.clone(), size, border, row: image.width, slice: image.width * image.height })
+        Some(Level { texels: image.texels.clone(), size, border, row: image.width, slice: image.width * image.height, pairs: image.pairs.clone() })
     }
 
     pub fn size(&self) -> [i32; 3] {
@@ -168,6 +170,13 @@ impl Level {
     /// fast paths that index them directly).
     pub fn raw(&self) -> (&[[u8; 4]], usize, i32) {
         (&self.texels, self.row, self.border[0])
+    }
+
+    /// The inner image of a 2D level as horizontal texel pairs
+    /// ([`crate::texture::image::TexelPairs`]), made on the first call.
+    #[inline]
+    pub fn pairs(&self) -> std::sync::Arc<[crate::texture::image::TexelPair]> {
+        self.pairs.get_or_init(|| bilinear::texel_pairs(&self.texels, self.row, self.border[0] as usize, self.size[0] as usize, self.size[1] as usize))
     }
 
     /// The texel at (i, j, k) of the inner image, indices in [−border, size + border).
@@ -467,28 +476,31 @@ impl Level8OrFloat {
 }
 
 /// llvmpipe's fast log2: ⌊log2 x⌋ + (mantissa − 1), piecewise linear between
-/// powers of two (exact at them). −∞ for 0, NaN for NaN.
-#[inline]
+/// powers of two (exact at them). −∞ for ±0, NaN for NaN and negatives, ∞
+/// for ∞. The special cases are selects on compares LLVM keeps as vector
+/// compares (`x == ∞` and the like become scalar class tests), so span
+/// loops of it vectorize.
+#[inline(always)]
 pub fn fast_log2(x: f32) -> f32 {
-    if x == 0.0 {
-        return f32::NEG_INFINITY;
-    }
-    if x.is_nan() || x < 0.0 {
-        return f32::NAN;
-    }
-    if x == f32::INFINITY {
-        return f32::INFINITY;
-    }
     let bits = x.to_bits();
     let exponent = ((bits >> 23) & 0xff) as i32 - 127;
     let mantissa = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
-    exponent as f32 + mantissa - 1.0
+    let v = exponent as f32 + mantissa - 1.0;
+    // ±∞ and NaN (all exponent bits set) stay themselves, then negatives
+    // (−∞ included) are NaN.
+    let v = if bits & 0x7f80_0000 == 0x7f80_0000 { x } else { v };
+    let v = if x < 0.0 { f32::NAN } else { v };
+    if x == 0.0 {
+        f32::NEG_INFINITY
+    } else {
+        v
+    }
 }
 
 /// λ_base from ρ² (the squared scale factor in texels): ½·log2(ρ²).
 /// `exact`: the correctly rounded integer path llvmpipe takes for NEAREST
 /// mip filters without bias or LOD clamps; else its piecewise-linear log2.
-#[inline]
+#[inline(always)]
 pub fn lod_from_rho2(rho2: f32, exact: bool) -> f32 {
     if exact {
         0.5 * rho2.log2()
@@ -551,15 +563,17 @@ pub fn choose_levels(p: &SamplerParams, lambda: f32) -> LevelChoice {
     }
 }
 
-/// λ after the bias and the LOD clamps.
-#[inline]
+/// λ after the bias and the LOD clamps (NaN stays NaN, and magnifies): a
+/// select, so span loops of it vectorize.
+#[inline(always)]
 pub fn adjust_lod(p: &SamplerParams, lambda_base: f32) -> f32 {
     let l = lambda_base + p.lod_bias;
+    let clamped = l.min(p.max_lod).max(p.min_lod);
     if l.is_nan() {
-        // Stays NaN, and magnifies.
-        return l;
+        l
+    } else {
+        clamped
     }
-    l.min(p.max_lod).max(p.min_lod)
 }
 
 /// A texture object bound and complete on a unit, ready to sample.
@@ -575,6 +589,20 @@ pub struct Sampler {
     pub base_size: [f32; 3],
     /// llvmpipe's 8-bit filtering applies (REPEAT / CLAMP_TO_EDGE on every axis).
     pub fixed_point: bool,
+    /// The texel pairs of the levels the bilinear span path reads, made
+    /// on its first span ([`Sampler::level_pairs`]).
+    pairs: LevelPairs,
+}
+
+/// [`Sampler::level_pairs`]' table: derived from the levels, so any two
+/// compare equal.
+#[derive(Clone, Debug, Default)]
+struct LevelPairs(std::sync::OnceLock<Vec<std::sync::Arc<[crate::texture::image::TexelPair]>>>);
+
+impl PartialEq for LevelPairs {
+    fn eq(&self, _: &LevelPairs) -> bool {
+        true
+    }
 }
 
 impl Sampler {
@@ -603,6 +631,7 @@ impl Sampler {
             dims,
             base_size: [size[0] as f32, size[1] as f32, size[2] as f32],
             fixed_point,
+            pairs: LevelPairs::default(),
         })
     }
 
@@ -632,6 +661,18 @@ impl Sampler {
             return;
         }
         bilinear::bilinear_span(self, s, t, len, None, out);
+    }
+
+    /// The texel pairs ([`Level::pairs`]) of the levels from the base to q
+    /// (the base alone without mipmaps), entry k for level base + k; a
+    /// missing level has none. Made by the first span that asks, for all
+    /// the spans of the draw.
+    pub(crate) fn level_pairs(&self) -> &[std::sync::Arc<[crate::texture::image::TexelPair]>] {
+        self.pairs.0.get_or_init(|| {
+            let p = &self.params;
+            let last = if p.mip == MipFilter::None { p.base_level } else { p.max_level };
+            (p.base_level..=last).map(|l| self.level(0, l).map_or_else(|| std::sync::Arc::from([]), |lv| lv.pairs())).collect()
+        })
     }
 
     /// Whether [`bilinear::bilinear_span`] may sample this texture: a 2D

@@ -527,14 +527,17 @@ fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, q
     }
     let params = &stage.sampler.params;
     let mut lod = [0.0f32; PADDED];
-    let groups = n.div_ceil(LANES) * LANES;
+    // Whole groups of LANES quads, the parameters copied to a local: the
+    // form the loop vectorizer takes.
+    let params = *params;
+    let quads = n.div_ceil(LANES) * LANES;
     if exact {
-        for q in 0..groups {
-            lod[q] = sample::adjust_lod(params, sample::lod_from_rho2(rho2[q], true));
+        for q in 0..quads {
+            lod[q] = sample::adjust_lod(&params, sample::lod_from_rho2(rho2[q], true));
         }
     } else {
-        for (l, &r) in lod.iter_mut().zip(&rho2).take(groups) {
-            *l = sample::adjust_lod(params, sample::lod_from_rho2(r, false));
+        for q in 0..quads {
+            lod[q] = sample::adjust_lod(&params, sample::lod_from_rho2(rho2[q], false));
         }
     }
     out[..n].copy_from_slice(&lod[..n]);
