@@ -4,9 +4,13 @@
 //!
 //! In: a span's s and t (q = 1), and per fragment λ (after bias and clamps;
 //! the same for the two fragments of a 2×2 quad, [`spread_quads`]) or none
-//! (the base level alone). Out: the filtered texels as one array per
-//! channel ([`SpanTexels`]), the same numbers as [`Sampler::sample`] gives
-//! fragment by fragment (unit tests compare the two).
+//! (the base level alone). Out ([`SpanOut`]): the filtered texels as one
+//! array per channel ([`SpanTexels`]), the same numbers as
+//! [`Sampler::sample`] gives fragment by fragment (unit tests compare the
+//! two); or, for one unit under a fixed texture environment, the span's
+//! colour through that environment, applied group by group with the
+//! texels still in registers ([`crate::texture::env::fixed_group`]: the
+//! same operations as after the span).
 //!
 //! The span is taken in groups of 8 fragments (one AVX2 register of u32),
 //! each through these steps with its data in registers; all but the gather
@@ -34,13 +38,16 @@
 //! run of fragments on equal levels, usize index products, a libm log2f for
 //! every quad), 641 M with the two-channel lanes and planar texels, 516 M
 //! with groups of 8 and masked gathers, 487 M with the levels per group,
-//! 461 M with texel pairs (and the λ loop made to vectorize again).
+//! 461 M with texel pairs (and the λ loop made to vectorize again), 448 M
+//! with the environment applied in the group loop (no [`SpanTexels`] to
+//! zero, store and read back).
 //! Of those, this file is about 75 instructions a fragment (most sample two
 //! levels), a quarter of it the scalar gather of 2 × 8 pairs.
 
 use std::sync::Arc;
 
 use crate::fragment::{LANES, SPAN_MAX};
+use crate::texture::env::{self, AlphaOp, RgbOp};
 use crate::texture::image::TexelPair;
 use crate::texture::sample::{clamp_select, floor_index, round_index, MipFilter, Sampler, SamplerParams, Wrap};
 
@@ -258,12 +265,46 @@ fn filter_group<const RS: bool, const RT: bool>(levels: &[Arc<[TexelPair]>], g: 
     (even, odd)
 }
 
+/// Where [`bilinear_span`] puts the filtered texels.
+pub enum SpanOut<'a> {
+    /// Into the arrays of a [`SpanTexels`].
+    Texels(&'a mut SpanTexels),
+    /// Straight through a fixed texture environment ([`env::fixed_group`],
+    /// `cc` its constant colour) into the span's colour (R, G, B, A
+    /// arrays), group by group while they are in registers.
+    Env { rgb: RgbOp, alpha: AlphaOp, cc: [f32; 4], color: &'a mut [[f32; N]; 4] },
+}
+
 /// The filtered texels of the first `len` fragments of a span: with `lambda`
 /// (per fragment, after bias and clamps) the levels it selects, lerped by
 /// the 8-bit weight; without, the base level alone. Only when
 /// [`Sampler::bilinear_levels_apply`].
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: &mut SpanTexels) {
+pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: SpanOut) {
+    // The output and the common environments are type parameters of the
+    // loop (a closure each), so the group loop has no dispatch: with the
+    // modes read in it, the compiler kept a jump table per channel and
+    // speculated DECAL's 1 − alpha (~60 instructions a group).
+    use {AlphaOp as A, RgbOp as C};
+    let fixed = |rgb, alpha, cc: &[f32; 4], color: &mut [[f32; N]; 4], k, tex: &[[f32; G]; 4]| env::fixed_group(rgb, alpha, cc, color, k, tex);
+    match out {
+        SpanOut::Texels(texels) => wraps(sampler, s, t, len, lambda, |k, tex| {
+            for (plane, v) in texels.iter_mut().zip(tex) {
+                plane.as_chunks_mut::<G>().0[k] = *v;
+            }
+        }),
+        SpanOut::Env { rgb, alpha, cc, color } => match (rgb, alpha) {
+            (C::Modulate, A::Modulate) => wraps(sampler, s, t, len, lambda, |k, tex| fixed(C::Modulate, A::Modulate, &cc, color, k, tex)),
+            (C::Modulate, A::Keep) => wraps(sampler, s, t, len, lambda, |k, tex| fixed(C::Modulate, A::Keep, &cc, color, k, tex)),
+            (C::Replace, A::Replace) => wraps(sampler, s, t, len, lambda, |k, tex| fixed(C::Replace, A::Replace, &cc, color, k, tex)),
+            _ => wraps(sampler, s, t, len, lambda, |k, tex| fixed(rgb, alpha, &cc, color, k, tex)),
+        },
+    }
+}
+
+/// [`span`] for the sampler's pair of wraps.
+#[inline(always)]
+fn wraps(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: impl FnMut(usize, &[[f32; G]; 4])) {
     let wrap = sampler.params.wrap;
     match (wrap[0] == Wrap::Repeat, wrap[1] == Wrap::Repeat) {
         (true, true) => span::<true, true>(sampler, s, t, len, lambda, out),
@@ -273,9 +314,10 @@ pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, 
     }
 }
 
-/// [`bilinear_span`] for one pair of wraps (REPEAT or CLAMP_TO_EDGE on s, t).
+/// [`bilinear_span`] for one pair of wraps (REPEAT or CLAMP_TO_EDGE on s,
+/// t): group k's texels (R, G, B, A arrays) go to `out(k, texels)`.
 #[inline(always)]
-fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: &mut SpanTexels) {
+fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, mut out: impl FnMut(usize, &[[f32; G]; 4])) {
     let groups = len.div_ceil(G).min(N / G);
     let (lambda, mip) = match lambda {
         Some(l) => (l, sampler.params.mip),
@@ -298,12 +340,14 @@ fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f3
                 odd[j] = lerp_pair(odd[j], o2[j], weight[j]);
             }
         }
+        let mut tex = [[0.0f32; G]; 4];
         for j in 0..G {
-            out[0][k * G + j] = (even[j] & 0xff) as f32 * INV;
-            out[1][k * G + j] = (odd[j] & 0xff) as f32 * INV;
-            out[2][k * G + j] = (even[j] >> 16) as f32 * INV;
-            out[3][k * G + j] = (odd[j] >> 16) as f32 * INV;
+            tex[0][j] = (even[j] & 0xff) as f32 * INV;
+            tex[1][j] = (odd[j] & 0xff) as f32 * INV;
+            tex[2][j] = (even[j] >> 16) as f32 * INV;
+            tex[3][j] = (odd[j] >> 16) as f32 * INV;
         }
+        out(k, &tex);
     }
 }
 
@@ -311,8 +355,7 @@ fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f3
 mod tests {
     use super::*;
     use crate::state::texture::TextureTarget;
-    use crate::texture::image::TexelPair;
-use crate::texture::sample::{choose_levels, Filter, LevelChoice};
+    use crate::texture::sample::{choose_levels, Filter, LevelChoice};
     use crate::texture::{BaseFormat, TexImage};
 
     fn image(w: usize, h: usize, texels: Vec<[u8; 4]>) -> TexImage {
@@ -322,6 +365,35 @@ use crate::texture::sample::{choose_levels, Filter, LevelChoice};
     /// `out`'s fragment `i` as [`Sampler::sample`] gives it.
     fn texel(out: &SpanTexels, i: usize) -> [f32; 4] {
         std::array::from_fn(|ch| out[ch][i])
+    }
+
+    #[test]
+    fn the_environment_in_the_span_equals_the_one_after_it() {
+        let texels: Vec<[u8; 4]> = (0..64u32).map(|i| [(i * 37 % 256) as u8, (i * 11 % 256) as u8, (255 - i * 3) as u8, (i * 90 % 256) as u8]).collect();
+        let faces = vec![vec![Some(image(8, 8, texels))]];
+        let params = SamplerParams { min: Filter::Linear, mag: Filter::Linear, mip: MipFilter::None, ..SamplerParams::default() };
+        let sampler = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
+        let (mut s, mut t, mut colour) = ([0.0f32; N], [0.0f32; N], [[0.0f32; N]; 4]);
+        for i in 0..N {
+            (s[i], t[i]) = (-0.4 + i as f32 * 0.031, 0.9 - i as f32 * 0.017);
+            for (ch, c) in colour.iter_mut().enumerate() {
+                c[i] = ((i * 7 + ch * 13) % 29) as f32 / 28.0;
+            }
+        }
+        let cc = [0.1, 0.5, 0.7, 0.3];
+        for rgb in [RgbOp::Keep, RgbOp::Modulate, RgbOp::Replace, RgbOp::Add, RgbOp::Blend, RgbOp::Decal] {
+            for alpha in [AlphaOp::Keep, AlphaOp::Modulate, AlphaOp::Replace, AlphaOp::Add, AlphaOp::Blend] {
+                for len in [64, 13] {
+                    let mut fused = colour;
+                    bilinear_span(&sampler, &s, &t, len, None, SpanOut::Env { rgb, alpha, cc, color: &mut fused });
+                    let mut tex = [[0.0f32; N]; 4];
+                    bilinear_span(&sampler, &s, &t, len, None, SpanOut::Texels(&mut tex));
+                    let mut after = colour;
+                    env::fixed_span(rgb, alpha, &cc, &mut after, &tex, len.div_ceil(G) * G);
+                    assert_eq!(fused, after, "{rgb:?} {alpha:?} {len}");
+                }
+            }
+        }
     }
 
     #[test]
@@ -432,7 +504,7 @@ use crate::texture::sample::{choose_levels, Filter, LevelChoice};
                             let mut per_fragment = [0.0f32; N];
                             spread_quads(&lambda, phase, &mut per_fragment);
                             let mut out = [[0.0f32; N]; 4];
-                            bilinear_span(&sampler, &s, &t, len, Some(&per_fragment), &mut out);
+                            bilinear_span(&sampler, &s, &t, len, Some(&per_fragment), SpanOut::Texels(&mut out));
                             let mut two = false;
                             for i in 0..len {
                                 let choice = choose_levels(p, lambda[(i + phase) >> 1]);

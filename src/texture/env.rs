@@ -17,7 +17,7 @@
 
 use crate::consts::*;
 use crate::error::{GlError, GlResult};
-use crate::fragment::SPAN_MAX;
+use crate::fragment::{LANES, SPAN_MAX};
 use crate::texture::bilinear::SpanTexels;
 use crate::texture::BaseFormat;
 
@@ -491,32 +491,44 @@ pub fn fixed_fragment(rgb: RgbOp, alpha: AlphaOp, cc: &[f32; 4], cf: [f32; 4], c
     out
 }
 
-/// [`fixed_fragment`] over the first `lanes` fragments of a span, channel
-/// by channel so each loop vectorizes (the same operations, so the same
-/// numbers): `color` is the span's colour (R, G, B, A arrays), `tex` the
-/// unit's texels.
+/// [`fixed_fragment`] over the first `lanes` fragments of a span (a
+/// multiple of [`LANES`]), group by group ([`fixed_group`]): `color` is the
+/// span's colour (R, G, B, A arrays), `tex` the unit's texels.
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 pub fn fixed_span(rgb: RgbOp, alpha: AlphaOp, cc: &[f32; 4], color: &mut [[f32; SPAN_MAX]; 4], tex: &SpanTexels, lanes: usize) {
-    let n = lanes.min(SPAN_MAX);
+    for k in 0..lanes.min(SPAN_MAX) / LANES {
+        let group: [[f32; LANES]; 4] = std::array::from_fn(|ch| *tex[ch][k * LANES..].first_chunk().expect("a group"));
+        fixed_group(rgb, alpha, cc, color, k, &group);
+    }
+}
+
+/// [`fixed_fragment`] on group `k` of a span's [`LANES`]-fragment groups
+/// (`color` the span's colour, `tex` the group's texels), channel by
+/// channel so each loop vectorizes: the same operations, so the same
+/// numbers. The sampler's span path calls it with the texels still in
+/// registers.
+#[inline(always)]
+pub fn fixed_group(rgb: RgbOp, alpha: AlphaOp, cc: &[f32; 4], color: &mut [[f32; SPAN_MAX]; 4], k: usize, tex: &[[f32; LANES]; 4]) {
     let ta = &tex[3];
+    let k = k.min(SPAN_MAX / LANES - 1);
     for ch in 0..3 {
-        let (c, t, k) = (&mut color[ch], &tex[ch], cc[ch]);
+        let (c, t, kc) = (&mut color[ch].as_chunks_mut::<LANES>().0[k], &tex[ch], cc[ch]);
         match rgb {
             RgbOp::Keep => {}
-            RgbOp::Modulate => (0..n).for_each(|i| c[i] *= t[i]),
-            RgbOp::Replace => c[..n].copy_from_slice(&t[..n]),
-            RgbOp::Add => (0..n).for_each(|i| c[i] = (c[i] + t[i]).min(1.0)),
-            RgbOp::Blend => (0..n).for_each(|i| c[i] = c[i] * (1.0 - t[i]) + k * t[i]),
-            RgbOp::Decal => (0..n).for_each(|i| c[i] = c[i] * (1.0 - ta[i]) + t[i] * ta[i]),
+            RgbOp::Modulate => (0..LANES).for_each(|i| c[i] *= t[i]),
+            RgbOp::Replace => *c = *t,
+            RgbOp::Add => (0..LANES).for_each(|i| c[i] = (c[i] + t[i]).min(1.0)),
+            RgbOp::Blend => (0..LANES).for_each(|i| c[i] = c[i] * (1.0 - t[i]) + kc * t[i]),
+            RgbOp::Decal => (0..LANES).for_each(|i| c[i] = c[i] * (1.0 - ta[i]) + t[i] * ta[i]),
         }
     }
-    let (c, k) = (&mut color[3], cc[3]);
+    let (c, kc) = (&mut color[3].as_chunks_mut::<LANES>().0[k], cc[3]);
     match alpha {
         AlphaOp::Keep => {}
-        AlphaOp::Modulate => (0..n).for_each(|i| c[i] *= ta[i]),
-        AlphaOp::Replace => c[..n].copy_from_slice(&ta[..n]),
-        AlphaOp::Add => (0..n).for_each(|i| c[i] = (c[i] + ta[i]).min(1.0)),
-        AlphaOp::Blend => (0..n).for_each(|i| c[i] = c[i] * (1.0 - ta[i]) + k * ta[i]),
+        AlphaOp::Modulate => (0..LANES).for_each(|i| c[i] *= ta[i]),
+        AlphaOp::Replace => *c = *ta,
+        AlphaOp::Add => (0..LANES).for_each(|i| c[i] = (c[i] + ta[i]).min(1.0)),
+        AlphaOp::Blend => (0..LANES).for_each(|i| c[i] = c[i] * (1.0 - ta[i]) + kc * ta[i]),
     }
 }
 

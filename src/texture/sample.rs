@@ -660,7 +660,7 @@ impl Sampler {
             }
             return;
         }
-        bilinear::bilinear_span(self, s, t, len, None, out);
+        bilinear::bilinear_span(self, s, t, len, None, bilinear::SpanOut::Texels(out));
     }
 
     /// The texel pairs ([`Level::pairs`]) of the levels from the base to q

@@ -12,7 +12,9 @@
 //! are enabled with a complete texture (in the spec's priority: cube map, 3D,
 //! 2D, 1D), their samplers and resolved environments, whether a unit's q
 //! varies (else the division by q is skipped), whether λ is needed at all.
-//! A draw with no enabled unit builds nothing and pays nothing; a single
+//! A draw with no enabled unit builds nothing and pays nothing; one unit
+//! on `bilinear`'s span path under a fixed environment hands that path the
+//! span's colour (`bilinear::SpanOut::Env`); a single
 //! NEAREST, unmipmapped, REPEAT 2D texture under MODULATE or REPLACE takes a loop of its
 //! own ([`Texturing::apply`]): indices in one vectorizable pass (a
 //! float-to-int floor by bit casts, a mask for the power-of-two sizes), the
@@ -185,8 +187,17 @@ struct UnitStage {
     /// Some vertex has q ≠ 1: coordinates are divided by q per fragment.
     projective: bool,
     lod: LodMode,
-    /// The sampler takes the span path of `bilinear::bilinear_span` (`Sampler::bilinear_levels_apply`).
-    bilinear_levels: bool,
+    /// The span path of `bilinear::bilinear_span` the unit takes, if any.
+    span_path: Option<SpanPath>,
+}
+
+/// How a unit's spans go through `bilinear::bilinear_span`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+enum SpanPath {
+    /// No λ: LINEAR on the base level (power-of-two size).
+    Base,
+    /// λ per quad, the levels it selects (`Sampler::bilinear_levels_apply`).
+    Levels { exact: bool },
 }
 
 /// The texturing of one draw. Equal texturings sample the same texels in
@@ -220,8 +231,16 @@ impl Texturing {
                 let exact = p.mip != MipFilter::Linear && p.lod_bias == 0.0 && p.min_lod <= 0.0 && p.max_lod >= levels;
                 LodMode::PerQuad { exact }
             };
-            let bilinear_levels = sampler.bilinear_levels_apply();
-            units.push(UnitStage { unit: u, sampler, env, projective, lod, bilinear_levels });
+            let flat_2d = target == TextureTarget::Tex2D && !projective;
+            let pot = |n: i32| n > 0 && n & (n - 1) == 0;
+            let [w, h, _] = sampler.base_level().size();
+            let span_path = match lod {
+                _ if !flat_2d => None,
+                LodMode::None if sampler.fixed_point && sampler.params.mag == Filter::Linear && pot(w) && pot(h) => Some(SpanPath::Base),
+                LodMode::PerQuad { exact } if sampler.bilinear_levels_apply() => Some(SpanPath::Levels { exact }),
+                _ => None,
+            };
+            units.push(UnitStage { unit: u, sampler, env, projective, lod, span_path });
         }
         if units.is_empty() {
             return None;
@@ -274,6 +293,17 @@ impl Texturing {
         }
         let len = span.len;
         if let [stage] = self.units.as_slice() {
+            if let (EnvOp::Fixed { rgb, alpha, color }, Some(path)) = (stage.env, stage.span_path) {
+                // One unit on a span path, a fixed mode: the environment
+                // applied group by group as the texels are filtered.
+                let mut buf = [0.0f32; SPAN_MAX];
+                let lambda = stage.span_lambda(span, path, &mut buf);
+                let base = attr::TEX + 4 * stage.unit;
+                let (head, coords) = span.attrs.split_at_mut(base);
+                let colour = head[attr::COLOR..].first_chunk_mut::<4>().expect("four colour attributes");
+                let out = bilinear::SpanOut::Env { rgb, alpha, cc: color, color: colour };
+                return bilinear::bilinear_span(&stage.sampler, &coords[0], &coords[1], len, lambda, out);
+            }
             if let EnvOp::Fixed { rgb, alpha, color } = stage.env {
                 // One unit, a fixed mode: channel by channel over the span.
                 let mut texels = [[0.0f32; SPAN_MAX]; 4];
@@ -430,24 +460,27 @@ impl UnitStage {
         sample::adjust_lod(&s.params, sample::lod_from_rho2(rho2, exact))
     }
 
+    /// λ of the span's fragments for `path` (none for the base level
+    /// alone), in `buf`: once per 2×2 quad, then spread over the fragments.
+    fn span_lambda<'a>(&self, span: &Span, path: SpanPath, buf: &'a mut [f32; SPAN_MAX]) -> Option<&'a [f32; SPAN_MAX]> {
+        let SpanPath::Levels { exact } = path else { return None };
+        let mut lambdas = [0.0f32; QUADS_MAX];
+        let first_quad = span.x >> 1;
+        let quads = ((span.x + span.len.max(1) - 1) >> 1) - first_quad + 1;
+        span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, &mut lambdas);
+        bilinear::spread_quads(&lambdas, span.x & 1, buf);
+        Some(buf)
+    }
+
     /// The filtered texels of the span's fragments.
     fn sample_span(&self, span: &Span, out: &mut SpanTexels) {
         let cube = self.sampler.target == TextureTarget::CubeMap;
-        let p = &self.sampler.params;
         let base = attr::TEX + 4 * self.unit;
         let len = span.len;
-        if self.lod == LodMode::None && !cube && !self.projective && self.sampler.dims == 2 && self.sampler.fixed_point && p.mag == Filter::Linear {
-            return self.sampler.bilinear_fixed_2d(&span.attrs[base], &span.attrs[base + 1], len, out);
-        }
-        if let (LodMode::PerQuad { exact }, false, true) = (self.lod, self.projective, self.bilinear_levels) {
-            // λ once per 2×2 quad, then every fragment's levels in passes.
-            let mut lambdas = [0.0f32; QUADS_MAX];
-            let first_quad = span.x >> 1;
-            let quads = ((span.x + len - 1) >> 1) - first_quad + 1;
-            span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, &mut lambdas);
-            let mut lambda = [0.0f32; SPAN_MAX];
-            bilinear::spread_quads(&lambdas, span.x & 1, &mut lambda);
-            return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, Some(&lambda), out);
+        if let Some(path) = self.span_path {
+            let mut buf = [0.0f32; SPAN_MAX];
+            let lambda = self.span_lambda(span, path, &mut buf);
+            return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, lambda, bilinear::SpanOut::Texels(out));
         }
         let mut choice = LevelChoice::Magnify;
         let mut quad = usize::MAX;
@@ -561,7 +594,7 @@ mod tests {
         let faces = vec![vec![Some(img)]];
         let params = SamplerParams { min: Filter::Nearest, mip: MipFilter::Nearest, mag: Filter::Nearest, max_level: 0, ..SamplerParams::default() };
         let sampler = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
-        let stage = UnitStage { unit: 1, sampler, env: EnvOp::Combine(Default::default()), projective: false, lod: LodMode::PerQuad { exact: true }, bilinear_levels: false };
+        let stage = UnitStage { unit: 1, sampler, env: EnvOp::Combine(Default::default()), projective: false, lod: LodMode::PerQuad { exact: true }, span_path: None };
         let mut planes = TexPlanes::default();
         planes.valid = true;
         planes.inv_w = Plane { c: 1.0, dx: 0.0, dy: 0.0 };
