@@ -3,7 +3,7 @@
 //! fixed point (REPEAT or CLAMP_TO_EDGE, power-of-two levels).
 //!
 //! In: a span's s and t (q = 1), and per fragment λ (after bias and clamps;
-//! the same for the two fragments of a 2×2 quad, [`spread_quads`]) or none
+//! the same for the two fragments of a 2×2 quad, [`QuadLambdas`]) or none
 //! (the base level alone). Out ([`SpanOut`]): the filtered texels as one
 //! array per channel ([`SpanTexels`]), the same numbers as
 //! [`Sampler::sample`] gives fragment by fragment (unit tests compare the
@@ -74,18 +74,29 @@ fn lerp_pair(a: u32, b: u32, w: u32) -> u32 {
     ((a * (256 - w) + b * w + 0x0080_0080) >> 8) & LO
 }
 
-/// Per-fragment λ from the λ of a span's quads (`quad[k]` for quad k of the
-/// span): fragment i is in quad (i + phase) / 2, `phase` being 1 when the
-/// span starts on the right pixel of its first quad.
-#[inline(always)]
-pub fn spread_quads(quad: &[f32; QUADS_MAX], phase: usize, out: &mut [f32; N]) {
-    let mut pairs = [0.0f32; 2 * QUADS_MAX];
-    for (k, &l) in quad.iter().enumerate() {
-        pairs[2 * k] = l;
-        pairs[2 * k + 1] = l;
+/// The λ of a span's 2×2 quads: `quad[k]` for quad k of the span, whose
+/// fragment i is in quad (i + phase) / 2, `phase` being 1 when the span
+/// starts on the right pixel of its first quad.
+#[derive(Copy, Clone)]
+pub struct QuadLambdas<'a> {
+    pub quad: &'a [f32; QUADS_MAX],
+    pub phase: usize,
+}
+
+impl QuadLambdas<'_> {
+    /// The λ of group k's fragments: quads 4k .. 4k + 4 two by two, one
+    /// fragment later with phase 1 (two fixed shuffles and a select).
+    #[inline(always)]
+    fn group(&self, k: usize) -> [f32; G] {
+        let q: &[f32; 5] = self.quad[(4 * k).min(QUADS_MAX - 5)..].first_chunk().expect("five quads");
+        let even = [q[0], q[0], q[1], q[1], q[2], q[2], q[3], q[3]];
+        let odd = [q[0], q[1], q[1], q[2], q[2], q[3], q[3], q[4]];
+        if self.phase & 1 == 0 {
+            even
+        } else {
+            odd
+        }
     }
-    let phase = phase & 1;
-    out.copy_from_slice(&pairs[phase..phase + N]);
 }
 
 /// Pass 1, for a group of fragments: their levels from their λ, as
@@ -280,7 +291,7 @@ pub enum SpanOut<'a> {
 /// the 8-bit weight; without, the base level alone. Only when
 /// [`Sampler::bilinear_levels_apply`].
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: SpanOut) {
+pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<QuadLambdas>, out: SpanOut) {
     // The output and the common environments are type parameters of the
     // loop (a closure each), so the group loop has no dispatch: with the
     // modes read in it, the compiler kept a jump table per channel and
@@ -304,7 +315,7 @@ pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, 
 
 /// [`span`] for the sampler's pair of wraps.
 #[inline(always)]
-fn wraps(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, out: impl FnMut(usize, &[[f32; G]; 4])) {
+fn wraps(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<QuadLambdas>, out: impl FnMut(usize, &[[f32; G]; 4])) {
     let wrap = sampler.params.wrap;
     match (wrap[0] == Wrap::Repeat, wrap[1] == Wrap::Repeat) {
         (true, true) => span::<true, true>(sampler, s, t, len, lambda, out),
@@ -317,11 +328,11 @@ fn wraps(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Opti
 /// [`bilinear_span`] for one pair of wraps (REPEAT or CLAMP_TO_EDGE on s,
 /// t): group k's texels (R, G, B, A arrays) go to `out(k, texels)`.
 #[inline(always)]
-fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<&[f32; N]>, mut out: impl FnMut(usize, &[[f32; G]; 4])) {
+fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<QuadLambdas>, mut out: impl FnMut(usize, &[[f32; G]; 4])) {
     let groups = len.div_ceil(G).min(N / G);
     let (lambda, mip) = match lambda {
         Some(l) => (l, sampler.params.mip),
-        None => (&[0.0; N], MipFilter::None),
+        None => (QuadLambdas { quad: &[0.0; QUADS_MAX], phase: 0 }, MipFilter::None),
     };
     let [w0, h0, _] = sampler.base_level().size();
     let tables = sampler.level_pairs();
@@ -331,7 +342,7 @@ fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f3
         let r = k * G..k * G + G;
         let group = |a: &[f32; N]| -> [f32; G] { a[r.clone()].try_into().expect("a group") };
         let (sg, tg) = (&group(s), &group(t));
-        let [first, second, weight] = levels(&sampler.params, mip, &group(lambda));
+        let [first, second, weight] = levels(&sampler.params, mip, &lambda.group(k));
         let (mut even, mut odd) = filter_group::<RS, RT>(tables, g, sg, tg, &first);
         if first != second {
             let (e2, o2) = filter_group::<RS, RT>(tables, g, sg, tg, &second);
@@ -501,10 +512,8 @@ mod tests {
                                     _ => -0.7 + k as f32 * 0.193,
                                 };
                             }
-                            let mut per_fragment = [0.0f32; N];
-                            spread_quads(&lambda, phase, &mut per_fragment);
                             let mut out = [[0.0f32; N]; 4];
-                            bilinear_span(&sampler, &s, &t, len, Some(&per_fragment), SpanOut::Texels(&mut out));
+                            bilinear_span(&sampler, &s, &t, len, Some(QuadLambdas { quad: &lambda, phase }), SpanOut::Texels(&mut out));
                             let mut two = false;
                             for i in 0..len {
                                 let choice = choose_levels(p, lambda[(i + phase) >> 1]);

@@ -296,7 +296,7 @@ impl Texturing {
             if let (EnvOp::Fixed { rgb, alpha, color }, Some(path)) = (stage.env, stage.span_path) {
                 // One unit on a span path, a fixed mode: the environment
                 // applied group by group as the texels are filtered.
-                let mut buf = [0.0f32; SPAN_MAX];
+                let mut buf = [0.0f32; QUADS_MAX];
                 let lambda = stage.span_lambda(span, path, &mut buf);
                 let base = attr::TEX + 4 * stage.unit;
                 let (head, coords) = span.attrs.split_at_mut(base);
@@ -460,16 +460,14 @@ impl UnitStage {
         sample::adjust_lod(&s.params, sample::lod_from_rho2(rho2, exact))
     }
 
-    /// λ of the span's fragments for `path` (none for the base level
-    /// alone), in `buf`: once per 2×2 quad, then spread over the fragments.
-    fn span_lambda<'a>(&self, span: &Span, path: SpanPath, buf: &'a mut [f32; SPAN_MAX]) -> Option<&'a [f32; SPAN_MAX]> {
+    /// λ of the span's 2×2 quads for `path` (none for the base level
+    /// alone), in `buf`.
+    fn span_lambda<'a>(&self, span: &Span, path: SpanPath, buf: &'a mut [f32; QUADS_MAX]) -> Option<bilinear::QuadLambdas<'a>> {
         let SpanPath::Levels { exact } = path else { return None };
-        let mut lambdas = [0.0f32; QUADS_MAX];
         let first_quad = span.x >> 1;
         let quads = ((span.x + span.len.max(1) - 1) >> 1) - first_quad + 1;
-        span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, &mut lambdas);
-        bilinear::spread_quads(&lambdas, span.x & 1, buf);
-        Some(buf)
+        span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, buf);
+        Some(bilinear::QuadLambdas { quad: buf, phase: span.x & 1 })
     }
 
     /// The filtered texels of the span's fragments.
@@ -478,7 +476,7 @@ impl UnitStage {
         let base = attr::TEX + 4 * self.unit;
         let len = span.len;
         if let Some(path) = self.span_path {
-            let mut buf = [0.0f32; SPAN_MAX];
+            let mut buf = [0.0f32; QUADS_MAX];
             let lambda = self.span_lambda(span, path, &mut buf);
             return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, lambda, bilinear::SpanOut::Texels(out));
         }
