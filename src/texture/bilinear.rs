@@ -307,7 +307,6 @@ pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, 
         SpanOut::Env { rgb, alpha, cc, color } => match (rgb, alpha) {
             (C::Modulate, A::Modulate) => wraps(sampler, s, t, len, lambda, |k, tex| fixed(C::Modulate, A::Modulate, &cc, color, k, tex)),
             (C::Modulate, A::Keep) => wraps(sampler, s, t, len, lambda, |k, tex| fixed(C::Modulate, A::Keep, &cc, color, k, tex)),
-            (C::Replace, A::Replace) => wraps(sampler, s, t, len, lambda, |k, tex| fixed(C::Replace, A::Replace, &cc, color, k, tex)),
             _ => wraps(sampler, s, t, len, lambda, |k, tex| fixed(rgb, alpha, &cc, color, k, tex)),
         },
     }
