@@ -174,10 +174,10 @@ struct Geometry {
     lh0: u32,
 }
 
-/// The inner image of a 2D level as horizontal pairs of texels: entry y·w
-/// + x holds texel (x, y) (low half) and ((x + 1) mod w, y) (high half).
-/// `texels` are stored with rows of `row` and a border of `border`; missing
-/// texels read as zeros.
+/// The inner image of a 2D level as horizontal pairs of texels: entry
+/// y·w + x holds texel (x, y) (low half) and ((x + 1) mod w, y) (high
+/// half). `texels` are stored with rows of `row` and a border of `border`;
+/// missing texels read as zeros.
 pub fn texel_pairs(texels: &[[u8; 4]], row: usize, border: usize, w: usize, h: usize) -> Vec<TexelPair> {
     let mut out = Vec::with_capacity(w * h);
     for y in 0..h {
