@@ -3,46 +3,11 @@
 //! against include/GL/glu.h, links with `-lGLU` to our libGLU and draws:
 //! the program is its own GL and counts the calls.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn our_glu() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    [deps, deps.parent().unwrap()]
-        .iter()
-        .map(|d| d.join("libGLU.so"))
-        .find(|p| p.exists())
-        .unwrap_or_else(|| panic!("libGLU.so not found next to {}", exe.display()))
-}
+mod common;
 
 #[test]
 fn surface_c_and_trim_c_style_programs_link_and_draw() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("nurbs-link");
-    std::fs::create_dir_all(&dir).unwrap();
-    for name in ["libGLU.so", "libGLU.so.1"] {
-        let link = dir.join(name);
-        let _ = std::fs::remove_file(&link);
-        std::os::unix::fs::symlink(our_glu(), &link).unwrap();
-    }
-    let program = dir.join("nurbs_program");
-    let status = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
-        .args(["-std=gnu99", "-O1", "-Wall", "-Werror", "-rdynamic"])
-        .arg(format!("-I{}", root.join("../include").display()))
-        .arg(root.join("tests/c/nurbs_program.c"))
-        .arg("-o")
-        .arg(&program)
-        .arg(format!("-L{}", dir.display()))
-        .arg(format!("-Wl,-rpath,{}", dir.display()))
-        .arg("-Wl,--disable-new-dtags")
-        .args(["-lGLU", "-lm"])
-        .status()
-        .expect("run the C compiler");
-    assert!(status.success(), "tests/c/nurbs_program.c does not build against our glu.h and libGLU");
-    let out = Command::new(&program).output().expect("run the program");
-    assert!(out.status.success(), "the program failed: {}", String::from_utf8_lossy(&out.stderr));
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = common::build_and_run("nurbs_program");
     let lines: Vec<&str> = text.lines().collect();
     // One bicubic piece: one map, the inner grid, the edge fans; the
     // matrices and viewport read once (auto-load), attributes restored.

@@ -2,48 +2,11 @@
 //! cast the old way, GLU 1.0 calls) compiles against include/GL/glu.h and
 //! links with `-lGLU` to our libGLU unmodified, and draws the right areas.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
-/// The libGLU.so cargo built for this test run, next to the test binary.
-fn our_glu() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    [deps, deps.parent().unwrap()]
-        .iter()
-        .map(|d| d.join("libGLU.so"))
-        .find(|p| p.exists())
-        .unwrap_or_else(|| panic!("libGLU.so not found next to {}", exe.display()))
-}
+mod common;
 
 #[test]
 fn a_tess_c_style_program_links_and_draws_the_right_areas() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("tess-link");
-    std::fs::create_dir_all(&dir).unwrap();
-    // -lGLU finds libGLU.so; the program records the soname libGLU.so.1.
-    for name in ["libGLU.so", "libGLU.so.1"] {
-        let link = dir.join(name);
-        let _ = std::fs::remove_file(&link);
-        std::os::unix::fs::symlink(our_glu(), &link).unwrap();
-    }
-    let program = dir.join("tess_program");
-    let status = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
-        .args(["-std=gnu99", "-O1", "-Wall", "-Werror", "-rdynamic"])
-        .arg(format!("-I{}", root.join("../include").display()))
-        .arg(root.join("tests/c/tess_program.c"))
-        .arg("-o")
-        .arg(&program)
-        .arg(format!("-L{}", dir.display()))
-        .arg(format!("-Wl,-rpath,{}", dir.display()))
-        .arg("-Wl,--disable-new-dtags")
-        .args(["-lGLU", "-lm"])
-        .status()
-        .expect("run the C compiler");
-    assert!(status.success(), "tests/c/tess_program.c does not build against our glu.h and libGLU");
-    let out = Command::new(&program).output().expect("run the program");
-    assert!(out.status.success(), "the program failed: {}", String::from_utf8_lossy(&out.stderr));
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = common::build_and_run("tess_program");
     let value = |key: &str| -> f64 {
         let line = text.lines().find(|l| l.starts_with(key)).unwrap_or_else(|| panic!("no `{key}` in\n{text}"));
         line.rsplit(' ').next().unwrap().parse().unwrap()
