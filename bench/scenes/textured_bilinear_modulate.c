@@ -1,7 +1,9 @@
 /* Fill-bound, bilinear: 24 overlapping full-screen smooth-shaded quads,
  * each turned a little, with a 128 x 128 RGBA texture magnified, GL_LINEAR,
- * GL_MODULATE over the vertex colours, no mipmaps, depth test on, back to
- * front. The texture is made once (the first frame). 512 x 512.
+ * GL_MODULATE over the vertex colours, no mipmaps, depth test on, front to
+ * back (z from 0.9 down, glOrtho: the first quad is nearest), so after the
+ * first quad most fragments fail the early depth test before texturing.
+ * The texture is made once (the first frame). 512 x 512.
  * fixedgl-bench: vertices=96 pixels=6291456 kind=texture */
 #include "harness.h"
 #include <math.h>
