@@ -444,7 +444,7 @@ impl Context {
 
 /// Which vertices of a run are outside the clip volume.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub enum Outside {
+enum Outside {
     None,
     Some,
     /// Every vertex is outside one same plane (or has no position): so is

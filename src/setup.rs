@@ -306,14 +306,21 @@ impl PackedLayout {
         1 + self.starts().len()
     }
 
-    /// Writes `w` into `into` (`stride` chunks); `R` as for `unpack`.
+    /// The runs' starts, `R` of them when `R` > 0 (known at compile time:
+    /// the copies unroll), else all.
     #[inline(always)]
-    fn pack<const R: usize>(&self, w: &WindowVertex, into: &mut [[f32; 4]]) {
-        let Some((position, runs)) = into.split_first_mut() else { return };
-        *position = [w.x, w.y, w.z, w.inv_w];
-        let starts = if R > 0 { &self.starts[..R] } else { self.starts() };
-        for (run, &start) in runs.iter_mut().zip(starts) {
-            if let Some(a) = w.attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk() {
+    fn starts_for<const R: usize>(&self) -> &[u8] {
+        if R > 0 { &self.starts[..R] } else { self.starts() }
+    }
+
+    /// Writes a vertex at window `position` with attributes `attrs` into
+    /// `into` (`stride` chunks); `R` as for `starts_for`.
+    #[inline(always)]
+    fn pack<const R: usize>(&self, position: [f32; 4], attrs: &[f32; attr::COUNT], into: &mut [[f32; 4]]) {
+        let Some((packed_position, runs)) = into.split_first_mut() else { return };
+        *packed_position = position;
+        for (run, &start) in runs.iter_mut().zip(self.starts_for::<R>()) {
+            if let Some(a) = attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk() {
                 *run = *a;
             }
         }
@@ -321,14 +328,12 @@ impl PackedLayout {
 
     /// Writes packed vertex `from` into the kept slots of `into` (the
     /// others keep whatever they held: the rasterizers do not read them).
-    /// `R` is the number of runs when it is known at compile time (the
-    /// common layouts: the copies unroll), else 0.
+    /// `R` as for `starts_for`.
     #[inline(always)]
     fn unpack<const R: usize>(&self, from: &[[f32; 4]], into: &mut WindowVertex) {
         let Some((position, runs)) = from.split_first() else { return };
         [into.x, into.y, into.z, into.inv_w] = *position;
-        let starts = if R > 0 { &self.starts[..R] } else { self.starts() };
-        for (run, &start) in runs.iter().zip(starts) {
+        for (run, &start) in runs.iter().zip(self.starts_for::<R>()) {
             if let Some(a) = into.attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk_mut() {
                 *a = *run;
             }
@@ -364,7 +369,7 @@ impl TriangleList {
         let index = (self.packed.len() / self.layout.stride()) as u32 - self.made_base;
         let start = self.packed.len();
         self.packed.resize(start + self.layout.stride(), [0.0; 4]);
-        self.layout.pack::<0>(w, &mut self.packed[start..]);
+        self.layout.pack::<0>([w.x, w.y, w.z, w.inv_w], &w.attrs, &mut self.packed[start..]);
         index | Self::MADE
     }
 
@@ -615,7 +620,6 @@ fn project_packed<const R: usize>(
     packed: &mut [[f32; 4]],
 ) {
     let stride = if R > 0 { 1 + R } else { layout.stride() };
-    let starts = if R > 0 { &layout.starts[..R] } else { layout.starts() };
     for ((v, code), into) in vertices.iter().zip(outcodes.iter_mut()).zip(packed.chunks_exact_mut(stride)) {
         if *code != 0 {
             continue;
@@ -624,13 +628,7 @@ fn project_packed<const R: usize>(
             *code = u32::MAX;
             continue;
         };
-        let Some((position, runs)) = into.split_first_mut() else { continue };
-        *position = p.to_array();
-        for (run, &start) in runs.iter_mut().zip(starts) {
-            if let Some(a) = v.attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk() {
-                *run = *a;
-            }
-        }
+        layout.pack::<R>(p.to_array(), &v.attrs, into);
     }
 }
 
@@ -1125,7 +1123,7 @@ mod tests {
             };
             let layout = PackedLayout::for_varyings(&varyings);
             let mut packed = vec![[0.0; 4]; layout.stride()];
-            layout.pack::<0>(&source, &mut packed);
+            layout.pack::<0>([source.x, source.y, source.z, source.inv_w], &source.attrs, &mut packed);
             let mut unpacked = WindowVertex { attrs: [-1.0; attr::COUNT], ..WindowVertex::ZERO };
             layout.unpack::<0>(&packed, &mut unpacked);
             assert_eq!((unpacked.x, unpacked.y, unpacked.z, unpacked.inv_w), (1.5, -2.0, 0.25, 4.0));
@@ -1139,7 +1137,7 @@ mod tests {
         }
         let all = PackedLayout::ALL;
         let mut packed = vec![[0.0; 4]; all.stride()];
-        all.pack::<0>(&source, &mut packed);
+        all.pack::<0>([source.x, source.y, source.z, source.inv_w], &source.attrs, &mut packed);
         let mut unpacked = WindowVertex::ZERO;
         all.unpack::<0>(&packed, &mut unpacked);
         assert_eq!(unpacked.attrs, source.attrs);
