@@ -33,7 +33,7 @@
 
 use super::{snap3, RasterTarget, WindowVertex};
 use crate::context::Context;
-use crate::enums::Capability;
+use crate::enums::{Capability, CompareFunc};
 use crate::error::GlResult;
 use crate::fragment::{lanes, DepthTest, FragmentOps, Span, LANES, SPAN_MAX};
 use crate::framebuffer::FramebufferRow;
@@ -568,6 +568,7 @@ fn scan<const N: usize>(target: &mut RasterTarget, t: &Coverage) {
         planes: &planes,
         depth_bits,
         early_depth,
+        whole_tests: std::cell::Cell::new(if early_depth.is_some() { WHOLE_TEST_MISSES } else { 0 }),
         perspective,
         constant: &target.constant,
         ops: &target.ops,
@@ -630,6 +631,10 @@ struct SpanSource<'a, const N: usize> {
     planes: &'a AttrPlanes<N>,
     depth_bits: u32,
     early_depth: Option<DepthTest>,
+    /// Whole-span tests this triangle may still make that reject nothing
+    /// before it stops making them (a triangle in front of what it covers
+    /// would pay for them at every span).
+    whole_tests: std::cell::Cell<u32>,
     perspective: bool,
     /// The target's constant attributes, fragment operations, texturing
     /// and stipple (borrowed apart from its span and framebuffer).
@@ -640,6 +645,20 @@ struct SpanSource<'a, const N: usize> {
 }
 
 impl<const N: usize> SpanSource<'_, N> {
+    /// Whether the early depth test fails at every fragment of the span of
+    /// `len` fragments from column x of the row at py ([`fails_whole`],
+    /// with the depths `fill_span` computes at its ends).
+    #[inline(always)]
+    fn fails_whole(&self, row: &mut FramebufferRow, x: usize, len: usize, py: f64) -> bool {
+        let Some(test) = self.early_depth else { return false };
+        let (z0, dz) = (self.depth.at(x as f64 + 0.5, py), self.depth.dx);
+        if !(z0.is_finite() && dz.is_finite()) {
+            return false;
+        }
+        let z = |i: usize| quantize_depth((z0 + STEPS_F64[i] * dz) as f32, self.depth_bits);
+        fails_whole(row.depth_span(x, len), z(0), z(len - 1), test.func)
+    }
+
     /// The spans of columns lo ..= hi of row y (whose memory is `row`),
     /// filled and handed on; `direct`: they only need their colour stored
     /// (`FragmentOps::only_writes_rgba`), decided once a row, not a span.
@@ -658,6 +677,14 @@ impl<const N: usize> SpanSource<'_, N> {
         let mut x = lo;
         while x <= hi {
             let len = ((hi - x + 1) as usize).min(SPAN_MAX);
+            if len >= WHOLE_TEST_MIN && self.whole_tests.get() > 0 {
+                if self.fails_whole(row, x as usize, len, py) {
+                    x += len as i64;
+                    self.whole_tests.set(WHOLE_TEST_MISSES);
+                    continue;
+                }
+                self.whole_tests.set(self.whole_tests.get() - 1);
+            }
             span.reset(x as usize, y as usize, len);
             let (px, bits, early, persp) = (x as f64 + 0.5, self.depth_bits, self.early_depth, self.perspective);
             let any_alive = fill_span(span, row, self.constant, self.first, self.depth, self.inv_w, self.planes, px, py, len, bits, early, persp);
@@ -1001,6 +1028,37 @@ fn fill_span<const N: usize>(
     true
 }
 
+/// Spans at least this long are depth-tested whole first ([`fails_whole`]);
+/// for shorter ones the test costs about what it may save.
+const WHOLE_TEST_MIN: usize = 16;
+
+/// Whole-span tests in a row that reject nothing after which a triangle
+/// makes no more.
+const WHOLE_TEST_MISSES: u32 = 2;
+
+/// Whether the depth test `func` fails at every fragment of a span whose
+/// depths run from `first` to `last`, against its pixels' `stored` depths:
+/// the span's nearest (for LESS, LEQUAL; farthest for GREATER, GEQUAL)
+/// depth against the farthest (nearest) stored one. Depths stepped from a
+/// finite start by a finite step never turn back along a span, so its ends
+/// bound it. One vectorized pass over the stored values, where the test of
+/// each fragment needs the span's depths first (callgrind, one thread, one
+/// frame): the heavily clipped benchmark, whose far triangles mostly fail
+/// whole, 665 → 402 M instructions; textured_nearest, whose quads lie behind
+/// a front one, 145 → 86 M.
+#[inline(always)]
+fn fails_whole(stored: &[u32], first: u32, last: u32, func: CompareFunc) -> bool {
+    let (nearest, farthest) = (first.min(last), first.max(last));
+    match func {
+        CompareFunc::Less => nearest >= stored.iter().fold(0, |m, &s| m.max(s)),
+        CompareFunc::Lequal => nearest > stored.iter().fold(0, |m, &s| m.max(s)),
+        CompareFunc::Greater => farthest <= stored.iter().fold(u32::MAX, |m, &s| m.min(s)),
+        CompareFunc::Gequal => farthest < stored.iter().fold(u32::MAX, |m, &s| m.min(s)),
+        CompareFunc::Never => true,
+        CompareFunc::Equal | CompareFunc::Notequal | CompareFunc::Always => false,
+    }
+}
+
 /// `out[i] = f(i)` for the first [`LANES`] entries: [`lanes`] for one group.
 #[inline(always)]
 fn first_lanes<T: Copy>(out: &mut [T; SPAN_MAX], f: impl Fn(usize) -> T) {
@@ -1231,6 +1289,59 @@ mod tests {
         rasterize(&mut t, [&tri[0], &tri[1], &tri[2]]);
         drop(t);
         assert_eq!(fb.read_rgba(0, 0), [255, 0, 0, 255]);
+    }
+
+    /// Spans of 16 fragments and more are first depth-tested whole, from
+    /// their ends (`fails_whole`): every function, spans wholly behind, wholly
+    /// in front and crossing what is stored, and the 64-fragment split.
+    #[test]
+    fn whole_span_tests_keep_every_fragment_outcome() {
+        const W: usize = 150;
+        // A rectangle over columns x0..x1, all rows, depth z0 at x = 0 to z1 at x = W.
+        let quad = |fb: &mut Framebuffer, x0: f32, x1: f32, (z0, z1): (f32, f32), color: Vec4, func: CompareFunc| {
+            let at = |x: f32, y: f32| {
+                let mut v = wv(x, y, color);
+                v.z = z0 + (z1 - z0) * x / W as f32;
+                v
+            };
+            let ops = FragmentOps { depth: Some(DepthTest { func, write: true }), ..FragmentOps::REPLACE };
+            let bounds = fb.bounds();
+            let mut t = RasterTarget::new(fb.view(), ops, bounds, smooth());
+            let (a, b, c, d) = (at(x0, 0.0), at(x1, 0.0), at(x1, 4.0), at(x0, 4.0));
+            rasterize(&mut t, [&a, &b, &c]);
+            rasterize(&mut t, [&a, &c, &d]);
+        };
+        let (red, green) = (Vec4::new(1.0, 0.0, 0.0, 1.0), Vec4::new(0.0, 1.0, 0.0, 1.0));
+        let funcs = [CompareFunc::Less, CompareFunc::Lequal, CompareFunc::Greater, CompareFunc::Gequal, CompareFunc::Equal, CompareFunc::Never];
+        for func in funcs {
+            for (z0, z1) in [(0.9, 0.9), (0.1, 0.1), (0.5, 0.5), (0.2, 0.8), (0.8, 0.2)] {
+                let mut fb = Framebuffer::owned(ColorFormat::Rgba, W, 4, 24, 0);
+                // Stored: 0.5 over the left two thirds, 1.0 (the clear value) elsewhere.
+                quad(&mut fb, 0.0, 100.0, (0.5, 0.5), red, CompareFunc::Always);
+                quad(&mut fb, 0.0, W as f32, (z0, z1), green, func);
+                for x in 0..W {
+                    let z = z0 + (z1 - z0) * (x as f32 + 0.5) / W as f32;
+                    let stored = if x < 100 { 0.5 } else { 1.0 };
+                    // Pixels where the two depths are close may round either way.
+                    if (z - stored).abs() < 1e-3 && z0 != z1 {
+                        continue;
+                    }
+                    let pass = match func {
+                        CompareFunc::Less => z < stored,
+                        CompareFunc::Lequal => z <= stored,
+                        CompareFunc::Greater => z > stored,
+                        CompareFunc::Gequal => z >= stored,
+                        CompareFunc::Equal => z == stored,
+                        _ => false,
+                    };
+                    let old = if x < 100 { [255, 0, 0, 255] } else { [0, 0, 0, 0] };
+                    let expected = if pass { [0, 255, 0, 255] } else { old };
+                    for y in 0..4 {
+                        assert_eq!(fb.read_rgba(x, y), expected, "{func:?} z {z0}..{z1} at ({x}, {y})");
+                    }
+                }
+            }
+        }
     }
 
     /// Pseudo-random integers in −range ..= range (xorshift from `seed`).
