@@ -6,9 +6,12 @@
 //!
 //! The current context is per thread. While current, a context lives in its
 //! thread's slot, so a GL call reaches it without a lock; when released it is
-//! parked back in its [`ContextCell`], where another thread can take it.
+//! parked back in its [`ContextCell`], where another thread can take it. One
+//! thread's slot is also reachable without the thread-local lookup
+//! ([`CurrentSlot`], [`FAST_SLOT`]).
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
+use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 use crate::arrays::{ClientArray, ClientArrays};
@@ -315,31 +318,109 @@ struct Current {
     context: Box<Context>,
 }
 
+/// A thread's slot for its current context.
+///
+/// One thread at a time may also be reached without the thread-local lookup
+/// (which in a shared library is a `__tls_get_addr` call, ~15 instructions
+/// of a glColor's ~50): [`FAST_SLOT`] holds its key (what `ffi` reads from
+/// the thread pointer, unique among live threads) and the address of its
+/// slot. Only the thread that claims them writes its own key there; it
+/// clears it when it drops its current context and when it exits (this
+/// slot's `Drop`, before its key can be a new thread's), and a fork's child
+/// clears the key of a thread other than the forking one (gone in the
+/// child). So a key read there that equals the reader's own is its own, and
+/// the slot address beside it is its live slot (`tests/c/current_threads.c`).
+pub struct CurrentSlot {
+    current: RefCell<Option<Current>>,
+    /// This slot is the one in [`FAST_SLOT`].
+    fast: Cell<bool>,
+}
+
+/// The thread whose slot GL calls may reach without the thread-local lookup.
+pub struct FastSlot {
+    /// Its key; 0 for none, or [`CLAIMING`] while a thread claims the slot.
+    pub thread: AtomicUsize,
+    /// Its slot.
+    pub slot: AtomicPtr<CurrentSlot>,
+}
+
+/// One static for both (one address to load in a GL call).
+pub static FAST_SLOT: FastSlot = FastSlot { thread: AtomicUsize::new(0), slot: AtomicPtr::new(std::ptr::null_mut()) };
+/// [`FastSlot::thread`] while a thread is claiming (no thread's key: keys are addresses).
+pub const CLAIMING: usize = 1;
+
+impl CurrentSlot {
+    /// Runs `f` on the slot's context; `None` when there is none (or the
+    /// slot is in use: a GL call from inside one).
+    #[inline(always)]
+    pub fn with<R>(&self, f: impl FnOnce(&mut Context) -> R) -> Option<R> {
+        let mut slot = self.current.try_borrow_mut().ok()?;
+        slot.as_mut().map(|current| f(&mut current.context))
+    }
+
+    /// Gives up [`FAST_SLOT`] if this slot has it.
+    fn release_fast(&self) {
+        if self.fast.replace(false) {
+            FAST_SLOT.thread.store(0, Ordering::Release);
+        }
+    }
+}
+
+impl Drop for CurrentSlot {
+    fn drop(&mut self) {
+        // Before the thread's key can be a new thread's.
+        self.release_fast();
+    }
+}
+
 thread_local! {
-    static CURRENT: RefCell<Option<Current>> = const { RefCell::new(None) };
+    static CURRENT: CurrentSlot = const { CurrentSlot { current: RefCell::new(None), fast: Cell::new(false) } };
 }
 
 /// Runs `f` on this thread's current context; `None` when there is none.
 #[inline]
 pub fn with_current<R>(f: impl FnOnce(&mut Context) -> R) -> Option<R> {
+    CURRENT.with(|slot| slot.with(f))
+}
+
+/// Makes this thread, whose key is `key` (non-zero, never [`CLAIMING`],
+/// unique among live threads), the one in [`FAST_SLOT`] if no thread is
+/// and it has a current context.
+pub fn claim_fast_slot(key: usize) {
+    debug_assert!(key > CLAIMING);
     CURRENT.with(|slot| {
-        let mut slot = slot.try_borrow_mut().ok()?;
-        slot.as_mut().map(|current| f(&mut current.context))
+        if slot.fast.get() || slot.current.try_borrow().map_or(true, |c| c.is_none()) {
+            return;
+        }
+        if FAST_SLOT.thread.compare_exchange(0, CLAIMING, Ordering::Acquire, Ordering::Relaxed).is_ok() {
+            FAST_SLOT.slot.store(slot as *const CurrentSlot as *mut CurrentSlot, Ordering::Relaxed);
+            slot.fast.set(true);
+            FAST_SLOT.thread.store(key, Ordering::Release);
+        }
     })
+}
+
+/// In a fork's child (only the forking thread, key `key`, lives on): a
+/// [`FAST_SLOT`] of another thread names none any more.
+pub fn fast_slot_after_fork(key: usize) {
+    if FAST_SLOT.thread.load(Ordering::Acquire) != key {
+        FAST_SLOT.thread.store(0, Ordering::Release);
+    }
 }
 
 /// The cell of this thread's current context.
 pub fn current_cell() -> Option<Arc<ContextCell>> {
-    CURRENT.with(|slot| slot.borrow().as_ref().map(|c| c.cell.clone()))
+    CURRENT.with(|slot| slot.current.borrow().as_ref().map(|c| c.cell.clone()))
 }
 
 /// Releases this thread's current context, parking it in its cell.
 pub fn release_current() {
     CURRENT.with(|slot| {
-        if let Some(mut current) = slot.borrow_mut().take() {
+        if let Some(mut current) = slot.current.borrow_mut().take() {
             current.context.flush_vertices();
             current.cell.park(current.context);
         }
+        slot.release_fast();
     });
 }
 
@@ -348,7 +429,7 @@ pub fn release_current() {
 /// the drawable is unusable.
 pub fn make_current(cell: &Arc<ContextCell>, memory: Box<dyn PixelMemory>, layout: ColorLayout) -> bool {
     CURRENT.with(|slot| {
-        let mut slot = slot.borrow_mut();
+        let mut slot = slot.current.borrow_mut();
         let already = slot.as_ref().is_some_and(|c| Arc::ptr_eq(&c.cell, cell));
         if already {
             let current = slot.as_mut().expect("checked above");
@@ -374,11 +455,13 @@ pub fn make_current(cell: &Arc<ContextCell>, memory: Box<dyn PixelMemory>, layou
 /// Drops this thread's current context if it is `cell`'s (OSMesaDestroyContext).
 pub fn release_if_current(cell: &Arc<ContextCell>) {
     CURRENT.with(|slot| {
-        let mut slot = slot.borrow_mut();
-        if slot.as_ref().is_some_and(|c| Arc::ptr_eq(&c.cell, cell)) {
-            if let Some(mut current) = slot.take() {
+        let mut current = slot.current.borrow_mut();
+        if current.as_ref().is_some_and(|c| Arc::ptr_eq(&c.cell, cell)) {
+            if let Some(mut current) = current.take() {
                 current.context.flush_vertices();
             }
+            drop(current);
+            slot.release_fast();
         }
     });
 }

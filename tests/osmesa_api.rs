@@ -132,3 +132,25 @@ fn a_forked_child_goes_on_rendering() {
     let out = run(&build(&d, "tests/c/fork.c", false));
     assert!(out.contains("ok"), "{out}");
 }
+
+/// Threads that exit with a context current, new threads that get their
+/// stacks (and thread pointers) back, and a fork while another thread holds
+/// a context: no thread reaches another's context (`src/ffi/current.rs`).
+/// The program dlopen()s the library, so its thread-locals are allocated per
+/// thread and freed at exit.
+#[test]
+fn threads_reach_only_their_own_context() {
+    let d = dirs();
+    let exe = d.out.join("current_threads");
+    let status = Command::new("cc")
+        .arg(d.repo.join("tests/c/current_threads.c"))
+        .arg("-o")
+        .arg(&exe)
+        .args(["-lpthread", "-ldl"])
+        .status()
+        .expect("run cc");
+    assert!(status.success(), "compiling tests/c/current_threads.c failed");
+    let out = Command::new(&exe).arg(d.gl.join("libGL.so.1")).output().expect("run the program");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success() && stdout.contains("ok"), "{}: {}\n{stdout}", exe.display(), out.status);
+}

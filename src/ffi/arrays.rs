@@ -13,7 +13,8 @@ use std::ffi::c_void;
 use super::{guard, immediate, out_slice, query};
 use crate::arrays::{ArrayBatch, ClientArray, ClientMemory, ClientPointer};
 use crate::consts::GL_UNSIGNED_BYTE;
-use crate::context::{with_current, Context};
+use crate::context::Context;
+use super::current::with_current;
 use crate::error::{GlError, GlResult};
 
 type GLenum = u32;

@@ -64,18 +64,22 @@ macro_rules! signed_component {
 }
 signed_component!(i8, i16, i32);
 
+#[inline(always)]
 fn vertex(v: Vec4) {
     command(move |c| c.vertex(v))
 }
 
+#[inline(always)]
 fn color(v: Vec4) {
     command(move |c| c.color(v))
 }
 
+#[inline(always)]
 fn normal(v: Vec3) {
     command(move |c| c.normal(v))
 }
 
+#[inline(always)]
 fn tex_coord(v: Vec4) {
     command(move |c| c.tex_coord(v))
 }

@@ -4,14 +4,15 @@
 //! [`read`] (the one place raw pointers are checked), then hand a closure to
 //! [`command`] (compilable into display lists), [`immediate`] (executed at
 //! once, never compiled) or [`query`] (returns a value). These find the
-//! current context, do nothing without one, and stop any panic at the
-//! boundary. Raw GLenums are decoded inside the closures with the typed enums
+//! current context (`current`), do nothing without one, and stop any panic
+//! at the boundary. Raw GLenums are decoded inside the closures with the typed enums
 //! of `crate::enums`, so a bad value recorded into a display list raises its
 //! error when the list runs, as GL says.
 #![allow(unsafe_code)]
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 mod arrays;
+mod current;
 mod eval;
 mod attrib;
 mod fragment;
@@ -27,17 +28,18 @@ mod texture;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use crate::context::{with_current, Context};
+use crate::context::Context;
+use current::with_current;
 use crate::error::GlResult;
 
 /// Runs `f`, turning a panic into `R::default()`.
-#[inline]
+#[inline(always)]
 fn guard<R: Default>(f: impl FnOnce() -> R) -> R {
     catch_unwind(AssertUnwindSafe(f)).unwrap_or_default()
 }
 
 /// A command that display lists may record.
-#[inline]
+#[inline(always)]
 fn command<F>(f: F)
 where
     F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,

@@ -89,7 +89,10 @@ fn watch_forks() {
         })
     }
     extern "C" fn in_child() {
-        guard(crate::raster::worker::note_fork_in_child)
+        guard(|| {
+            crate::raster::worker::note_fork_in_child();
+            super::current::after_fork_in_child();
+        })
     }
     static REGISTER: std::sync::Once = std::sync::Once::new();
     REGISTER.call_once(|| {
@@ -204,7 +207,11 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         let (w, h) = (width as usize, height as usize);
         let layout = ColorLayout { format, width: w, height: h, row_length: row_length.max(w), y_up };
         let memory = CallerBuffer { ptr: buffer as *mut u8, len: layout.required_len() };
-        context::make_current(&cell, Box::new(memory), layout) as GLboolean
+        let made = context::make_current(&cell, Box::new(memory), layout);
+        if made {
+            super::current::claim_fast_slot();
+        }
+        made as GLboolean
     })
 }
 
