@@ -64,24 +64,35 @@ macro_rules! signed_component {
 }
 signed_component!(i8, i16, i32);
 
-#[inline(always)]
-fn vertex(v: Vec4) {
-    command(move |c| c.vertex(v))
+// The per-vertex commands, as macros: each entry point gets a closure of
+// its own type, so its panic guard is inlined into it (one function shared
+// by all 24 glVertex entry points was not: a call and a spill a vertex).
+macro_rules! vertex {
+    ($v:expr) => {{
+        let v: Vec4 = $v;
+        command(move |c| c.vertex(v))
+    }};
 }
 
-#[inline(always)]
-fn color(v: Vec4) {
-    command(move |c| c.color(v))
+macro_rules! color {
+    ($v:expr) => {{
+        let v: Vec4 = $v;
+        command(move |c| c.color(v))
+    }};
 }
 
-#[inline(always)]
-fn normal(v: Vec3) {
-    command(move |c| c.normal(v))
+macro_rules! normal {
+    ($v:expr) => {{
+        let v: Vec3 = $v;
+        command(move |c| c.normal(v))
+    }};
 }
 
-#[inline(always)]
-fn tex_coord(v: Vec4) {
-    command(move |c| c.tex_coord(v))
+macro_rules! tex_coord {
+    ($v:expr) => {{
+        let v: Vec4 = $v;
+        command(move |c| c.tex_coord(v))
+    }};
 }
 
 /// glVertex{2,3,4}{type}[v] for one component type.
@@ -89,15 +100,15 @@ macro_rules! vertex_family {
     ($t:ty => $v2:ident $v3:ident $v4:ident $v2v:ident $v3v:ident $v4v:ident) => {
         #[no_mangle]
         pub extern "C" fn $v2(x: $t, y: $t) {
-            vertex(Vec4::new(x.value(), y.value(), 0.0, 1.0))
+            vertex!(Vec4::new(x.value(), y.value(), 0.0, 1.0))
         }
         #[no_mangle]
         pub extern "C" fn $v3(x: $t, y: $t, z: $t) {
-            vertex(Vec4::new(x.value(), y.value(), z.value(), 1.0))
+            vertex!(Vec4::new(x.value(), y.value(), z.value(), 1.0))
         }
         #[no_mangle]
         pub extern "C" fn $v4(x: $t, y: $t, z: $t, w: $t) {
-            vertex(Vec4::new(x.value(), y.value(), z.value(), w.value()))
+            vertex!(Vec4::new(x.value(), y.value(), z.value(), w.value()))
         }
         #[no_mangle]
         pub unsafe extern "C" fn $v2v(v: *const $t) {
@@ -129,11 +140,11 @@ macro_rules! color_family {
     ($t:ty => $c3:ident $c4:ident $c3v:ident $c4v:ident) => {
         #[no_mangle]
         pub extern "C" fn $c3(r: $t, g: $t, b: $t) {
-            color(Vec4::new(r.normalized(), g.normalized(), b.normalized(), 1.0))
+            color!(Vec4::new(r.normalized(), g.normalized(), b.normalized(), 1.0))
         }
         #[no_mangle]
         pub extern "C" fn $c4(r: $t, g: $t, b: $t, a: $t) {
-            color(Vec4::new(r.normalized(), g.normalized(), b.normalized(), a.normalized()))
+            color!(Vec4::new(r.normalized(), g.normalized(), b.normalized(), a.normalized()))
         }
         #[no_mangle]
         pub unsafe extern "C" fn $c3v(v: *const $t) {
@@ -210,7 +221,7 @@ macro_rules! normal_family {
     ($t:ty => $n:ident $nv:ident) => {
         #[no_mangle]
         pub extern "C" fn $n(x: $t, y: $t, z: $t) {
-            normal(Vec3::new(x.normalized(), y.normalized(), z.normalized()))
+            normal!(Vec3::new(x.normalized(), y.normalized(), z.normalized()))
         }
         #[no_mangle]
         pub unsafe extern "C" fn $nv(v: *const $t) {
@@ -231,19 +242,19 @@ macro_rules! tex_coord_family {
     ($t:ty => $t1:ident $t2:ident $t3:ident $t4:ident $t1v:ident $t2v:ident $t3v:ident $t4v:ident) => {
         #[no_mangle]
         pub extern "C" fn $t1(s: $t) {
-            tex_coord(Vec4::new(s.value(), 0.0, 0.0, 1.0))
+            tex_coord!(Vec4::new(s.value(), 0.0, 0.0, 1.0))
         }
         #[no_mangle]
         pub extern "C" fn $t2(s: $t, t: $t) {
-            tex_coord(Vec4::new(s.value(), t.value(), 0.0, 1.0))
+            tex_coord!(Vec4::new(s.value(), t.value(), 0.0, 1.0))
         }
         #[no_mangle]
         pub extern "C" fn $t3(s: $t, t: $t, r: $t) {
-            tex_coord(Vec4::new(s.value(), t.value(), r.value(), 1.0))
+            tex_coord!(Vec4::new(s.value(), t.value(), r.value(), 1.0))
         }
         #[no_mangle]
         pub extern "C" fn $t4(s: $t, t: $t, r: $t, q: $t) {
-            tex_coord(Vec4::new(s.value(), t.value(), r.value(), q.value()))
+            tex_coord!(Vec4::new(s.value(), t.value(), r.value(), q.value()))
         }
         #[no_mangle]
         pub unsafe extern "C" fn $t1v(v: *const $t) {
