@@ -284,7 +284,10 @@ impl Context {
             if assembly == Assembly::MeshRow {
                 primitive::assemble_mesh_row(processed.len(), setup);
             } else {
-                primitive::assemble(mode, processed.len(), diagonal, |i| processed[i].edge_flag, setup);
+                // No bounds-check panic: the flags are only read for the
+                // triangles that need them, after inlining.
+                let edge_flag = |i: usize| processed.get(i).is_some_and(|v| v.edge_flag);
+                primitive::assemble(mode, processed.len(), diagonal, edge_flag, setup);
             }
         };
         if !batched {

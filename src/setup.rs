@@ -236,6 +236,8 @@ pub struct TriangleList {
     /// from `made_base` on (`add_made`).
     packed: Vec<[f32; 4]>,
     layout: PackedLayout,
+    /// `layout.back()`, for back-face copies (`add_made_back`).
+    back_layout: PackedLayout,
     made_base: u32,
     /// The triangles' summed area in pixels (before scissor and depth test):
     /// what rasterizing them on several threads has to pay for.
@@ -300,10 +302,11 @@ impl PackedLayout {
         &self.starts[..(self.runs as usize).min(Self::MAX_RUNS)]
     }
 
-    /// Chunks per packed vertex: the position and the runs.
+    /// Chunks per packed vertex: the position and the runs (`runs` is at
+    /// most `MAX_RUNS`: only `ALL` and `for_varyings` make layouts).
     #[inline]
     fn stride(&self) -> usize {
-        1 + self.starts().len()
+        1 + self.runs as usize
     }
 
     /// The runs' starts, `R` of them when `R` > 0 (known at compile time:
@@ -320,10 +323,32 @@ impl PackedLayout {
         let Some((packed_position, runs)) = into.split_first_mut() else { return };
         *packed_position = position;
         for (run, &start) in runs.iter_mut().zip(self.starts_for::<R>()) {
-            if let Some(a) = attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk() {
-                *run = *a;
-            }
+            *run = Self::run_at(attrs, start);
         }
+    }
+
+    /// The run of `attrs` at `start`.
+    #[inline(always)]
+    fn run_at(attrs: &[f32; attr::COUNT], start: u8) -> [f32; 4] {
+        attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk().copied().unwrap_or_default()
+    }
+
+    /// The layout that packs a back face's copy of a vertex from the
+    /// vertex's own attributes: the front colours' runs read the back
+    /// colours, as `WindowVertex::show_back_colours` moves them (runs
+    /// below the fog coordinate are whole colours: `ALL`, `for_varyings`).
+    fn back(&self) -> PackedLayout {
+        const { assert!(attr::COLOR + 4 == attr::BACK_COLOR && attr::SPECULAR + 4 == attr::BACK_SPECULAR) };
+        let mut back = *self;
+        for start in back.starts.iter_mut().take(self.runs as usize) {
+            debug_assert!(*start as usize >= attr::FOG || *start % 4 == 0);
+            *start = match *start as usize {
+                attr::COLOR => attr::BACK_COLOR as u8,
+                attr::SPECULAR => attr::BACK_SPECULAR as u8,
+                _ => *start,
+            };
+        }
+        back
     }
 
     /// Writes packed vertex `from` into the kept slots of `into` (the
@@ -358,6 +383,7 @@ impl TriangleList {
     /// zeros until `project_packed` writes them.
     fn begin(&mut self, layout: PackedLayout, projected: usize) {
         self.layout = layout;
+        self.back_layout = layout.back();
         self.made_base = projected as u32;
         self.packed.clear();
         self.packed.resize(projected * layout.stride(), [0.0; 4]);
@@ -375,12 +401,15 @@ impl TriangleList {
 
     /// [`TriangleList::add_made`] for the back-face copy of draw vertex
     /// `index` (`v`, with the window position packed for it): its back
-    /// colours in the front slots.
+    /// colours in the front slots, packed straight from `v` with
+    /// `back_layout` (through a whole `WindowVertex` and `add_made` it
+    /// cost ~250 instructions a vertex, tori_8lights).
     fn add_made_back(&mut self, index: usize, v: &ClipVertex) -> Option<u32> {
-        let [x, y, z, inv_w] = self.position(index)?;
-        let mut w = WindowVertex { x, y, z, inv_w, attrs: v.attrs, edge_flag: v.edge_flag };
-        w.show_back_colours();
-        Some(self.add_made(&w))
+        let position = self.position(index)?;
+        let made = (self.packed.len() / self.layout.stride()) as u32 - self.made_base;
+        let runs = self.back_layout.starts().iter().map(|&start| PackedLayout::run_at(&v.attrs, start));
+        self.packed.extend(std::iter::once(position).chain(runs));
+        Some(made | Self::MADE)
     }
 
     /// The window position (x, y, z, 1/w) of draw vertex `index`, as
@@ -771,7 +800,9 @@ impl PrimitiveSink for Setup<'_, '_, '_> {
         self.draw_line(&wa, &wb);
     }
 
-    #[inline]
+    /// Inlined into each assembly loop: the common filled triangle is a few
+    /// loads and a push.
+    #[inline(always)]
     fn triangle(&mut self, v: [usize; 3], provoking: usize, boundary: [bool; 3]) {
         let codes = v.map(|i| self.outcodes[i]);
         if codes[0] | codes[1] | codes[2] == 0 && self.state.copy_free_fill {
@@ -843,6 +874,15 @@ impl Setup<'_, '_, '_> {
                 let (Some(a), Some(b), Some(c)) = (list.position(v[0]), list.position(v[1]), list.position(v[2])) else {
                     return;
                 };
+                if self.facing == [FaceAction::Draw; 2] {
+                    // Either facing is drawn as it is: no exact sign needed,
+                    // only the area for `TriangleList::area` (an estimate of
+                    // the work; in f32, ~20 instructions a triangle less).
+                    let cross = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+                    list.tris.push(v.map(|i| i as u32));
+                    list.area += 0.5 * cross.abs() as f64;
+                    return;
+                }
                 let area2 = signed_area2([a, b, c].map(|p| [p[0], p[1]]));
                 if self.facing[(area2 > 0.0) as usize] == FaceAction::Draw {
                     list.tris.push(v.map(|i| i as u32));
@@ -1131,6 +1171,13 @@ mod tests {
             for &k in interpolated.iter().chain(&constant) {
                 assert_eq!(unpacked.attrs[k], source.attrs[k], "attribute {k} of {varyings:?}");
             }
+            // A back face's copy packs as the vertex with its back colours shown.
+            let mut back = source;
+            back.show_back_colours();
+            let (mut expected, mut packed_back) = (vec![[0.0; 4]; layout.stride()], vec![[0.0; 4]; layout.stride()]);
+            layout.pack::<0>([1.0; 4], &back.attrs, &mut expected);
+            layout.back().pack::<0>([1.0; 4], &source.attrs, &mut packed_back);
+            assert_eq!(packed_back, expected, "back copy of {varyings:?}");
             let units = varyings.tex.iter().filter(|&&n| n > 0).count();
             let runs = 1 + varyings.specular as usize + varyings.fog as usize + units + 2 * varyings.phong as usize;
             assert_eq!(layout.stride(), 1 + runs, "{varyings:?}");
@@ -1141,5 +1188,11 @@ mod tests {
         let mut unpacked = WindowVertex::ZERO;
         all.unpack::<0>(&packed, &mut unpacked);
         assert_eq!(unpacked.attrs, source.attrs);
+        let mut back = source;
+        back.show_back_colours();
+        let (mut expected, mut packed_back) = (vec![[0.0; 4]; all.stride()], vec![[0.0; 4]; all.stride()]);
+        all.pack::<0>([1.0; 4], &back.attrs, &mut expected);
+        all.back().pack::<0>([1.0; 4], &source.attrs, &mut packed_back);
+        assert_eq!(packed_back, expected, "back copy, every attribute");
     }
 }
