@@ -437,43 +437,112 @@ fn color_sum(span: &mut Span) {
     }
 }
 
+/// The depth test of `span` against `stored`, its pixels' stored depths
+/// (exactly `span.len` of them): a fragment stays alive if it was and
+/// `depth FUNC stored` holds (u32, unsigned: 16-, 24- and 32-bit buffers
+/// alike); with `write`, its depth replaces the stored one.
+///
+/// One pass over fixed-size groups (straight-line vector code, nothing read
+/// past `stored`): whole groups of [`LANES`], then the remainder as at most
+/// one group of 4, one of 2 and one of 1. Spans shorter than [`LANES`] (small
+/// triangles: ~2 fragments in tori_8lights) take a scalar loop, cheapest
+/// there. Before, three loops over the span's length (outcome, store,
+/// flags), each a 32-wide body with 4-wide and scalar remainders, the first
+/// not vectorized at all, were ~24 % of the clipped benchmark (spans of ~42
+/// fragments); this made it 1293 M → 1099 M instructions (callgrind, one
+/// thread). (An 8-wide last group overlapping the one before, its old lanes
+/// masked off, measured worse: the masks split it into pieces.)
 #[inline(always)]
 pub(crate) fn depth_test(stored: &mut [u32], span: &mut Span, test: DepthTest) {
-    // (The caller slices exactly the span's pixels.)
-    let stored = &mut stored[..span.len];
-    // Branch-free bodies (select, not jump), one loop per function and mask.
+    let len = span.len.min(SPAN_MAX);
+    let stored = &mut stored[..len];
     with_compare!(test.func, cmp => {
-        if test.write && span.len <= LANES {
-            // A short span in one scalar pass: the vector loops below would
-            // each run only their scalar remainder.
-            for i in 0..span.len {
-                let pass = span.alive[i] & cmp(span.depth[i], stored[i]);
-                if pass {
-                    stored[i] = span.depth[i];
-                }
-                span.alive[i] = pass;
-            }
-        } else if test.write {
-            // The outcome as a u32 lane mask first: selecting u32 depths by a
-            // bool array costs a pack and an unpack per vector.
-            let len = span.len;
-            let (depth, alive) = (&span.depth[..len], &mut span.alive[..len]);
-            let mut pass = [0u32; SPAN_MAX];
-            for i in 0..len {
-                pass[i] = if alive[i] & cmp(depth[i], stored[i]) { !0 } else { 0 };
-            }
-            for i in 0..len {
-                stored[i] = (depth[i] & pass[i]) | (stored[i] & !pass[i]);
-            }
-            for i in 0..len {
-                alive[i] = pass[i] != 0;
-            }
+        if test.write {
+            depth_groups::<true>(stored, &span.depth, &mut span.alive, cmp)
         } else {
-            for i in 0..span.len {
-                span.alive[i] &= cmp(span.depth[i], stored[i]);
-            }
+            depth_groups::<false>(stored, &span.depth, &mut span.alive, cmp)
         }
     });
+}
+
+/// [`depth_test`] with its function and write flag fixed.
+#[inline(always)]
+fn depth_groups<const WRITE: bool>(
+    stored: &mut [u32],
+    depth: &[u32; SPAN_MAX],
+    alive: &mut [bool; SPAN_MAX],
+    cmp: impl Fn(u32, u32) -> bool + Copy,
+) {
+    let len = stored.len();
+    if len < LANES {
+        // A scalar loop is cheapest for the few fragments of a short span.
+        for i in 0..len {
+            let pass = alive[i] & cmp(depth[i], stored[i]);
+            if WRITE && pass {
+                stored[i] = depth[i];
+            }
+            alive[i] = pass;
+        }
+        return;
+    }
+    let (groups, rest) = stored.as_chunks_mut::<LANES>();
+    let full = groups.len() * LANES;
+    for ((s, d), a) in groups.iter_mut().zip(depth.as_chunks::<LANES>().0).zip(alive.as_chunks_mut::<LANES>().0) {
+        depth_group::<LANES, WRITE>(s, d, a, cmp);
+    }
+    // The remainder (under LANES) as at most one group of 4, of 2 and of 1.
+    let mut k = 0;
+    if let Some(s) = rest.get_mut(k..).and_then(|r| r.first_chunk_mut::<4>()) {
+        depth_window::<4, WRITE>(s, depth, alive, full + k, cmp);
+        k += 4;
+    }
+    if let Some(s) = rest.get_mut(k..).and_then(|r| r.first_chunk_mut::<2>()) {
+        depth_window::<2, WRITE>(s, depth, alive, full + k, cmp);
+        k += 2;
+    }
+    if let Some(s) = rest.get_mut(k..).and_then(|r| r.first_chunk_mut::<1>()) {
+        depth_window::<1, WRITE>(s, depth, alive, full + k, cmp);
+    }
+}
+
+/// [`depth_group`] on the `W` stored depths `s` of the fragments from `at`.
+#[inline(always)]
+fn depth_window<const W: usize, const WRITE: bool>(
+    s: &mut [u32; W],
+    depth: &[u32; SPAN_MAX],
+    alive: &mut [bool; SPAN_MAX],
+    at: usize,
+    cmp: impl Fn(u32, u32) -> bool + Copy,
+) {
+    let d = depth.get(at..).and_then(|d| d.first_chunk::<W>());
+    let a = alive.get_mut(at..).and_then(|a| a.first_chunk_mut::<W>());
+    if let (Some(d), Some(a)) = (d, a) {
+        depth_group::<W, WRITE>(s, d, a, cmp);
+    }
+}
+
+/// The depth test of `W` fragments, branch-free.
+#[inline(always)]
+fn depth_group<const W: usize, const WRITE: bool>(
+    stored: &mut [u32; W],
+    depth: &[u32; W],
+    alive: &mut [bool; W],
+    cmp: impl Fn(u32, u32) -> bool,
+) {
+    // The outcome as u32 lane masks, selected by bit operations: a `bool`
+    // select of two loads becomes a select of their addresses, scalar.
+    let mut pass = [0u32; W];
+    for j in 0..W {
+        pass[j] = (alive[j] as u32 & cmp(depth[j], stored[j]) as u32).wrapping_neg();
+    }
+    if WRITE {
+        for j in 0..W {
+            stored[j] = (depth[j] & pass[j]) | (stored[j] & !pass[j]);
+        }
+    }
+    for j in 0..W {
+        alive[j] = pass[j] != 0;
+    }
 }
 
 /// A stencil operation applied to a stored value.
@@ -807,6 +876,66 @@ mod tests {
                 span.alive[i] = true;
                 assert!(span.any_alive(), "len {len}, fragment {i} alive");
                 span.alive[i] = false;
+            }
+        }
+    }
+
+    /// Every function, with and without writes, every span length, values
+    /// at both ends of the u32 range (unsigned compares), dead fragments
+    /// among live ones: the same outcome as the test fragment by fragment,
+    /// and nothing touched past the span (in `stored` or `alive`).
+    #[test]
+    fn depth_test_matches_the_fragment_by_fragment_test() {
+        use CompareFunc as F;
+        let funcs = [F::Never, F::Less, F::Equal, F::Lequal, F::Greater, F::Notequal, F::Gequal, F::Always];
+        let holds = |func: F, a: u32, b: u32| match func {
+            F::Never => false,
+            F::Less => a < b,
+            F::Equal => a == b,
+            F::Lequal => a <= b,
+            F::Greater => a > b,
+            F::Notequal => a != b,
+            F::Gequal => a >= b,
+            F::Always => true,
+        };
+        // Values near 0, near 2^31 (where a signed compare would go wrong)
+        // and near 2^32 − 1, and 24-bit ones.
+        let values = [0, 1, 2, 0x7fff_ffff, 0x8000_0000, 0x8000_0001, 0x00ff_fffe, 0x00ff_ffff, u32::MAX - 1, u32::MAX];
+        let mut seed = 0x2545_f491_u32;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        for func in funcs {
+            for write in [false, true] {
+                for len in 0..=SPAN_MAX {
+                    for _round in 0..4 {
+                        let mut span = Span::new();
+                        span.reset(0, 0, len);
+                        let mut buffer = [0u32; SPAN_MAX + 8];
+                        for i in 0..SPAN_MAX {
+                            span.depth[i] = values[next() as usize % values.len()];
+                            span.alive[i] = next() % 5 != 0;
+                        }
+                        for b in buffer.iter_mut() {
+                            *b = values[next() as usize % values.len()];
+                        }
+                        let (before, alive_before) = (buffer, span.alive);
+                        depth_test(&mut buffer[..len], &mut span, DepthTest { func, write });
+                        for i in 0..SPAN_MAX + 8 {
+                            let inside = i < len;
+                            let pass = inside && alive_before[i] && holds(func, span.depth[i], before[i]);
+                            let want = if pass && write { span.depth[i] } else { before[i] };
+                            assert_eq!(buffer[i], want, "{func:?} write {write} len {len}: stored {i}");
+                            if i < SPAN_MAX {
+                                let alive = if inside { pass } else { alive_before[i] };
+                                assert_eq!(span.alive[i], alive, "{func:?} write {write} len {len}: alive {i}");
+                            }
+                        }
+                    }
+                }
             }
         }
     }
