@@ -146,22 +146,35 @@ impl Fog {
         }
     }
 
-    /// [`Fog::apply`] with the unclamped factor `factor(c)`.
+    /// [`Fog::apply`] with the unclamped factor `factor(c)`. A span of one
+    /// group (nearly all of them with small triangles) takes it without the
+    /// group loop, whose set-up (the fog colour broadcast and kept on the
+    /// stack across iterations) cost ~15 instructions a span.
     #[inline(always)]
     fn apply_with(&self, span: &mut Span, factor: impl Fn(f32) -> f32) {
+        if span.len <= LANES {
+            self.apply_group(span, 0, &factor);
+            return;
+        }
         for g in 0..span.len.div_ceil(LANES).min(SPAN_MAX / LANES) {
-            let c: [f32; LANES] = span.attrs[attr::FOG].as_chunks::<LANES>().0[g];
-            let mut f = [0.0f32; LANES];
-            for (f, &c) in f.iter_mut().zip(&c) {
-                // `max` first: a NaN factor becomes 0 (full fog), never reaching the colour.
-                *f = factor(c).max(0.0).min(1.0);
-            }
-            for ch in 0..3 {
-                let fog = self.color[ch];
-                let out = &mut span.attrs[attr::COLOR + ch].as_chunks_mut::<LANES>().0[g];
-                for (o, &f) in out.iter_mut().zip(&f) {
-                    *o = f * *o + (1.0 - f) * fog;
-                }
+            self.apply_group(span, g, &factor);
+        }
+    }
+
+    /// The fog stage on the span's group `g` of [`LANES`] fragments.
+    #[inline(always)]
+    fn apply_group(&self, span: &mut Span, g: usize, factor: &impl Fn(f32) -> f32) {
+        let Some(&c) = span.attrs[attr::FOG].as_chunks::<LANES>().0.get(g) else { return };
+        let mut f = [0.0f32; LANES];
+        for (f, &c) in f.iter_mut().zip(&c) {
+            // `max` first: a NaN factor becomes 0 (full fog), never reaching the colour.
+            *f = factor(c).max(0.0).min(1.0);
+        }
+        for ch in 0..3 {
+            let fog = self.color[ch];
+            let Some(out) = span.attrs[attr::COLOR + ch].as_chunks_mut::<LANES>().0.get_mut(g) else { return };
+            for (o, &f) in out.iter_mut().zip(&f) {
+                *o = f * *o + (1.0 - f) * fog;
             }
         }
     }
@@ -325,6 +338,35 @@ mod tests {
             for c in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
                 let v = f.at(c);
                 assert!((0.0..=1.0).contains(&v), "{mode:?} {c}: {v}");
+            }
+        }
+    }
+
+    /// Every span length and mode: the span stage gives, bit for bit, the
+    /// colour the factor of each fragment gives (one group or several).
+    #[test]
+    fn span_stage_matches_the_per_fragment_factor() {
+        for mode in [FogMode::Linear, FogMode::Exp, FogMode::Exp2] {
+            let mut st = state(mode, 0.37, 1.0, 9.0);
+            st.color = [0.2, 0.6, 1.0, 1.0];
+            let fog = Fog::new(&st);
+            for len in 0..=SPAN_MAX {
+                let mut span = Span::new();
+                span.reset(0, 0, len);
+                for i in 0..SPAN_MAX {
+                    span.attrs[attr::FOG][i] = i as f32 * 0.173;
+                    span.set_color(i, [i as f32 / 64.0, 1.0 - i as f32 / 64.0, 0.5, 0.75]);
+                }
+                let before = span.attrs;
+                fog.apply(&mut span);
+                for i in 0..len {
+                    let f = fog.factor.at(before[attr::FOG][i]);
+                    for ch in 0..3 {
+                        let want = f * before[attr::COLOR + ch][i] + (1.0 - f) * st.color[ch];
+                        assert_eq!(span.attrs[attr::COLOR + ch][i].to_bits(), want.to_bits(), "{mode:?} len {len} fragment {i}");
+                    }
+                    assert_eq!(span.attrs[attr::COLOR + 3][i], 0.75);
+                }
             }
         }
     }

@@ -357,11 +357,10 @@ fn process_span(ops: &FragmentOps, fb: &mut FramebufferRow, span: &mut Span, tex
     if let Some(alpha) = ops.alpha {
         alpha_test(span, alpha);
     }
-    match (ops.stencil, ops.depth) {
-        (Some(stencil), depth) => stencil_and_depth(fb, span, stencil, depth),
-        (None, Some(_)) if span.depth_tested => {}
-        (None, Some(depth)) => depth_test(fb.depth_span(span.x, span.len), span, depth),
-        (None, None) => {}
+    if let Some(stencil) = ops.stencil {
+        stencil_and_depth(fb, span, stencil, ops.depth);
+    } else if let Some(depth) = ops.depth.filter(|_| !span.depth_tested) {
+        depth_test(fb.depth_span(span.x, span.len), span, depth);
     }
     // A span whose depth test ran early was only handed on with survivors.
     let may_have_died = ops.alpha.is_some() || ops.stencil.is_some() || (ops.depth.is_some() && !span.depth_tested);
@@ -425,14 +424,24 @@ fn alpha_test(span: &mut Span, test: AlphaTest) {
 /// instructions a span of 2 fragments in tori_8lights).
 #[inline(always)]
 fn color_sum(span: &mut Span) {
+    // One group (small triangles' spans) without the group loop's set-up.
+    if span.len <= LANES {
+        color_sum_group(span, 0);
+        return;
+    }
     for g in 0..span.len.div_ceil(LANES).min(SPAN_MAX / LANES) {
-        for ch in 0..3 {
-            // A copy of the group: no aliasing between the two arrays to rule out.
-            let secondary: [f32; LANES] = span.attrs[attr::SPECULAR + ch].as_chunks::<LANES>().0[g];
-            let primary = &mut span.attrs[attr::COLOR + ch].as_chunks_mut::<LANES>().0[g];
-            for (p, &s) in primary.iter_mut().zip(&secondary) {
-                *p = (*p + s).min(1.0);
-            }
+        color_sum_group(span, g);
+    }
+}
+
+#[inline(always)]
+fn color_sum_group(span: &mut Span, g: usize) {
+    for ch in 0..3 {
+        // A copy of the group: no aliasing between the two arrays to rule out.
+        let Some(&secondary) = span.attrs[attr::SPECULAR + ch].as_chunks::<LANES>().0.get(g) else { return };
+        let Some(primary) = span.attrs[attr::COLOR + ch].as_chunks_mut::<LANES>().0.get_mut(g) else { return };
+        for (p, &s) in primary.iter_mut().zip(&secondary) {
+            *p = (*p + s).min(1.0);
         }
     }
 }
