@@ -2,54 +2,56 @@
 //! texture sampling for 2D textures filtered LINEAR in llvmpipe's 8-bit
 //! fixed point (REPEAT or CLAMP_TO_EDGE, power-of-two levels).
 //!
-//! In: a span's s and t (q = 1), and per fragment λ (after bias and clamps;
-//! the same for the two fragments of a 2×2 quad, [`QuadLambdas`]) or none
-//! (the base level alone). Out ([`SpanOut`]): the filtered texels as one
-//! array per channel ([`SpanTexels`]), the same numbers as
-//! [`Sampler::sample`] gives fragment by fragment (unit tests compare the
-//! two); or, for one unit under a fixed texture environment, the span's
-//! colour through that environment, applied group by group with the
-//! texels still in registers ([`crate::texture::env::fixed_group`]: the
-//! same operations as after the span).
+//! In: a span's s and t (q = 1), and per 2×2 quad its levels ([`QuadLevels`],
+//! packed by [`packed_levels`] from λ after bias and clamps) or none (the
+//! base level alone). Out ([`SpanOut`]): the filtered texels as one array
+//! per channel ([`SpanTexels`]), the same numbers as [`Sampler::sample`]
+//! gives fragment by fragment (unit tests compare the two); or, for one
+//! unit under a fixed texture environment, the span's colour through that
+//! environment, applied group by group with the texels still in registers
+//! ([`crate::texture::env::fixed_group`]: the same operations as after the
+//! span).
 //!
 //! The span is taken in groups of 8 fragments (one AVX2 register of u32),
 //! each through these steps with its data in registers; all but the gather
 //! vectorize:
-//! 1. the levels from λ (first level, second level, 8-bit weight) in selects;
+//! 1. the levels, unpacked from the quads' (first level, second level,
+//!    8-bit weight), chosen per quad where λ is computed;
 //! 2. per level, the fixed-point coordinates on both axes with the level's
 //!    size taken per fragment (levels are complete: size = max(base size >>
-//!    (level − base), 1), a power of two), and the indices of two texel
-//!    pairs;
-//! 3. the gather of two pairs of packed RGBA8 texels a fragment from the
-//!    level's [`TexelPair`]s (texel x and its right neighbour, REPEAT's wrap
-//!    included; CLAMP_TO_EDGE's x0 = x1 at an edge is a select), from one
-//!    level when the group's fragments share it, else lane by lane. A level
-//!    has 2ᵏ pairs and is indexed through a mask, so no bounds check is left
-//!    (about 4 instructions a pair). The pairs are made once per image, on
-//!    first use: twice the texels' memory, for half the loads;
+//!    (level − base), 1), a power of two), and the index of the footprint;
+//! 3. the gather: one 16-byte load a fragment, the four texels of its
+//!    footprint ([`TexelQuad`]: texel (x, y) and its right, upper and
+//!    upper-right neighbours, REPEAT's wrap included; CLAMP_TO_EDGE's
+//!    x0 = x1 or y0 = y1 at an edge are selects), from one table that holds
+//!    every level the draw samples ([`quad_chain`]), so fragments of a
+//!    group on different levels load the same way. The table has 2ᵏ entries
+//!    and is indexed through a mask, so no bounds check is left. Made once
+//!    per set of levels, on first use and kept on the base image: four
+//!    times the texels' memory (eight with the unused ends of the slots,
+//!    never touched), for a quarter of the loads;
 //! 4. the lerps, two channels at a time in the 16-bit halves of a u32
 //!    (R, B and G, A): llvmpipe's a + ⌊(w·(b − a) + 128) / 256⌋ is
 //!    ⌊(a·(256 − w) + b·w + 128) / 256⌋, whose sums stay below 2¹⁶; then
 //!    the lerp between the two levels' results, the same way.
 //!
 //! Measured with callgrind (one thread, whole program) on
-//! `bench/scenes/textured_trilinear.c`, about 3.2 M textured fragments:
+//! `bench/scenes/textured_trilinear.c`, about 3.4 M textured fragments:
 //! 1234 M instructions before this file (channel-by-channel i32 lerps per
 //! run of fragments on equal levels, usize index products, a libm log2f for
 //! every quad), 641 M with the two-channel lanes and planar texels, 516 M
 //! with groups of 8 and masked gathers, 487 M with the levels per group,
 //! 461 M with texel pairs (and the λ loop made to vectorize again), 448 M
 //! with the environment applied in the group loop (no [`SpanTexels`] to
-//! zero, store and read back).
-//! Of those, this file is about 75 instructions a fragment (most sample two
-//! levels), a quarter of it the scalar gather of 2 × 8 pairs.
-
-use std::sync::Arc;
+//! zero, store and read back), 357 M with one table of footprints for all
+//! levels (mixed-level groups had gathered lane by lane, level by level),
+//! the levels packed per quad where λ is made (they had been chosen per
+//! fragment from λ) and the environment's closure inlined.
 
 use crate::fragment::{LANES, SPAN_MAX};
 use crate::texture::env::{self, AlphaOp, RgbOp};
-use crate::texture::image::TexelPair;
-use crate::texture::sample::{clamp_select, floor_index, round_index, MipFilter, Sampler, SamplerParams, Wrap};
+use crate::texture::image::TexelQuad;
+use crate::texture::sample::{clamp_select, floor_index, round_index, Level, MipFilter, Sampler, SamplerParams, Wrap};
 
 const N: usize = SPAN_MAX;
 
@@ -74,21 +76,21 @@ fn lerp_pair(a: u32, b: u32, w: u32) -> u32 {
     ((a * (256 - w) + b * w + 0x0080_0080) >> 8) & LO
 }
 
-/// The λ of a span's 2×2 quads: `quad[k]` for quad k of the span, whose
-/// fragment i is in quad (i + phase) / 2, `phase` being 1 when the span
-/// starts on the right pixel of its first quad.
+/// The levels of a span's 2×2 quads ([`packed_levels`]): `quad[k]` for quad
+/// k of the span, whose fragment i is in quad (i + phase) / 2, `phase`
+/// being 1 when the span starts on the right pixel of its first quad.
 #[derive(Copy, Clone)]
-pub struct QuadLambdas<'a> {
-    pub quad: &'a [f32; QUADS_MAX],
+pub struct QuadLevels<'a> {
+    pub quad: &'a [u32; QUADS_MAX],
     pub phase: usize,
 }
 
-impl QuadLambdas<'_> {
-    /// The λ of group k's fragments: quads 4k .. 4k + 4 two by two, one
+impl QuadLevels<'_> {
+    /// The levels of group k's fragments: quads 4k .. 4k + 4 two by two, one
     /// fragment later with phase 1 (two fixed shuffles and a select).
     #[inline(always)]
-    fn group(&self, k: usize) -> [f32; G] {
-        let q: &[f32; 5] = self.quad[(4 * k).min(QUADS_MAX - 5)..].first_chunk().expect("five quads");
+    fn group(&self, k: usize) -> [u32; G] {
+        let q: &[u32; 5] = self.quad[(4 * k).min(QUADS_MAX - 5)..].first_chunk().expect("five quads");
         let even = [q[0], q[0], q[1], q[1], q[2], q[2], q[3], q[3]];
         let odd = [q[0], q[1], q[1], q[2], q[2], q[3], q[3], q[4]];
         if self.phase & 1 == 0 {
@@ -99,68 +101,76 @@ impl QuadLambdas<'_> {
     }
 }
 
-/// Pass 1, for a group of fragments: their levels from their λ, as
-/// [`crate::texture::sample::choose_levels`] chooses them, with the weight
-/// quantized as [`Sampler::sample`] does (⌊fract(λ)·256⌋ in [0, 255]), in
-/// selects so the loops vectorize. First level, second level, weight.
+/// The levels λ selects, as [`crate::texture::sample::choose_levels`]
+/// chooses them, with the weight quantized as [`Sampler::sample`] does
+/// (⌊fract(λ)·256⌋ in [0, 255]), packed for [`QuadLevels`]: first level −
+/// base in bits 0–7, second level − base in bits 8–15, the weight in bits
+/// 16–23. `out[q]` for `lambda[q]`, in selects so the loops vectorize
+/// (the filter chosen outside them).
 #[inline(always)]
 #[expect(clippy::neg_cmp_op_on_partial_ord, reason = "NaN must magnify")]
-fn levels(p: &SamplerParams, mip: MipFilter, lambda: &[f32; G]) -> [[u32; G]; 3] {
-    let base = p.base_level as u32;
-    let q = p.max_level as u32;
+pub fn packed_levels(p: &SamplerParams, lambda: &[f32], out: &mut [u32]) {
+    let top = (p.max_level - p.base_level) as u32;
     let switch = p.switch_point();
-    let span = (q - base) as f32;
-    let mut out = [[base; G], [base; G], [0; G]];
-    match mip {
-        MipFilter::None => {}
+    let n = lambda.len().min(out.len());
+    let (lambda, out) = (&lambda[..n], &mut out[..n]);
+    match p.mip {
+        MipFilter::None => out.fill(0),
         MipFilter::Nearest => {
-            for j in 0..G {
-                let l = lambda[j];
+            for (o, &l) in out.iter_mut().zip(lambda) {
                 // d = 0 if λ ≤ ½, else ⌈λ + ½⌉ − 1 = −⌊−(λ + ½)⌋ − 1, in [0, q − base].
-                let d = if l <= 0.5 { 0 } else { (-floor_index(-(l + 0.5)) - 1).max(0).min((q - base) as i32) };
-                let level = if !(l > switch) { base } else { base + d as u32 };
-                out[0][j] = level;
-                out[1][j] = level;
+                let d = if l <= 0.5 { 0 } else { (-floor_index(-(l + 0.5)) - 1).max(0).min(top as i32) as u32 };
+                let d = if !(l > switch) { 0 } else { d };
+                *o = d | d << 8;
             }
         }
         MipFilter::Linear => {
-            for j in 0..G {
-                let l = lambda[j];
+            let span = top as f32;
+            for (o, &l) in out.iter_mut().zip(lambda) {
                 let fl = floor_index(l);
-                let d1 = base.wrapping_add(fl as u32);
                 let w = floor_index(clamp_select((l - fl as f32) * 256.0, 0.0, 255.0)) as u32;
-                let (a, b, w) = if !(l > switch) {
-                    (base, base, 0)
+                let d = fl as u32;
+                *o = if !(l > switch) {
+                    0
                 } else if l >= span {
-                    (q, q, 0)
+                    top | top << 8
                 } else {
-                    (d1, d1 + 1, w)
+                    d | (d + 1) << 8 | w << 16
                 };
-                out[0][j] = a;
-                out[1][j] = b;
-                out[2][j] = w;
             }
         }
     }
-    out
 }
 
-/// [`crate::texture::sample::wrap_linear_fixed`] on one axis of size n (a
-/// power of two), with the arithmetic of the span loop it replaced (⌊s⌋
-/// and rounding by magic numbers): texel indices i0, i1 and the 8-bit
-/// weight of i1.
+/// ⌊x⌋ as a float, equal to `floor_index(x) as f32` (x clamped to ±2²²,
+/// NaN to −2²²) without the round trip through an integer.
 #[inline(always)]
-fn axis<const REPEAT: bool>(s: f32, n: u32) -> (u32, u32, u32) {
-    let n = n as i32;
+fn floor_clamped(x: f32) -> f32 {
+    const MAGIC: f32 = 12_582_912.0;
+    let xc = clamp_select(x, -4_194_304.0, 4_194_304.0);
+    let r = (xc + MAGIC) - MAGIC;
+    r - if r > xc { 1.0 } else { 0.0 }
+}
+
+/// [`crate::texture::sample::wrap_linear_fixed`] on one axis of size 2^lg,
+/// with the arithmetic of the span loop it replaced (⌊s⌋ and rounding by
+/// magic numbers): the first texel index i0, the 8-bit weight of i0 + 1,
+/// and whether the second texel is i0 itself (CLAMP_TO_EDGE at an edge;
+/// REPEAT's second texel is (i0 + 1) mod n, the footprint's neighbour).
+#[inline(always)]
+fn axis<const REPEAT: bool>(s: f32, lg: u32) -> (u32, u32, bool) {
+    let n = 1i32 << lg;
     let nf = n as f32;
-    let u = if REPEAT { (s - floor_index(s) as f32) * nf } else { clamp_select(s, -2.0 / nf, 1.0 + 2.0 / nf) * nf };
-    let fixed = round_index(u * 256.0) - 128;
+    // The products by n and by 256 in one (powers of two: exact either way).
+    let n256 = (n << 8) as f32;
+    let u256 = if REPEAT { (s - floor_clamped(s)) * n256 } else { clamp_select(s, -2.0 / nf, 1.0 + 2.0 / nf) * n256 };
+    let fixed = round_index(u256) - 128;
     let lo = fixed >> 8;
     let w = (fixed & 0xff) as u32;
     if REPEAT {
-        ((lo & (n - 1)) as u32, ((lo + 1) & (n - 1)) as u32, w)
+        ((lo & (n - 1)) as u32, w, false)
     } else {
-        (lo.max(0).min(n - 1) as u32, (lo + 1).max(0).min(n - 1) as u32, w)
+        (lo.max(0).min(n - 1) as u32, w, lo < 0 || lo >= n - 1)
     }
 }
 
@@ -168,101 +178,86 @@ fn axis<const REPEAT: bool>(s: f32, n: u32) -> (u32, u32, u32) {
 /// size >> (level − base), 1) ([`Sampler::bilinear_levels_apply`] checked it).
 #[derive(Copy, Clone)]
 struct Geometry {
-    base: u32,
     /// log2 of the base level's width and height.
     lw0: u32,
     lh0: u32,
+    /// The chain's length ([`quad_chain`]).
+    chain: u32,
 }
 
-/// The inner image of a 2D level as horizontal pairs of texels: entry
-/// y·w + x holds texel (x, y) (low half) and ((x + 1) mod w, y) (high
-/// half). `texels` are stored with rows of `row` and a border of `border`;
-/// missing texels read as zeros.
-pub fn texel_pairs(texels: &[[u8; 4]], row: usize, border: usize, w: usize, h: usize) -> Vec<TexelPair> {
-    let mut out = Vec::with_capacity(w * h);
-    for y in 0..h {
-        let start = (y + border) * row + border;
-        match texels.get(start..start + w) {
-            Some(r) if w > 0 => {
-                let next = r[1..].iter().chain(&r[..1]);
-                out.extend(r.iter().zip(next).map(|(a, b)| [u32::from_le_bytes(*a), u32::from_le_bytes(*b)]));
+/// Where level k (from the base) of a chain of `len` = 2·(base width ×
+/// base height) entries starts: len − len / 2ᵏ. Slot k holds len / 2ᵏ⁺¹
+/// entries, room for the level's max(w >> k, 1) · max(h >> k, 1).
+#[inline(always)]
+fn slot(len: u32, k: u32) -> u32 {
+    len - (len >> k)
+}
+
+/// The footprints ([`TexelQuad`]) of `levels` (the base first, each half
+/// the size of the one before down to 1, power-of-two sizes) in one
+/// table: level k's entry y·w + x at [`slot`] k, the rest zeros.
+pub fn quad_chain(levels: &[&Level]) -> Vec<TexelQuad> {
+    let Some(base) = levels.first() else { return Vec::new() };
+    let [w0, h0, _] = base.size();
+    let len = 2 * (w0.max(1) as usize) * (h0.max(1) as usize);
+    let mut out = vec![[0u32; 4]; len];
+    for (k, lv) in levels.iter().enumerate() {
+        let [w, h, _] = lv.size();
+        let (w, h) = (w.max(1) as usize, h.max(1) as usize);
+        let start = slot(len as u32, k as u32) as usize;
+        let Some(dst) = out.get_mut(start..start + w * h) else { break };
+        for y in 0..h {
+            let y1 = (y + 1) % h;
+            for x in 0..w {
+                let x1 = (x + 1) % w;
+                dst[y * w + x] = [lv.packed(x, y), lv.packed(x1, y), lv.packed(x, y1), lv.packed(x1, y1)];
             }
-            _ => out.resize(out.len() + w, [0; 2]),
         }
     }
     out
 }
 
-/// The pairs at `idx` (two rows) of one level, into `out`. A level has 2ᵏ
-/// entries, indexed through a mask, so the compiler drops the bounds checks
-/// (the indices are in range by construction).
+/// Passes 2–4 for a group of fragments, each on level `k[j]` from the base:
+/// the bilinear result as even and odd channel pairs. `chain` has
+/// `g.chain` entries, a power of two.
 #[inline(always)]
-fn gather(tex: &[TexelPair], idx: &[[u32; G]; 2], out: &mut [[TexelPair; G]; 2]) {
-    let len = tex.len();
-    if len.is_power_of_two() {
-        let mask = len - 1;
-        let tex = &tex[..=mask];
-        for k in 0..2 {
-            for j in 0..G {
-                out[k][j] = tex[idx[k][j] as usize & mask];
-            }
-        }
-    }
-}
-
-/// Passes 2–4 for a group of fragments, each on its level `level[j]`:
-/// the bilinear result as even and odd channel pairs.
-#[inline(always)]
-fn filter_group<const RS: bool, const RT: bool>(levels: &[Arc<[TexelPair]>], g: Geometry, s: &[f32; G], t: &[f32; G], level: &[u32; G]) -> ([u32; G], [u32; G]) {
-    let mut idx = [[0u32; G]; 2];
+fn filter_group<const RS: bool, const RT: bool>(chain: &[TexelQuad], g: Geometry, s: &[f32; G], t: &[f32; G], k: &[u32; G]) -> ([u32; G], [u32; G]) {
+    let mut idx = [0u32; G];
     let (mut fx, mut fy) = ([0u32; G], [0u32; G]);
-    // x0 = x1 (CLAMP_TO_EDGE at an edge): a row's two texels are both x0.
-    let mut same = [false; G];
+    let (mut same_x, mut same_y) = ([false; G], [false; G]);
     for j in 0..G {
-        let shift = level[j].wrapping_sub(g.base);
-        let (lw, lh) = (g.lw0.saturating_sub(shift), g.lh0.saturating_sub(shift));
-        let (x0, x1, wx) = axis::<RS>(s[j], 1 << lw);
-        let (y0, y1, wy) = axis::<RT>(t[j], 1 << lh);
-        (idx[0][j], idx[1][j]) = ((y0 << lw) + x0, (y1 << lw) + x0);
-        same[j] = x0 == x1;
+        let (lw, lh) = (g.lw0.saturating_sub(k[j]), g.lh0.saturating_sub(k[j]));
+        let (x0, wx, sx) = axis::<RS>(s[j], lw);
+        let (y0, wy, sy) = axis::<RT>(t[j], lh);
+        idx[j] = slot(g.chain, k[j]) + (y0 << lw) + x0;
+        (same_x[j], same_y[j]) = (sx, sy);
         (fx[j], fy[j]) = (wx, wy);
     }
     // The gather: the only scalar pass.
-    let mut q = [[[0u32; 2]; G]; 2];
-    // The level's pairs, by index from the base (a missing one has none).
-    let pairs = |l: u32| -> &[TexelPair] { levels.get(l.wrapping_sub(g.base) as usize).map_or(&[], |p| p) };
-    if level.iter().all(|&l| l == level[0]) {
-        gather(pairs(level[0]), &idx, &mut q);
-    } else {
-        // Fragments on other levels than their neighbours' (λ changes
-        // slowly, but the levels of a group often differ on small
-        // triangles), lane by lane.
+    let mask = chain.len() - 1;
+    let chain = &chain[..=mask];
+    let mut q = [[0u32; 4]; G];
+    for j in 0..G {
+        q[j] = chain[idx[j] as usize & mask];
+    }
+    // The four texels apart: (x0, y0), (x1, y0), (x0, y1), (x1, y1).
+    let mut tx = [[0u32; G]; 4];
+    for j in 0..G {
+        for c in 0..4 {
+            tx[c][j] = q[j][c];
+        }
+    }
+    if !RS {
         for j in 0..G {
-            let tex = pairs(level[j]);
-            if tex.len().is_power_of_two() {
-                let mask = tex.len() - 1;
-                let tex = &tex[..=mask];
-                for k in 0..2 {
-                    q[k][j] = tex[idx[k][j] as usize & mask];
-                }
+            if same_x[j] {
+                (tx[1][j], tx[3][j]) = (tx[0][j], tx[2][j]);
             }
         }
     }
-    // black_box: the pairs then go through memory and come apart in vector
-    // shuffles; without it LLVM kept them in scalar registers and inserted
-    // the halves one by one (~50 instructions more a group).
-    let q = std::hint::black_box(q);
-    // The four texels apart: row 0's (x0, x1), row 1's.
-    let mut tx = [[0u32; G]; 4];
-    for j in 0..G {
-        [tx[0][j], tx[1][j]] = q[0][j];
-        [tx[2][j], tx[3][j]] = q[1][j];
-    }
-    if !RS {
-        // REPEAT's pairs are (x0, x1) as stored.
+    if !RT {
         for j in 0..G {
-            if same[j] {
-                (tx[1][j], tx[3][j]) = (tx[0][j], tx[2][j]);
+            if same_y[j] {
+                (tx[2][j], tx[3][j]) = (tx[0][j], tx[1][j]);
             }
         }
     }
@@ -286,65 +281,76 @@ pub enum SpanOut<'a> {
     Env { rgb: RgbOp, alpha: AlphaOp, cc: [f32; 4], color: &'a mut [[f32; N]; 4] },
 }
 
-/// The filtered texels of the first `len` fragments of a span: with `lambda`
-/// (per fragment, after bias and clamps) the levels it selects, lerped by
-/// the 8-bit weight; without, the base level alone. Only when
+/// The filtered texels of the first `len` fragments of a span: with
+/// `levels` (per quad) the levels they select, lerped by the 8-bit weight;
+/// without, the base level alone. Only when
 /// [`Sampler::bilinear_levels_apply`].
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<QuadLambdas>, out: SpanOut) {
+pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, levels: Option<QuadLevels>, out: SpanOut) {
     // The output and the common environments are type parameters of the
-    // loop (a closure each), so the group loop has no dispatch: with the
-    // modes read in it, the compiler kept a jump table per channel and
-    // speculated DECAL's 1 − alpha (~60 instructions a group).
+    // loop (a closure each, inlined), so the group loop has no dispatch:
+    // with the modes read in it, the compiler kept a jump table per channel
+    // and speculated DECAL's 1 − alpha (~60 instructions a group).
     use {AlphaOp as A, RgbOp as C};
-    let fixed = |rgb, alpha, cc: &[f32; 4], color: &mut [[f32; N]; 4], k, tex: &[[f32; G]; 4]| env::fixed_group(rgb, alpha, cc, color, k, tex);
+    let fixed = env::fixed_group;
     match out {
-        SpanOut::Texels(texels) => wraps(sampler, s, t, len, lambda, |k, tex| {
-            for (plane, v) in texels.iter_mut().zip(tex) {
-                plane.as_chunks_mut::<G>().0[k] = *v;
-            }
-        }),
+        SpanOut::Texels(texels) => wraps(
+            sampler,
+            s,
+            t,
+            len,
+            levels,
+            #[inline(always)]
+            |k, tex| {
+                for (plane, v) in texels.iter_mut().zip(tex) {
+                    plane.as_chunks_mut::<G>().0[k] = *v;
+                }
+            },
+        ),
         SpanOut::Env { rgb, alpha, cc, color } => match (rgb, alpha) {
-            (C::Modulate, A::Modulate) => wraps(sampler, s, t, len, lambda, |k, tex| fixed(C::Modulate, A::Modulate, &cc, color, k, tex)),
-            (C::Modulate, A::Keep) => wraps(sampler, s, t, len, lambda, |k, tex| fixed(C::Modulate, A::Keep, &cc, color, k, tex)),
-            _ => wraps(sampler, s, t, len, lambda, |k, tex| fixed(rgb, alpha, &cc, color, k, tex)),
+            (C::Modulate, A::Modulate) => wraps(sampler, s, t, len, levels, #[inline(always)] |k, tex| fixed(C::Modulate, A::Modulate, &cc, color, k, tex)),
+            (C::Modulate, A::Keep) => wraps(sampler, s, t, len, levels, #[inline(always)] |k, tex| fixed(C::Modulate, A::Keep, &cc, color, k, tex)),
+            _ => wraps(sampler, s, t, len, levels, #[inline(always)] |k, tex| fixed(rgb, alpha, &cc, color, k, tex)),
         },
     }
 }
 
 /// [`span`] for the sampler's pair of wraps.
 #[inline(always)]
-fn wraps(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<QuadLambdas>, out: impl FnMut(usize, &[[f32; G]; 4])) {
+fn wraps(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, levels: Option<QuadLevels>, out: impl FnMut(usize, &[[f32; G]; 4])) {
     let wrap = sampler.params.wrap;
     match (wrap[0] == Wrap::Repeat, wrap[1] == Wrap::Repeat) {
-        (true, true) => span::<true, true>(sampler, s, t, len, lambda, out),
-        (true, false) => span::<true, false>(sampler, s, t, len, lambda, out),
-        (false, true) => span::<false, true>(sampler, s, t, len, lambda, out),
-        (false, false) => span::<false, false>(sampler, s, t, len, lambda, out),
+        (true, true) => span::<true, true>(sampler, s, t, len, levels, out),
+        (true, false) => span::<true, false>(sampler, s, t, len, levels, out),
+        (false, true) => span::<false, true>(sampler, s, t, len, levels, out),
+        (false, false) => span::<false, false>(sampler, s, t, len, levels, out),
     }
 }
 
 /// [`bilinear_span`] for one pair of wraps (REPEAT or CLAMP_TO_EDGE on s,
 /// t): group k's texels (R, G, B, A arrays) go to `out(k, texels)`.
 #[inline(always)]
-fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, lambda: Option<QuadLambdas>, mut out: impl FnMut(usize, &[[f32; G]; 4])) {
+fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, levels: Option<QuadLevels>, mut out: impl FnMut(usize, &[[f32; G]; 4])) {
     let groups = len.div_ceil(G).min(N / G);
-    let (lambda, mip) = match lambda {
-        Some(l) => (l, sampler.params.mip),
-        None => (QuadLambdas { quad: &[0.0; QUADS_MAX], phase: 0 }, MipFilter::None),
-    };
+    let chain = sampler.level_quads();
+    if !chain.len().is_power_of_two() || chain.len() > u32::MAX as usize {
+        return;
+    }
     let [w0, h0, _] = sampler.base_level().size();
-    let tables = sampler.level_pairs();
-    let g = Geometry { base: sampler.params.base_level as u32, lw0: w0.trailing_zeros(), lh0: h0.trailing_zeros() };
+    let g = Geometry { lw0: w0.trailing_zeros(), lh0: h0.trailing_zeros(), chain: chain.len() as u32 };
     const INV: f32 = 1.0 / 255.0;
     for k in 0..groups {
         let r = k * G..k * G + G;
         let group = |a: &[f32; N]| -> [f32; G] { a[r.clone()].try_into().expect("a group") };
         let (sg, tg) = (&group(s), &group(t));
-        let [first, second, weight] = levels(&sampler.params, mip, &lambda.group(k));
-        let (mut even, mut odd) = filter_group::<RS, RT>(tables, g, sg, tg, &first);
+        let packed = levels.map_or([0; G], |l| l.group(k));
+        let (mut first, mut second, mut weight) = ([0u32; G], [0u32; G], [0u32; G]);
+        for j in 0..G {
+            (first[j], second[j], weight[j]) = (packed[j] & 0xff, (packed[j] >> 8) & 0xff, packed[j] >> 16);
+        }
+        let (mut even, mut odd) = filter_group::<RS, RT>(chain, g, sg, tg, &first);
         if first != second {
-            let (e2, o2) = filter_group::<RS, RT>(tables, g, sg, tg, &second);
+            let (e2, o2) = filter_group::<RS, RT>(chain, g, sg, tg, &second);
             for j in 0..G {
                 even[j] = lerp_pair(even[j], e2[j], weight[j]);
                 odd[j] = lerp_pair(odd[j], o2[j], weight[j]);
@@ -407,37 +413,46 @@ mod tests {
     }
 
     #[test]
-    fn pairs_hold_each_texel_and_its_right_neighbour() {
-        // 4 × 2 inner texels inside a border of 1 (stored 6 × 4).
+    fn quads_hold_each_footprint_level_after_level() {
+        // 4 × 2 inner texels inside a border of 1 (stored 6 × 4), then 2 × 1 and 1 × 1.
         let stored: Vec<[u8; 4]> = (0..24u8).map(|i| [i, 100 + i, 0, 255]).collect();
         let packed = |i: usize| u32::from_le_bytes(stored[i]);
-        let pairs = texel_pairs(&stored, 6, 1, 4, 2);
-        assert_eq!(pairs.len(), 8);
+        let at = |x: usize, y: usize| packed((y % 2 + 1) * 6 + x % 4 + 1);
+        let base = crate::texture::sample::Level::new(&TexImage::new(6, 4, 1, 1, 0, BaseFormat::Rgba, stored.clone()), 2).unwrap();
+        let one = crate::texture::sample::Level::new(&image(2, 1, vec![[1, 0, 0, 0], [2, 0, 0, 0]]), 2).unwrap();
+        let two = crate::texture::sample::Level::new(&image(1, 1, vec![[3, 0, 0, 0]]), 2).unwrap();
+        let chain = quad_chain(&[&base, &one, &two]);
+        assert_eq!(chain.len(), 16);
         for y in 0..2 {
             for x in 0..4 {
-                assert_eq!(pairs[y * 4 + x], [packed((y + 1) * 6 + x + 1), packed((y + 1) * 6 + (x + 1) % 4 + 1)]);
+                assert_eq!(chain[y * 4 + x], [at(x, y), at(x + 1, y), at(x, y + 1), at(x + 1, y + 1)]);
             }
         }
-        // Texels that are not there read as zeros.
-        assert_eq!(texel_pairs(&stored[..10], 6, 1, 4, 2), vec![[0; 2]; 8]);
+        assert_eq!((slot(16, 1), slot(16, 2)), (8, 12));
+        assert_eq!(chain[8..10], [[1, 2, 1, 2], [2, 1, 2, 1]]);
+        assert_eq!(chain[12], [3; 4]);
+        assert!(chain[10..12].iter().chain(&chain[13..]).all(|q| *q == [0; 4]));
     }
 
     #[test]
-    fn changed_texels_get_new_pairs_and_old_levels_keep_theirs() {
-        let mut img = image(2, 2, vec![[1, 0, 0, 0], [2, 0, 0, 0], [3, 0, 0, 0], [4, 0, 0, 0]]);
-        let before = crate::texture::sample::Level::new(&img, 2).unwrap();
-        assert_eq!(before.pairs()[0], [1, 2]);
-        img.texels_mut()[1] = [9, 0, 0, 0];
-        let after = crate::texture::sample::Level::new(&img, 2).unwrap();
-        assert_eq!(after.pairs()[0], [1, 9]);
-        assert_eq!(before.pairs()[0], [1, 2]);
-        // A level made before the change but asked for its pairs only after
-        // it still pairs the texels it holds.
-        let mut img = image(2, 1, vec![[5, 0, 0, 0], [6, 0, 0, 0]]);
-        let early = crate::texture::sample::Level::new(&img, 2).unwrap();
-        img.texels_mut()[0] = [7, 0, 0, 0];
-        assert_eq!(early.pairs()[0], [5, 6]);
-        assert_eq!(crate::texture::sample::Level::new(&img, 2).unwrap().pairs()[0], [7, 6]);
+    fn changed_levels_get_a_new_chain_and_old_samplers_keep_theirs() {
+        let level = |w: usize, h: usize, v: u8| Some(image(w, h, vec![[v, 0, 0, 0]; w * h]));
+        let mut faces = vec![vec![level(2, 2, 1), level(1, 1, 2)]];
+        let params = SamplerParams { min: Filter::Linear, mag: Filter::Linear, mip: MipFilter::Linear, ..SamplerParams::default() };
+        let old = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
+        let again = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
+        assert_eq!(old.level_quads()[4], [2; 4]);
+        // The same levels: the base image's chain, not a new one.
+        assert!(std::ptr::eq(old.level_quads(), again.level_quads()));
+        faces[0][1].as_mut().unwrap().texels_mut()[0] = [9, 0, 0, 0];
+        let new = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
+        assert_eq!(new.level_quads()[4], [9; 4]);
+        assert_eq!(old.level_quads()[4], [2; 4]);
+        // The base level changed in place (nothing else holds its texels).
+        drop((old, again, new));
+        faces[0][0].as_mut().unwrap().texels_mut()[3] = [7, 0, 0, 0];
+        let last = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
+        assert_eq!(last.level_quads()[0], [1, 1, 1, 7]);
     }
 
     #[test]
@@ -512,7 +527,9 @@ mod tests {
                                 };
                             }
                             let mut out = [[0.0f32; N]; 4];
-                            bilinear_span(&sampler, &s, &t, len, Some(QuadLambdas { quad: &lambda, phase }), SpanOut::Texels(&mut out));
+                            let mut packed = [0u32; QUADS_MAX];
+                            packed_levels(p, &lambda, &mut packed);
+                            bilinear_span(&sampler, &s, &t, len, Some(QuadLevels { quad: &packed, phase }), SpanOut::Texels(&mut out));
                             let mut two = false;
                             for i in 0..len {
                                 let choice = choose_levels(p, lambda[(i + phase) >> 1]);

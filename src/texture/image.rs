@@ -11,7 +11,7 @@
 
 use crate::consts::*;
 use crate::error::{GlError, GlResult};
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex, Weak};
 
 /// The base internal format: which components a texture has (GL 2.1 table 3.15);
 /// the texture environment's functions depend on it.
@@ -285,60 +285,84 @@ pub struct TexImage {
     /// stored components ([`InternalFormat::stored`]), so glGetTexImage
     /// returns them whole. Empty otherwise: the bytes then determine them.
     pub wide: Vec<[u16; 4]>,
-    /// The texels in horizontal pairs for the bilinear span path, made on
-    /// its first use (see [`TexelPairs`]).
-    pub pairs: TexelPairs,
+    /// The mipmap chain of 2×2 texel quads the bilinear span path reads,
+    /// with this image as its base level (see [`QuadChains`]).
+    pub quads: QuadChains,
 }
 
-/// An image's texels as horizontal pairs, for `texture::bilinear`: entry
-/// y·w + x (inner w × h image, no border) holds texel (x, y) in its low 32
-/// bits and texel ((x + 1) mod w, y) in its high ones ([`TexelPair`]), so one load fetches
-/// a row of a bilinear footprint. Made by the first sampler that needs it
-/// and shared with the image's clones and the levels made from it; a
-/// change to the texels detaches it ([`TexImage::texels_mut`]). Derived
-/// data: any two compare equal.
+/// Four texels a bilinear footprint reads, packed RGBA8 (little-endian):
+/// (x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1), the neighbours wrapped
+/// (mod w, mod h): one load fetches a fragment's footprint.
+pub type TexelQuad = [u32; 4];
+
+/// The last quad chain made with this image as base level
+/// (`texture::bilinear::quad_chain`: all the levels a draw samples in one
+/// table), with the levels it was made from. Shared with the image's
+/// clones and the levels made from it; a change to the texels detaches it
+/// ([`TexImage::texels_mut`]). Derived data: any two compare equal.
 #[derive(Clone, Default)]
-pub struct TexelPairs(Arc<OnceLock<Arc<[TexelPair]>>>);
+pub struct QuadChains(Arc<Mutex<Option<QuadChain>>>);
 
-/// Texel (x, y) and texel ((x + 1) mod w, y), packed RGBA8 (little-endian).
-pub type TexelPair = [u32; 2];
+/// A chain and the level texels it was made from (weak: a chain does not
+/// keep old texels alive; a changed level has a new allocation, see
+/// [`QuadChains::get_or_make`]).
+struct QuadChain {
+    from: Vec<(Weak<Vec<[u8; 4]>>, LevelShape)>,
+    table: Arc<[TexelQuad]>,
+}
 
-impl TexelPairs {
-    /// The pairs, made by `make` if nobody made them yet.
-    #[inline]
-    pub fn get_or_init(&self, make: impl FnOnce() -> Vec<TexelPair>) -> Arc<[TexelPair]> {
-        self.0.get_or_init(|| make().into()).clone()
+/// How a level's texels are laid out: inner width and height, stored
+/// row length, border.
+pub type LevelShape = [usize; 4];
+
+impl QuadChains {
+    /// The chain of the levels `from` (their texels and a shape each),
+    /// made by `make` unless the last one made came from the same ones.
+    /// Texels change only through `Arc::make_mut`, which moves them to a
+    /// new allocation while a weak reference is held, so a level whose
+    /// allocation is the same still holds the same texels.
+    pub fn get_or_make(&self, from: &[(&Arc<Vec<[u8; 4]>>, LevelShape)], make: impl FnOnce() -> Vec<TexelQuad>) -> Arc<[TexelQuad]> {
+        let mut cell = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        let same = |c: &QuadChain| {
+            c.from.len() == from.len() && c.from.iter().zip(from).all(|((w, shape), (a, s))| shape == s && std::ptr::eq(w.as_ptr(), Arc::as_ptr(a)))
+        };
+        match cell.as_ref() {
+            Some(c) if same(c) => c.table.clone(),
+            _ => {
+                let table: Arc<[TexelQuad]> = make().into();
+                *cell = Some(QuadChain { from: from.iter().map(|(a, s)| (Arc::downgrade(a), *s)).collect(), table: table.clone() });
+                table
+            }
+        }
     }
 
-    /// Forgets the pairs before the texels change: emptied in place when
-    /// nothing else holds them, else replaced (a level of a waiting draw
-    /// keeps the old ones, which match the texels it keeps).
+    /// Forgets the chain before the texels change: emptied in place when
+    /// nothing else holds it, else replaced (a level of a waiting draw
+    /// keeps the old one).
     fn detach(&mut self) {
         match Arc::get_mut(&mut self.0) {
-            Some(cell) => {
-                cell.take();
-            }
-            None => *self = TexelPairs::default(),
+            Some(cell) => *cell.get_mut().unwrap_or_else(|e| e.into_inner()) = None,
+            None => *self = QuadChains::default(),
         }
     }
 }
 
-impl PartialEq for TexelPairs {
-    fn eq(&self, _: &TexelPairs) -> bool {
+impl PartialEq for QuadChains {
+    fn eq(&self, _: &QuadChains) -> bool {
         true
     }
 }
 
-impl std::fmt::Debug for TexelPairs {
+impl std::fmt::Debug for QuadChains {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(if self.0.get().is_some() { "TexelPairs(made)" } else { "TexelPairs(none)" })
+        f.write_str("QuadChains")
     }
 }
 
 impl TexImage {
     pub fn new(width: usize, height: usize, depth: usize, border: usize, internal_format: u32, base: BaseFormat, texels: Vec<[u8; 4]>) -> Self {
         debug_assert_eq!(texels.len(), width * height * depth);
-        Self { width, height, depth, border, internal_format, base, texels: Arc::new(texels), wide: Vec::new(), pairs: TexelPairs::default() }
+        Self { width, height, depth, border, internal_format, base, texels: Arc::new(texels), wide: Vec::new(), quads: QuadChains::default() }
     }
 
     /// An image of `format` with every texel the stored form of `fill`.
@@ -355,7 +379,7 @@ impl TexImage {
             base: format.base,
             texels: Arc::new(vec![format.widen(stored); n]),
             wide,
-            pairs: TexelPairs::default(),
+            quads: QuadChains::default(),
         }
     }
 
@@ -367,7 +391,7 @@ impl TexImage {
     /// The texels, to change them: copied first if a waiting draw shares them.
     #[inline]
     pub fn texels_mut(&mut self) -> &mut Vec<[u8; 4]> {
-        self.pairs.detach();
+        self.quads.detach();
         Arc::make_mut(&mut self.texels)
     }
 

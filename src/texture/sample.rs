@@ -125,8 +125,8 @@ pub struct Level {
     /// Stored row and slice lengths in texels.
     row: usize,
     slice: usize,
-    /// The image's texel pairs (2D levels, the bilinear span path).
-    pairs: crate::texture::image::TexelPairs,
+    /// The image's quad chains (2D base levels, the bilinear span path).
+    quads: crate::texture::image::QuadChains,
 }
 
 /// Levels are equal when they read the same stored texels (the same
@@ -153,7 +153,7 @@ impl Level {
         if image.texels.len() < image.width * image.height * image.depth || image.width == 0 {
             return None;
         }
-        Some(Level { texels: image.texels.clone(), size, border, row: image.width, slice: image.width * image.height, pairs: image.pairs.clone() })
+        Some(Level { texels: image.texels.clone(), size, border, row: image.width, slice: image.width * image.height, quads: image.quads.clone() })
     }
 
     pub fn size(&self) -> [i32; 3] {
@@ -172,11 +172,12 @@ impl Level {
         (&self.texels, self.row, self.border[0])
     }
 
-    /// The inner image of a 2D level as horizontal texel pairs
-    /// ([`crate::texture::image::TexelPairs`]), made on the first call.
-    #[inline]
-    pub fn pairs(&self) -> std::sync::Arc<[crate::texture::image::TexelPair]> {
-        self.pairs.get_or_init(|| bilinear::texel_pairs(&self.texels, self.row, self.border[0] as usize, self.size[0] as usize, self.size[1] as usize))
+    /// The inner image's texel (x, y) of a 2D level, packed RGBA8; zero
+    /// for one not stored (never for a complete texture).
+    #[inline(always)]
+    pub(crate) fn packed(&self, x: usize, y: usize) -> u32 {
+        let idx = (y + self.border[1] as usize) * self.row + x + self.border[0] as usize;
+        u32::from_le_bytes(self.texels.get(idx).copied().unwrap_or([0; 4]))
     }
 
     /// The texel at (i, j, k) of the inner image, indices in [−border, size + border).
@@ -589,18 +590,18 @@ pub struct Sampler {
     pub base_size: [f32; 3],
     /// llvmpipe's 8-bit filtering applies (REPEAT / CLAMP_TO_EDGE on every axis).
     pub fixed_point: bool,
-    /// The texel pairs of the levels the bilinear span path reads, made
-    /// on its first span ([`Sampler::level_pairs`]).
-    pairs: LevelPairs,
+    /// The quad chain of the levels the bilinear span path reads, found
+    /// or made on its first span ([`Sampler::level_quads`]).
+    quads: LevelQuads,
 }
 
-/// [`Sampler::level_pairs`]' table: derived from the levels, so any two
+/// [`Sampler::level_quads`]' table: derived from the levels, so any two
 /// compare equal.
 #[derive(Clone, Debug, Default)]
-struct LevelPairs(std::sync::OnceLock<Vec<std::sync::Arc<[crate::texture::image::TexelPair]>>>);
+struct LevelQuads(std::sync::OnceLock<std::sync::Arc<[crate::texture::image::TexelQuad]>>);
 
-impl PartialEq for LevelPairs {
-    fn eq(&self, _: &LevelPairs) -> bool {
+impl PartialEq for LevelQuads {
+    fn eq(&self, _: &LevelQuads) -> bool {
         true
     }
 }
@@ -631,7 +632,7 @@ impl Sampler {
             dims,
             base_size: [size[0] as f32, size[1] as f32, size[2] as f32],
             fixed_point,
-            pairs: LevelPairs::default(),
+            quads: LevelQuads::default(),
         })
     }
 
@@ -663,15 +664,17 @@ impl Sampler {
         bilinear::bilinear_span(self, s, t, len, None, bilinear::SpanOut::Texels(out));
     }
 
-    /// The texel pairs ([`Level::pairs`]) of the levels from the base to q
-    /// (the base alone without mipmaps), entry k for level base + k; a
-    /// missing level has none. Made by the first span that asks, for all
-    /// the spans of the draw.
-    pub(crate) fn level_pairs(&self) -> &[std::sync::Arc<[crate::texture::image::TexelPair]>] {
-        self.pairs.0.get_or_init(|| {
+    /// The quad chain ([`bilinear::quad_chain`]) of the levels from the
+    /// base to q (the base alone without mipmaps): found on the base
+    /// image if it was made from the same levels, else made there. Asked
+    /// once per draw, by its first span.
+    pub(crate) fn level_quads(&self) -> &[crate::texture::image::TexelQuad] {
+        self.quads.0.get_or_init(|| {
             let p = &self.params;
             let last = if p.mip == MipFilter::None { p.base_level } else { p.max_level };
-            (p.base_level..=last).map(|l| self.level(0, l).map_or_else(|| std::sync::Arc::from([]), |lv| lv.pairs())).collect()
+            let levels: Vec<&Level> = (p.base_level..=last).filter_map(|l| self.level(0, l)).collect();
+            let from: Vec<_> = levels.iter().map(|lv| (&lv.texels, [lv.size[0] as usize, lv.size[1] as usize, lv.row, lv.border[0] as usize])).collect();
+            self.base_level().quads.get_or_make(&from, || bilinear::quad_chain(&levels))
         })
     }
 

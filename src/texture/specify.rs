@@ -191,7 +191,7 @@ impl Context {
             self.flush_vertices();
             let image = (fits && inner_texels <= MAX_TEXELS).then(|| {
                 let (internal_format, base, border) = (internal.reported(), internal.base, a.border as usize);
-                TexImage { width: w, height: h, depth: d, border, internal_format, base, texels: Default::default(), wide: Vec::new(), pairs: Default::default() }
+                TexImage { width: w, height: h, depth: d, border, internal_format, base, texels: Default::default(), wide: Vec::new(), quads: Default::default() }
             });
             self.set_proxy_level(target.target, a.level as usize, image);
             return Ok(());

@@ -296,13 +296,13 @@ impl Texturing {
             if let (EnvOp::Fixed { rgb, alpha, color }, Some(path)) = (stage.env, stage.span_path) {
                 // One unit on a span path, a fixed mode: the environment
                 // applied group by group as the texels are filtered.
-                let mut buf = [0.0f32; QUADS_MAX];
-                let lambda = stage.span_lambda(span, path, &mut buf);
+                let mut buf = [0u32; QUADS_MAX];
+                let levels = stage.span_levels(span, path, &mut buf);
                 let base = attr::TEX + 4 * stage.unit;
                 let (head, coords) = span.attrs.split_at_mut(base);
                 let colour = head[attr::COLOR..].first_chunk_mut::<4>().expect("four colour attributes");
                 let out = bilinear::SpanOut::Env { rgb, alpha, cc: color, color: colour };
-                return bilinear::bilinear_span(&stage.sampler, &coords[0], &coords[1], len, lambda, out);
+                return bilinear::bilinear_span(&stage.sampler, &coords[0], &coords[1], len, levels, out);
             }
             if let EnvOp::Fixed { rgb, alpha, color } = stage.env {
                 // One unit, a fixed mode: channel by channel over the span.
@@ -460,14 +460,14 @@ impl UnitStage {
         sample::adjust_lod(&s.params, sample::lod_from_rho2(rho2, exact))
     }
 
-    /// λ of the span's 2×2 quads for `path` (none for the base level
-    /// alone), in `buf`.
-    fn span_lambda<'a>(&self, span: &Span, path: SpanPath, buf: &'a mut [f32; QUADS_MAX]) -> Option<bilinear::QuadLambdas<'a>> {
+    /// The levels of the span's 2×2 quads for `path` (none for the base
+    /// level alone), in `buf`.
+    fn span_levels<'a>(&self, span: &Span, path: SpanPath, buf: &'a mut [u32; QUADS_MAX]) -> Option<bilinear::QuadLevels<'a>> {
         let SpanPath::Levels { exact } = path else { return None };
         let first_quad = span.x >> 1;
         let quads = ((span.x + span.len.max(1) - 1) >> 1) - first_quad + 1;
-        span_quad_lods_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, buf);
-        Some(bilinear::QuadLambdas { quad: buf, phase: span.x & 1 })
+        span_quad_levels_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, buf);
+        Some(bilinear::QuadLevels { quad: buf, phase: span.x & 1 })
     }
 
     /// The filtered texels of the span's fragments.
@@ -476,9 +476,9 @@ impl UnitStage {
         let base = attr::TEX + 4 * self.unit;
         let len = span.len;
         if let Some(path) = self.span_path {
-            let mut buf = [0.0f32; QUADS_MAX];
-            let lambda = self.span_lambda(span, path, &mut buf);
-            return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, lambda, bilinear::SpanOut::Texels(out));
+            let mut buf = [0u32; QUADS_MAX];
+            let levels = self.span_levels(span, path, &mut buf);
+            return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, levels, bilinear::SpanOut::Texels(out));
         }
         let mut choice = LevelChoice::Magnify;
         let mut quad = usize::MAX;
@@ -511,8 +511,8 @@ impl UnitStage {
 /// in passes over the quads so the f64 plane evaluations vectorize (AVX2
 /// too); the same numbers. The two log2s take separate loops (in one, the
 /// libm call ran for every quad whichever was asked for).
-#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [f32; QUADS_MAX]) {
+#[inline(always)]
+fn quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [f32; QUADS_MAX]) {
     const Q: usize = QUADS_MAX;
     let n = quads.min(Q);
     if !planes.valid {
@@ -574,6 +574,14 @@ fn span_quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, q
     out[..n].copy_from_slice(&lod[..n]);
 }
 
+/// The levels ([`bilinear::packed_levels`]) of [`quad_lods_2d`]'s λ.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn span_quad_levels_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [u32; QUADS_MAX]) {
+    let mut lambda = [0.0f32; QUADS_MAX];
+    quad_lods_2d(stage, planes, first_quad, quads, y, exact, &mut lambda);
+    bilinear::packed_levels(&stage.sampler.params, &lambda, out);
+}
+
 /// The texture and the state of unit `u`, for tests and queries.
 pub fn is_unit_textured(state: &TextureState, u: usize) -> bool {
     enabled_units(state).any(|(unit, ..)| unit == u)
@@ -611,7 +619,7 @@ mod tests {
             let (x, y) = (k as usize % 37, k as usize % 23);
             for exact in [true, false] {
                 let mut lambdas = [0.0f32; QUADS_MAX];
-                span_quad_lods_2d(&stage, &planes, x >> 1, 3, y, exact, &mut lambdas);
+                quad_lods_2d(&stage, &planes, x >> 1, 3, y, exact, &mut lambdas);
                 for (q, lambda) in lambdas.iter().take(3).enumerate() {
                     assert_eq!(lambda.to_bits(), stage.quad_lod(&planes, x + 2 * q, y, exact).to_bits());
                 }
@@ -638,7 +646,7 @@ mod tests {
         planes.valid = false;
         assert_eq!(stage.quad_lod(&planes, 5, 7, true), 0.0);
         let mut lambdas = [1.0f32; QUADS_MAX];
-        span_quad_lods_2d(&stage, &planes, 2, 2, 7, true, &mut lambdas);
+        quad_lods_2d(&stage, &planes, 2, 2, 7, true, &mut lambdas);
         assert_eq!(lambdas[..2], [0.0; 2]);
     }
 }
