@@ -23,6 +23,13 @@
 //! 2.94 G instructions with libm's `floorf` and a per-fragment loop, 1.21 G
 //! now, of which texturing is 0.23 G; the untextured `overdraw_smooth.c`
 //! takes 0.69 G.
+//!
+//! For `bilinear`'s span path over levels, λ becomes the quads' levels
+//! (`bilinear::packed_levels`) in aligned groups of 8 quads, kept in the
+//! span's planes ([`KeptLevels`]) for the other row of the quad row, which
+//! has the same quads: textured_trilinear's λ went from 48 M to 41 M
+//! instructions, textured_lit_mipmap's from 29 M to 27 M (their spans
+//! are short: most of it is the cost of a span, not of its quads).
 
 use glam::Vec4;
 
@@ -52,12 +59,16 @@ pub struct TexPlanes {
     /// vary along the major axis only, (Δmajor / length)², which turns the
     /// difference per major-axis pixel into the spec's derivative along the line.
     pub rho2_scale: f32,
+    /// Counts the planes set (the tag of [`KeptLevels`]' entries).
+    generation: u64,
+    /// The levels of the quads of the last spans.
+    kept: KeptLevels,
 }
 
 impl Default for TexPlanes {
     fn default() -> Self {
         let zero = Plane { c: 0.0, dx: 0.0, dy: 0.0 };
-        Self { valid: false, inv_w: zero, coords: [zero; 4 * MAX_TEXTURE_UNITS], rho2_scale: 1.0 }
+        Self { valid: false, inv_w: zero, coords: [zero; 4 * MAX_TEXTURE_UNITS], rho2_scale: 1.0, generation: 1, kept: KeptLevels::EMPTY }
     }
 }
 
@@ -69,6 +80,7 @@ impl TexPlanes {
         self.inv_w = *inv_w;
         self.coords.copy_from_slice(&planes[attr::TEX..attr::TEX + 4 * MAX_TEXTURE_UNITS]);
         self.rho2_scale = 1.0;
+        self.next_generation();
     }
 
     /// A segment's planes: `coords(i)` is texture component `i`'s, and ρ² is
@@ -79,6 +91,17 @@ impl TexPlanes {
         self.inv_w = inv_w;
         self.coords = std::array::from_fn(coords);
         self.rho2_scale = rho2_scale;
+        self.next_generation();
+    }
+
+    /// New planes: the kept levels are someone else's.
+    #[inline]
+    fn next_generation(&mut self) {
+        self.generation += 1;
+        if self.generation >= 1 << 35 {
+            self.generation = 1;
+            self.kept.tags = [0; KEPT_GROUPS];
+        }
     }
 
     /// λ before bias and clamps when there are no planes: ρ = 1.
@@ -296,8 +319,8 @@ impl Texturing {
             if let (EnvOp::Fixed { rgb, alpha, color }, Some(path)) = (stage.env, stage.span_path) {
                 // One unit on a span path, a fixed mode: the environment
                 // applied group by group as the texels are filtered.
-                let mut buf = [0u32; QUADS_MAX];
-                let levels = stage.span_levels(span, path, &mut buf);
+                let mut buf = [[0u32; LANES]; ROW_GROUPS + 1];
+                let levels = stage.span_levels(&mut span.tex_planes, (span.x, span.y, span.len), path, &mut buf);
                 let base = attr::TEX + 4 * stage.unit;
                 let (head, coords) = span.attrs.split_at_mut(base);
                 let colour = head[attr::COLOR..].first_chunk_mut::<4>().expect("four colour attributes");
@@ -460,24 +483,47 @@ impl UnitStage {
         sample::adjust_lod(&s.params, sample::lod_from_rho2(rho2, exact))
     }
 
-    /// The levels of the span's 2×2 quads for `path` (none for the base
-    /// level alone), in `buf`.
-    fn span_levels<'a>(&self, span: &Span, path: SpanPath, buf: &'a mut [u32; QUADS_MAX]) -> Option<bilinear::QuadLevels<'a>> {
+    /// The levels of the 2×2 quads of the span at (x, y) of `len`
+    /// fragments for `path` (none for the base level alone): those of its
+    /// groups of quads that the spans before left in `planes`
+    /// ([`KeptLevels`]), the others made and kept; read where they are
+    /// kept, or copied into `buf` when they wrap around.
+    fn span_levels<'a>(&self, planes: &'a mut TexPlanes, (x, y, len): (usize, usize, usize), path: SpanPath, buf: &'a mut LevelBuf) -> Option<bilinear::QuadLevels<'a>> {
         let SpanPath::Levels { exact } = path else { return None };
-        let first_quad = span.x >> 1;
-        let quads = ((span.x + span.len.max(1) - 1) >> 1) - first_quad + 1;
-        span_quad_levels_2d(self, &span.tex_planes, first_quad, quads, span.y, exact, buf);
-        Some(bilinear::QuadLevels { quad: buf, phase: span.x & 1 })
+        let first_quad = x >> 1;
+        let quads = (((x + len.max(1) - 1) >> 1) - first_quad + 1).min(QUADS_MAX);
+        let phase = x & 1;
+        let (g0, g1) = (first_quad / LANES, (first_quad + quads - 1) / LANES);
+        if !planes.valid {
+            let lambda = [sample::adjust_lod(&self.sampler.params, TexPlanes::NO_PLANES_LOD); QUADS_MAX];
+            bilinear::packed_levels(&self.sampler.params, &lambda, buf.as_flattened_mut());
+            return Some(bilinear::QuadLevels { quad: span_quads(buf.as_flattened(), 0), phase });
+        }
+        let Some(tag) = KeptLevels::tag(planes.generation, y >> 1, self.unit) else {
+            make_levels(self, planes, (g0, g1), None, y, exact, buf);
+            return Some(bilinear::QuadLevels { quad: span_quads(buf.as_flattened(), first_quad % LANES), phase });
+        };
+        make_levels(self, planes, (g0, g1), Some(tag), y, exact, buf);
+        let s0 = g0 % KEPT_GROUPS;
+        if s0 + ROW_GROUPS <= KEPT_GROUPS {
+            // In order in the ring, and the next groups after them (read
+            // by lanes past the span's end) too.
+            return Some(bilinear::QuadLevels { quad: span_quads(planes.kept.levels.as_flattened(), s0 * LANES + first_quad % LANES), phase });
+        }
+        for (i, g) in (g0..=g1).enumerate() {
+            buf[i] = planes.kept.levels[g % KEPT_GROUPS];
+        }
+        Some(bilinear::QuadLevels { quad: span_quads(buf.as_flattened(), first_quad % LANES), phase })
     }
 
     /// The filtered texels of the span's fragments.
-    fn sample_span(&self, span: &Span, out: &mut SpanTexels) {
+    fn sample_span(&self, span: &mut Span, out: &mut SpanTexels) {
         let cube = self.sampler.target == TextureTarget::CubeMap;
         let base = attr::TEX + 4 * self.unit;
         let len = span.len;
         if let Some(path) = self.span_path {
-            let mut buf = [0u32; QUADS_MAX];
-            let levels = self.span_levels(span, path, &mut buf);
+            let mut buf = [[0u32; LANES]; ROW_GROUPS + 1];
+            let levels = self.span_levels(&mut span.tex_planes, (span.x, span.y, len), path, &mut buf);
             return bilinear::bilinear_span(&self.sampler, &span.attrs[base], &span.attrs[base + 1], len, levels, bilinear::SpanOut::Texels(out));
         }
         let mut choice = LevelChoice::Magnify;
@@ -505,33 +551,70 @@ impl UnitStage {
     }
 }
 
-/// [`UnitStage::quad_lod`] of a 2D texture with q = 1 for the quads
-/// `first_quad ..` (quad q holds pixels 2q and 2q + 1) on row `y`, into
-/// `out`: only s and t are evaluated at the corners (r and q do not enter ρ),
-/// in passes over the quads so the f64 plane evaluations vectorize (AVX2
-/// too); the same numbers. The two log2s take separate loops (in one, the
-/// libm call ran for every quad whichever was asked for).
-#[inline(always)]
-fn quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [f32; QUADS_MAX]) {
-    const Q: usize = QUADS_MAX;
-    let n = quads.min(Q);
-    if !planes.valid {
-        out[..n].fill(sample::adjust_lod(&stage.sampler.params, TexPlanes::NO_PLANES_LOD));
-        return;
+/// The most groups of [`LANES`] quads a span's quads (at most
+/// [`QUADS_MAX`]) fall in.
+const ROW_GROUPS: usize = (QUADS_MAX + LANES - 1).div_ceil(LANES);
+
+/// The [`QUADS_MAX`] levels of `levels` from `start`, which has them.
+#[inline]
+fn span_quads(levels: &[u32], start: usize) -> &[u32; QUADS_MAX] {
+    levels[start..].first_chunk().expect("a span's quads")
+}
+
+/// The most quads made at once: [`ROW_GROUPS`] groups.
+const ROW_QUADS: usize = ROW_GROUPS * LANES;
+
+/// Where a span's levels are copied when [`KeptLevels`] does not hold them
+/// in order: its groups, and one more (lanes past the span's end read it).
+type LevelBuf = [[u32; LANES]; ROW_GROUPS + 1];
+
+/// Groups of [`LANES`] quads [`KeptLevels`] holds: a row of 64·16 pixels.
+const KEPT_GROUPS: usize = 64;
+
+/// The levels of the quads of the last spans, by aligned group of
+/// [`LANES`] quads (quads 8g .. 8g + 8 of one quad row, in entry g mod
+/// [`KEPT_GROUPS`]): the spans of a triangle come row by row, and the two
+/// rows of a quad row have the same quads, so the second row's spans find
+/// their quads' levels here (the same numbers: the same planes, quads and
+/// unit). An entry's tag names its planes (a count [`TexPlanes::set`]
+/// advances), quad row and unit; 0 is no entry.
+#[derive(Copy, Clone, Debug)]
+pub struct KeptLevels {
+    tags: [u64; KEPT_GROUPS],
+    levels: [[u32; LANES]; KEPT_GROUPS],
+}
+
+impl KeptLevels {
+    const EMPTY: KeptLevels = KeptLevels { tags: [0; KEPT_GROUPS], levels: [[0; LANES]; KEPT_GROUPS] };
+
+    /// The tag of quad row `row`'s entries for `unit` under planes
+    /// `generation` (≥ 1, below 2³⁵), or none for rows past 2²⁴.
+    #[inline]
+    fn tag(generation: u64, row: usize, unit: usize) -> Option<u64> {
+        (row < 1 << 24).then_some(generation << 28 | (row as u64) << 4 | unit as u64)
     }
+}
+
+/// λ ([`UnitStage::quad_lod`]) of a 2D texture with q = 1 for the
+/// `groups` × [`LANES`] quads `first_quad ..` (quad q holds pixels 2q and
+/// 2q + 1) on row `y` (at most [`ROW_GROUPS`] groups; zeros after them),
+/// the planes valid: only s and t are evaluated at the corners (r and q do
+/// not enter ρ), in passes over the quads so the f64 plane evaluations
+/// vectorize (AVX2 too); the same numbers.
+#[inline(always)]
+fn quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, groups: usize, y: usize, exact: bool) -> [f32; ROW_QUADS] {
+    let n = groups.min(ROW_GROUPS) * LANES;
     let p = &planes.coords[4 * stage.unit..4 * stage.unit + 2];
     let qy = (y & !1) as f64;
     // Corners: top left (qx, qy + 1), top right (qx + 1, qy + 1), bottom left (qx, qy).
     let (upper, lower) = (qy + 1.0 + 0.5, qy + 0.5);
-    // Whole groups of LANES quads (no remainder loops), all three corners
-    // in one loop body.
-    const PADDED: usize = QUADS_MAX.div_ceil(LANES) * LANES;
     // Pixel x of quad q's left column: 2·(first_quad + q), an integer
-    // summed exactly in f64 (usize → f64 conversions do not vectorize).
-    const STEPS: [f64; PADDED] = {
-        let mut s = [0.0; PADDED];
+    // summed exactly in f64 (usize → f64 conversions do not vectorize). A
+    // static: a const array was copied to the stack on every call.
+    static STEPS: [f64; ROW_QUADS] = {
+        let mut s = [0.0; ROW_QUADS];
         let mut q = 0;
-        while q < PADDED {
+        while q < ROW_QUADS {
             s[q] = (2 * q) as f64;
             q += 1;
         }
@@ -543,43 +626,63 @@ fn quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads:
         let w = 1.0 / planes.inv_w.at(px, py);
         ((p[0].at(px, py) * w) as f32, (p[1].at(px, py) * w) as f32)
     };
-    let mut rho2 = [0.0f32; PADDED];
-    for group in rho2.as_chunks_mut::<LANES>().0.iter_mut().enumerate().take(n.div_ceil(LANES)) {
-        let (g, chunk) = group;
-        for (j, r) in chunk.iter_mut().enumerate() {
-            let x = left + STEPS[g * LANES + j];
-            let tl = at(x + 0.0 + 0.5, upper);
-            let tr = at(x + 1.0 + 0.5, upper);
-            let bl = at(x + 0.0 + 0.5, lower);
-            let (sx, tx) = ((tr.0 - tl.0) * size[0], (tr.1 - tl.1) * size[1]);
-            let (sy, ty) = ((bl.0 - tl.0) * size[0], (bl.1 - tl.1) * size[1]);
-            *r = (sx * sx + tx * tx).max(sy * sy + ty * ty) * planes.rho2_scale;
-        }
+    // All three corners in one loop body.
+    let mut rho2 = [0.0f32; ROW_QUADS];
+    for (r, &step) in rho2[..n].iter_mut().zip(&STEPS) {
+        let x = left + step;
+        let tl = at(x + 0.0 + 0.5, upper);
+        let tr = at(x + 1.0 + 0.5, upper);
+        let bl = at(x + 0.0 + 0.5, lower);
+        let (sx, tx) = ((tr.0 - tl.0) * size[0], (tr.1 - tl.1) * size[1]);
+        let (sy, ty) = ((bl.0 - tl.0) * size[0], (bl.1 - tl.1) * size[1]);
+        *r = (sx * sx + tx * tx).max(sy * sy + ty * ty) * planes.rho2_scale;
     }
-    let params = &stage.sampler.params;
-    let mut lod = [0.0f32; PADDED];
-    // Whole groups of LANES quads, the parameters copied to a local: the
-    // form the loop vectorizer takes.
-    let params = *params;
-    let quads = n.div_ceil(LANES) * LANES;
+    // The parameters copied to a local: the form the loop vectorizer
+    // takes. The two log2s in loops of their own (in one, the libm call
+    // ran for every quad whichever was asked for).
+    let params = stage.sampler.params;
+    let mut lod = [0.0f32; ROW_QUADS];
     if exact {
-        for q in 0..quads {
-            lod[q] = sample::adjust_lod(&params, sample::lod_from_rho2(rho2[q], true));
+        for (l, &r) in lod[..n].iter_mut().zip(&rho2) {
+            *l = sample::adjust_lod(&params, sample::lod_from_rho2(r, true));
         }
     } else {
-        for q in 0..quads {
-            lod[q] = sample::adjust_lod(&params, sample::lod_from_rho2(rho2[q], false));
+        for (l, &r) in lod[..n].iter_mut().zip(&rho2) {
+            *l = sample::adjust_lod(&params, sample::lod_from_rho2(r, false));
         }
     }
-    out[..n].copy_from_slice(&lod[..n]);
+    lod
 }
 
-/// The levels ([`bilinear::packed_levels`]) of [`quad_lods_2d`]'s λ.
+/// Makes the levels ([`bilinear::packed_levels`] of [`quad_lods_2d`]) of
+/// the groups `g0 ..= g1` (at most [`ROW_GROUPS`]) of the quad row of `y`
+/// that `planes` does not keep under `tag`, and keeps them; or makes them
+/// all into `out` without `tag`.
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn span_quad_levels_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, quads: usize, y: usize, exact: bool, out: &mut [u32; QUADS_MAX]) {
-    let mut lambda = [0.0f32; QUADS_MAX];
-    quad_lods_2d(stage, planes, first_quad, quads, y, exact, &mut lambda);
-    bilinear::packed_levels(&stage.sampler.params, &lambda, out);
+fn make_levels(stage: &UnitStage, planes: &mut TexPlanes, (g0, g1): (usize, usize), tag: Option<u64>, y: usize, exact: bool, out: &mut LevelBuf) {
+    // The first and last groups not kept.
+    let (mut lo, mut hi) = (g0, g1);
+    if let Some(tag) = tag {
+        (lo, hi) = (usize::MAX, 0);
+        for g in g0..=g1 {
+            if planes.kept.tags[g % KEPT_GROUPS] != tag {
+                (lo, hi) = (lo.min(g), g);
+            }
+        }
+        if lo > hi {
+            return;
+        }
+    }
+    let groups = (hi - lo + 1).min(ROW_GROUPS);
+    let lambda = quad_lods_2d(stage, planes, lo * LANES, groups, y, exact);
+    let made = &mut out[..groups];
+    bilinear::packed_levels(&stage.sampler.params, &lambda[..groups * LANES], made.as_flattened_mut());
+    if let Some(tag) = tag {
+        for (g, levels) in (lo..).zip(made.iter()) {
+            planes.kept.tags[g % KEPT_GROUPS] = tag;
+            planes.kept.levels[g % KEPT_GROUPS] = *levels;
+        }
+    }
 }
 
 /// The texture and the state of unit `u`, for tests and queries.
@@ -618,9 +721,8 @@ mod tests {
             planes.coords[6] = Plane { c: f(10), dx: f(11), dy: f(12) };
             let (x, y) = (k as usize % 37, k as usize % 23);
             for exact in [true, false] {
-                let mut lambdas = [0.0f32; QUADS_MAX];
-                quad_lods_2d(&stage, &planes, x >> 1, 3, y, exact, &mut lambdas);
-                for (q, lambda) in lambdas.iter().take(3).enumerate() {
+                let lambdas = quad_lods_2d(&stage, &planes, x >> 1, ROW_GROUPS, y, exact);
+                for (q, lambda) in lambdas.iter().enumerate() {
                     assert_eq!(lambda.to_bits(), stage.quad_lod(&planes, x + 2 * q, y, exact).to_bits());
                 }
             }
@@ -645,8 +747,60 @@ mod tests {
         // Without planes (points, pixel rectangles) ρ is 1: λ = 0.
         planes.valid = false;
         assert_eq!(stage.quad_lod(&planes, 5, 7, true), 0.0);
-        let mut lambdas = [1.0f32; QUADS_MAX];
-        quad_lods_2d(&stage, &planes, 2, 2, 7, true, &mut lambdas);
-        assert_eq!(lambdas[..2], [0.0; 2]);
+    }
+
+    #[test]
+    fn kept_levels_are_the_ones_made_afresh() {
+        // A 64 × 64 texture with all its levels, MIPMAP_LINEAR; a floor in
+        // perspective, so λ changes along and across the rows.
+        let mut levels = vec![];
+        let mut n = 64;
+        while n >= 1 {
+            levels.push(Some(TexImage::new(n, n, 1, 0, 0, BaseFormat::Rgba, vec![[n as u8; 4]; n * n])));
+            n /= 2;
+        }
+        let faces = vec![levels];
+        let params = SamplerParams { min: Filter::Linear, mip: MipFilter::Linear, mag: Filter::Linear, ..SamplerParams::default() };
+        let sampler = Sampler::new(TextureTarget::Tex2D, params, &faces).unwrap();
+        let path = SpanPath::Levels { exact: false };
+        let stage = UnitStage { unit: 0, sampler, env: EnvOp::Combine(Default::default()), projective: false, lod: LodMode::PerQuad { exact: false }, span_path: Some(path) };
+        let zero = Plane { c: 0.0, dx: 0.0, dy: 0.0 };
+        let mut by_attr = [zero; attr::COUNT];
+        by_attr[attr::TEX] = Plane { c: 0.1, dx: 0.03, dy: 0.004 };
+        by_attr[attr::TEX + 1] = Plane { c: 0.2, dx: 0.002, dy: 0.06 };
+        let mut span = Span::new();
+        let mut seen = std::collections::HashSet::new();
+        let mut reused = 0;
+        for triangle in 0..3 {
+            let inv_w = Plane { c: 1.0, dx: 0.01 * triangle as f64, dy: 0.04 };
+            span.tex_planes.set(&inv_w, &by_attr);
+            // Spans that grow, shrink and move from row to row.
+            let shapes: [fn(usize) -> (usize, usize); 4] = [|y| (5 + y % 3, 7 + y % 5), |y| (20 - y / 4, 40 + y), |_| (0, 64), |_| (61, 1)];
+            for shape in shapes {
+                for y in 3..40 {
+                    let (x, len) = shape(y);
+                    (span.x, span.y, span.len) = (x, y, len);
+                    let before = span.tex_planes.kept.tags;
+                    let mut buf = [[0u32; LANES]; ROW_GROUPS + 1];
+                    let planes = span.tex_planes;
+                    let kept = stage.span_levels(&mut span.tex_planes, (x, y, len), path, &mut buf).unwrap();
+                    let quads = (((x + len - 1) >> 1) - (x >> 1) + 1).min(QUADS_MAX);
+                    let mut fresh = [0u32; ROW_QUADS];
+                    let lambda = quad_lods_2d(&stage, &planes, x >> 1, ROW_GROUPS, y, false);
+                    bilinear::packed_levels(&stage.sampler.params, &lambda, &mut fresh);
+                    assert_eq!(kept.quad[..quads], fresh[..quads], "triangle {triangle} y {y} x {x} len {len}");
+                    reused += (before == span.tex_planes.kept.tags) as usize;
+                    seen.extend(fresh);
+                }
+            }
+        }
+        // Most odd rows found their quads.
+        assert!(reused > 3 * 4 * 12, "{reused}");
+        // Two levels and weights, more than a few of them.
+        assert!(seen.len() > 100 && seen.iter().any(|l| l & 0xff == 3 && l >> 8 & 0xff == 4), "{seen:?}");
+        // Without planes (points, pixel rectangles) ρ is 1: λ = 0, magnification.
+        span.tex_planes.valid = false;
+        let mut buf = [[1u32; LANES]; ROW_GROUPS + 1];
+        assert!(stage.span_levels(&mut span.tex_planes, (5, 6, 64), path, &mut buf).unwrap().quad[..33].iter().all(|&l| l == 0));
     }
 }
