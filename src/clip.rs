@@ -150,6 +150,12 @@ fn clip_xy_exact(tri: &mut Vec<ClipVertex>, outcodes: u32, clip_edge_flag: bool)
             let s = rays[(i + 1) % n].0;
             let (dr, ds) = (plane.dot(r), plane.dot(s));
             let (r_in, s_in) = (dr >= 0.0, ds >= 0.0);
+            // A convex polygon gains at most one vertex a plane; rays so
+            // nearly dependent that rounding makes it cross a plane more
+            // often are left to the ordinary clipper (`tri` is untouched).
+            if m + usize::from(r_in) + usize::from(r_in != s_in) > MAX {
+                return false;
+            }
             if r_in {
                 next[m] = rays[i];
                 m += 1;
