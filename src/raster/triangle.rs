@@ -568,7 +568,11 @@ fn scan<const N: usize>(target: &mut RasterTarget, t: &Coverage) {
         planes: &planes,
         depth_bits,
         early_depth,
-        whole_tests: std::cell::Cell::new(if early_depth.is_some() { WHOLE_TEST_MISSES } else { 0 }),
+        // Functions for which no span fails whole by its ends never test.
+        whole_tests: std::cell::Cell::new(match early_depth.map(|d| d.func) {
+            Some(CompareFunc::Less | CompareFunc::Lequal | CompareFunc::Greater | CompareFunc::Gequal | CompareFunc::Never) => WHOLE_TEST_MISSES,
+            _ => 0,
+        }),
         perspective,
         constant: &target.constant,
         ops: &target.ops,
