@@ -324,23 +324,38 @@ impl Context {
         }
     }
 
-    /// Sends the pending batches to the raster worker. It may split them
-    /// over every thread, this one included: batches of small triangles stay
-    /// on one, and with large ones this thread soon has nothing to do but
-    /// wait for the picture.
+    /// Sends the pending batches to the raster worker, which splits them
+    /// over every thread but this one (this one goes on with the draws that
+    /// follow). What the worker has not rasterized when the picture is
+    /// needed comes back and is shared out over all threads
+    /// (`rasterize_pending`).
     fn dispatch_pending(&mut self) {
         let batches = std::mem::take(&mut self.pending_raster);
-        if let Err(batches) = self.framebuffer.send(batches, bands::max_threads()) {
+        let threads = (bands::max_threads() - 1).max(1);
+        if let Err(batches) = self.framebuffer.send(batches, threads) {
             self.rasterize_here(batches);
         }
         self.reuse_returned_lists();
     }
 
-    /// Rasterizes all pending triangles, waiting for the raster worker to
-    /// finish what it was sent first: afterwards the framebuffer holds every
-    /// fragment drawn so far.
+    /// Rasterizes all pending triangles, with what the raster worker was
+    /// sent and has not rasterized yet (called back, [`Drawable::call_back`])
+    /// first: afterwards the framebuffer holds every fragment drawn so far.
+    ///
+    /// [`Drawable::call_back`]: crate::raster::worker::Drawable::call_back
     pub fn rasterize_pending(&mut self) {
-        let batches = std::mem::take(&mut self.pending_raster);
+        // The worker's unfinished job comes first; batches of equal state
+        // join, so that each is shared out over the threads once.
+        let mut batches = self.framebuffer.call_back();
+        for pending in std::mem::take(&mut self.pending_raster) {
+            let Some(last) = batches.last_mut() else {
+                batches.push(pending);
+                continue;
+            };
+            if let Err(pending) = last.append(pending) {
+                batches.push(pending);
+            }
+        }
         self.rasterize_here(batches);
         self.reuse_returned_lists();
     }

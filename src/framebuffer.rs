@@ -236,9 +236,8 @@ impl Framebuffer {
 /// The rows of a framebuffer that one rasterizing thread may write.
 ///
 /// The framebuffer is cut into bands of `band_rows` rows; a view owns either
-/// all of them (one thread) or every `stride`-th band starting at `first`
-/// (one of `stride` threads, interleaved; the banded rasterizer makes one
-/// view per band, `raster::bands`). Owning disjoint slices, threads need
+/// all of them (one thread) or one range of consecutive bands as one piece (the banded rasterizer makes one view per range of
+/// about equal work, `raster::bands`). Owning disjoint slices, threads need
 /// no locks, and each pixel is written by one thread in primitive order, so
 /// the picture is the same as with one thread.
 pub struct FramebufferView<'a> {
@@ -248,20 +247,21 @@ pub struct FramebufferView<'a> {
     pub depth_bits: u32,
     pub stencil_bits: u32,
     band_shift: u32,
-    stride: usize,
-    /// Per band of the framebuffer: its index in `bands` when this view owns
-    /// it, else `NOT_OWNED` (a load where `% stride` was an integer division
+    /// The view owns every row (one thread): no look-up in `owns_any_row`.
+    owns_all: bool,
+    /// Per band of the framebuffer: the index in `bands` of the piece that
+    /// holds it when this view owns it, else `NOT_OWNED` (a load where `% threads` was an integer division
     /// per row and per span).
     slot: Vec<u32>,
-    /// The owned bands, in band order.
+    /// The owned pieces (a band or a range of bands each), in band order.
     bands: Vec<Band<'a>>,
 }
 
 /// `FramebufferView::slot` of a band another view owns.
 const NOT_OWNED: u32 = u32::MAX;
 
-/// One band's memory: the colour bytes of its rows, depth and stencil
-/// values from row `first_row`.
+/// The memory of one band or range of bands: the colour bytes of its
+/// rows, depth and stencil values from row `first_row`.
 pub struct Band<'a> {
     color: &'a mut [u8],
     /// Where row `first_row` starts in `color`, and the step from a row to
@@ -269,7 +269,7 @@ pub struct Band<'a> {
     color_row0: usize,
     color_pitch: isize,
     first_row: usize,
-    /// Rows in the band (the last band may be short).
+    /// Rows in the piece (the last band may be short).
     rows: usize,
     depth: &'a mut [u32],
     stencil: &'a mut [u8],
@@ -278,15 +278,31 @@ pub struct Band<'a> {
 impl Framebuffer {
     /// The whole framebuffer as one view (one thread).
     pub fn view(&mut self) -> FramebufferView<'_> {
+        // One band holds every row.
         let shift = usize::BITS - self.height.max(1).leading_zeros();
-        self.band_views(shift, 1).0
+        self.views_of_pieces(shift, 1, true, std::iter::once((0, 1, 0))).remove(0)
     }
 
-    /// Views of interleaved bands of 2^`band_shift` rows for `threads`
-    /// threads (at least one): view t owns bands t, t + threads, t +
-    /// 2·threads, ... Returned as view 0 and the others.
-    pub fn band_views(&mut self, band_shift: u32, threads: usize) -> (FramebufferView<'_>, Vec<FramebufferView<'_>>) {
-        let threads = threads.max(1);
+    /// One view per range of bands (2^`band_shift` rows each): view i owns
+    /// bands `cuts[i] .. cuts[i + 1]` as one piece of memory. `cuts` runs
+    /// from 0 to the band count (`height` / 2^`band_shift`, rounded up),
+    /// never decreasing.
+    pub fn range_views(&mut self, band_shift: u32, cuts: &[usize]) -> Vec<FramebufferView<'_>> {
+        let views = cuts.len().saturating_sub(1).max(1);
+        let pieces = cuts.windows(2).enumerate().filter(|(_, c)| c[1] > c[0]).map(|(i, c)| (c[0], c[1], i));
+        self.views_of_pieces(band_shift, views, false, pieces)
+    }
+
+    /// `views` views of the framebuffer, view `owner` owning the rows of
+    /// bands `lo .. hi` for each (lo, hi, owner) of `pieces` (ascending,
+    /// disjoint); `owns_all`: the one view owns every row.
+    fn views_of_pieces(
+        &mut self,
+        band_shift: u32,
+        views: usize,
+        owns_all: bool,
+        pieces: impl Iterator<Item = (usize, usize, usize)>,
+    ) -> Vec<FramebufferView<'_>> {
         let (width, height, layout) = (self.width, self.height, self.layout);
         let band_rows = 1usize << band_shift;
         let band_count = height.div_ceil(band_rows).max(1);
@@ -294,19 +310,19 @@ impl Framebuffer {
         let pitch = (layout.row_length * bpp) as isize;
         let color_pitch = if layout.y_up { pitch } else { -pitch };
         let (depth_bits, stencil_bits) = (self.depth_bits, self.stencil_bits);
-        let view = |t: usize| FramebufferView {
-            width,
-            height,
-            layout,
-            depth_bits,
-            stencil_bits,
-            band_shift,
-            stride: threads,
-            slot: (0..band_count).map(|b| if b % threads == t { (b / threads) as u32 } else { NOT_OWNED }).collect(),
-            bands: Vec::with_capacity(band_count / threads + 1),
-        };
-        let mut first = view(0);
-        let mut others: Vec<FramebufferView<'_>> = (1..threads).map(view).collect();
+        let mut out: Vec<FramebufferView<'_>> = (0..views)
+            .map(|_| FramebufferView {
+                width,
+                height,
+                layout,
+                depth_bits,
+                stencil_bits,
+                band_shift,
+                owns_all,
+                slot: vec![NOT_OWNED; band_count],
+                bands: Vec::new(),
+            })
+            .collect();
         // Depth and stencil rows run bottom-up; colour rows run bottom-up in
         // memory with OSMESA_Y_UP and top-down without, so the colour memory
         // is cut from whichever end holds band 0.
@@ -314,18 +330,26 @@ impl Framebuffer {
         let mut stencil = &mut self.stencil[..];
         let mut color = self.color.bytes_mut();
         let mut color_front = 0usize;
-        for band in 0..band_count {
-            let (y0, y1) = (band * band_rows, ((band + 1) * band_rows).min(height));
+        let mut depth_row = 0usize;
+        for (band_lo, band_hi, owner) in pieces {
+            let (y0, y1) = ((band_lo * band_rows).min(height), (band_hi * band_rows).min(height));
+            let Some(view) = out.get_mut(owner) else { continue };
+            if y1 <= y0 {
+                continue;
+            }
             let rows = y1 - y0;
+            // Skip rows no piece owns (there are none for the callers here).
+            let skip = (y0 - depth_row.min(y0)) * width;
+            depth = std::mem::take(&mut depth).split_at_mut(skip.min(depth.len())).1;
+            stencil = std::mem::take(&mut stencil).split_at_mut(skip.min(stencil.len())).1;
+            depth_row = y1;
             let (depth_n, stencil_n) = ((rows * width).min(depth.len()), (rows * width).min(stencil.len()));
             let (d, rest) = std::mem::take(&mut depth).split_at_mut(depth_n);
             depth = rest;
             let (st, rest) = std::mem::take(&mut stencil).split_at_mut(stencil_n);
             stencil = rest;
             // Byte range of rows y0..y1 in memory (row length may exceed the width).
-            let (lo, hi) = if height == 0 {
-                (0, 0)
-            } else {
+            let (lo, hi) = {
                 let a = layout.offset(0, y0);
                 let b = layout.offset(0, y1 - 1);
                 (a.min(b), a.max(b) + width * bpp)
@@ -341,14 +365,13 @@ impl Framebuffer {
                 color = rest;
                 p.split_at_mut(hi - lo).0
             };
-            let color_row0 = if height == 0 { 0 } else { layout.offset(0, y0) - lo };
-            let band_memory = Band { color: piece, color_row0, color_pitch, first_row: y0, rows, depth: d, stencil: st };
-            match band % threads {
-                0 => first.bands.push(band_memory),
-                t => others[t - 1].bands.push(band_memory),
+            let color_row0 = layout.offset(0, y0) - lo;
+            for slot in &mut view.slot[band_lo.min(band_count)..band_hi.min(band_count)] {
+                *slot = view.bands.len() as u32;
             }
+            view.bands.push(Band { color: piece, color_row0, color_pitch, first_row: y0, rows, depth: d, stencil: st });
         }
-        (first, others)
+        out
     }
 }
 
@@ -362,10 +385,10 @@ impl<'a> FramebufferView<'a> {
     /// Whether this view owns any row of `lo..=hi`.
     #[inline]
     pub fn owns_any_row(&self, lo: usize, hi: usize) -> bool {
-        let (first_band, last_band) = (lo >> self.band_shift, hi >> self.band_shift);
-        if last_band - first_band + 1 >= self.stride {
+        if self.owns_all {
             return true;
         }
+        let (first_band, last_band) = (lo >> self.band_shift, hi >> self.band_shift);
         (first_band..=last_band).any(|b| self.slot.get(b).is_some_and(|&s| s != NOT_OWNED))
     }
 
@@ -402,12 +425,8 @@ impl<'a> FramebufferView<'a> {
     /// The rows `lo..=hi` (`lo` ≤ `hi`) as [`ViewRows`].
     #[inline]
     pub fn rows(&mut self, lo: usize, hi: usize) -> ViewRows<'_, 'a> {
-        let band = lo >> self.band_shift;
-        let slot = match self.slot.get(band) {
-            Some(&slot) if hi >> self.band_shift == band => slot as usize,
-            _ => usize::MAX,
-        };
-        // The band's rows start at or below `lo` (its index is lo's band).
+        let slot = self.slot.get(lo >> self.band_shift).map_or(usize::MAX, |&slot| slot as usize);
+        // The piece's rows start at or below `lo` (lo's band led to it).
         let whole = self.bands.get(slot).is_some_and(|b| hi.wrapping_sub(b.first_row) < b.rows);
         if !whole {
             return ViewRows::View(self);
@@ -569,15 +588,15 @@ mod tests {
     use super::*;
 
     /// Every pixel, depth and stencil value is reachable through exactly one
-    /// band view, at its own place in memory, for both row orders and a row
+    /// range view, at its own place in memory, for both row orders and a row
     /// length beyond the width.
     #[test]
-    fn band_views_cover_each_pixel_once_in_place() {
+    fn range_views_cover_each_pixel_once_in_place() {
         for y_up in [true, false] {
             let layout = ColorLayout { format: ColorFormat::Rgba, width: 5, height: 11, row_length: 7, y_up };
             let mut fb = Framebuffer::new(Box::new(vec![0u8; layout.required_len()]), layout, 24, 8).unwrap();
-            let (first, others) = fb.band_views(1, 3);
-            for mut view in std::iter::once(first).chain(others) {
+            // Bands of 2 rows: 6 of them, in ranges of 2, 0, 1 and 3 bands.
+            for mut view in fb.range_views(1, &[0, 2, 2, 3, 6]) {
                 for y in 0..11 {
                     let owned = view.owns_row(y);
                     let Some(mut row) = view.row(y) else {

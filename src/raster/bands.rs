@@ -5,15 +5,17 @@
 //! drawn with. Out: their fragments in the framebuffer, on as many threads
 //! as their summed area is worth ([`threads_for_triangles`]).
 //!
-//! The triangles are binned by band of 2^[`BAND_SHIFT`] rows; the
-//! framebuffer is cut into one view per band (`Framebuffer::band_views`,
-//! disjoint slices); threads take bands from a shared queue and rasterize
-//! each band's bin in order with the bounds cut to its rows. Each pixel sees
+//! The framebuffer's rows are cut into ranges of bands of 2^[`BAND_SHIFT`]
+//! rows, of about equal work, and the triangles binned by range; each range
+//! is a view of its own (`Framebuffer::range_views`, disjoint slices);
+//! threads take ranges from a shared queue and rasterize each range's bin in
+//! order with the bounds cut to its rows. Each pixel sees
 //! exactly the fragments, in the order, it would see with one thread: the
 //! picture does not depend on the thread count. Consecutive draws with the
 //! same fragment state wait together ([`PendingTriangles`]) so that meshes
 //! drawn strip by strip are shared out as a whole.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Mutex, OnceLock};
 
 use crate::fragment::{FragmentOps, Span};
@@ -42,7 +44,7 @@ const MIN_PARALLEL_PIXELS: f64 = 65536.0;
 /// threads, 2 threads against 1): +57 % for the 8-light tori (about 4 pixels
 /// a triangle), +70 % for the tiny triangles (1), +22 % for the 64 × 64
 /// sphere (35, which still gains in wall time), +1 % for full-screen quads.
-const MIN_PIXELS_PER_TRIANGLE: f64 = 16.0;
+const MIN_PIXELS_PER_TRIANGLE: f64 = 1.0;
 
 /// Threads fixedgl may rasterize on: `FIXEDGL_THREADS` if set (≥ 1),
 /// otherwise the machine's available parallelism, at most 8.
@@ -107,6 +109,8 @@ pub struct PendingTriangles {
     pub key: BatchKey,
     pub texturing: Option<Texturing>,
     lists: Vec<TriangleList>,
+    /// The set-up vertices of each list.
+    list_vertices: Vec<usize>,
     /// The lists' summed triangle area and triangle count.
     area: f64,
     triangles: usize,
@@ -120,7 +124,7 @@ pub const MAX_PENDING_VERTICES: usize = 1 << 17;
 
 impl PendingTriangles {
     pub fn new(key: BatchKey, texturing: Option<Texturing>) -> Self {
-        Self { key, texturing, lists: Vec::new(), area: 0.0, triangles: 0, vertices: 0 }
+        Self { key, texturing, lists: Vec::new(), list_vertices: Vec::new(), area: 0.0, triangles: 0, vertices: 0 }
     }
 
     pub fn add(&mut self, list: TriangleList, vertices: usize) {
@@ -128,6 +132,7 @@ impl PendingTriangles {
         self.triangles += list.tris.len();
         self.vertices += vertices;
         self.lists.push(list);
+        self.list_vertices.push(vertices);
     }
 
     /// The set-up vertices the batch holds.
@@ -138,11 +143,7 @@ impl PendingTriangles {
 
 impl PendingTriangles {
     /// Rasterizes every list in order, on as many threads as the batch is
-    /// worth; gives the lists back for reuse. On several threads the
-    /// triangles are first binned by band (`bin_by_band`), and the threads
-    /// take bands one at a time from a shared queue, each band's triangles
-    /// in batch order: a thread the scheduler delays holds up one band, not
-    /// half the picture, and no thread looks at triangles outside its band.
+    /// worth; gives the lists back for reuse (see [`rasterize_lists`]).
     pub fn rasterize(self, fb: &mut Framebuffer) -> Vec<TriangleList> {
         self.rasterize_on(fb, max_threads())
     }
@@ -150,25 +151,74 @@ impl PendingTriangles {
     /// [`PendingTriangles::rasterize`] on at most `threads` threads.
     pub fn rasterize_on(self, fb: &mut Framebuffer, threads: usize) -> Vec<TriangleList> {
         let threads = threads_for_triangles(self.area, self.triangles).min(threads.max(1));
-        let (key, texturing) = (self.key, &self.texturing);
-        rasterize_lists(fb, &self.lists, threads, |view, span| {
-            let mut target = RasterTarget::with_span(view, key.ops, key.bounds, key.varyings, span);
-            target.polygon = key.polygon;
-            target.texturing = texturing.clone();
-            target
-        });
+        rasterize_lists(fb, &self.lists, threads, |view, span| self.target(view, span));
         self.lists
+    }
+
+    /// Rasterizes the lists in order on this thread until `stop` is set
+    /// (looked at before each list). Gives back the rasterized lists and,
+    /// when it stopped early, the rest as a batch of its own.
+    pub fn rasterize_until(mut self, fb: &mut Framebuffer, stop: &AtomicBool) -> (Vec<TriangleList>, Option<PendingTriangles>) {
+        let mut done = 0;
+        {
+            let mut target = self.target(fb.view(), Box::default());
+            for list in &self.lists {
+                if stop.load(Ordering::Relaxed) {
+                    break;
+                }
+                list.rasterize(&mut target);
+                done += 1;
+            }
+        }
+        if done == self.lists.len() {
+            return (self.lists, None);
+        }
+        let rest = self.take_back(done);
+        (self.lists, Some(rest))
+    }
+
+    /// Keeps the first `count` lists and gives the others as a batch.
+    fn take_back(&mut self, count: usize) -> PendingTriangles {
+        let mut rest = PendingTriangles::new(self.key, self.texturing.clone());
+        let lists = self.lists.split_off(count);
+        let vertices = self.list_vertices.split_off(count);
+        for (list, v) in lists.into_iter().zip(vertices) {
+            rest.add(list, v);
+        }
+        rest
+    }
+
+    /// Appends `other`'s lists when it is drawn with the same state; gives
+    /// it back otherwise.
+    pub fn append(&mut self, mut other: PendingTriangles) -> Result<(), PendingTriangles> {
+        if other.key != self.key || other.texturing != self.texturing {
+            return Err(other);
+        }
+        for (list, v) in other.lists.drain(..).zip(other.list_vertices.drain(..)) {
+            self.add(list, v);
+        }
+        Ok(())
+    }
+
+    /// A raster target over `view` with the batch's state.
+    fn target<'fb>(&self, view: FramebufferView<'fb>, span: Box<Span>) -> RasterTarget<'fb> {
+        let key = self.key;
+        let mut target = RasterTarget::with_span(view, key.ops, key.bounds, key.varyings, span);
+        target.polygon = key.polygon;
+        target.texturing = self.texturing.clone();
+        target
     }
 }
 
 /// Rasterizes `lists` in order into `fb` on `threads` threads, into targets
 /// `make_target` makes from a view and a span. On one thread: one target
-/// over the whole framebuffer. On several: the triangles are binned by band
-/// (`bin_by_band`) and the threads take bands one at a time from a shared
-/// queue, each band's triangles in list order, the target's bounds cut to
-/// the band's rows: a thread the scheduler delays holds up one band, not a
-/// share of the picture, and no thread walks rows or triangles outside the
-/// band it holds.
+/// over the whole framebuffer. On several: the rows are cut into
+/// `RANGES_PER_THREAD` ranges a thread of about equal work, the triangles
+/// binned by range (`bin_by_range`), and the threads take ranges one at a
+/// time from a shared queue, each range's triangles in list order, the
+/// target's bounds cut to the range's rows: a thread the scheduler delays
+/// holds up one range, not a share of the picture, and only triangles that
+/// cross a cut are set up twice.
 pub fn rasterize_lists<'fb, F>(fb: &'fb mut Framebuffer, lists: &[TriangleList], threads: usize, make_target: F)
 where
     F: Fn(FramebufferView<'fb>, Box<Span>) -> RasterTarget<'fb> + Sync,
@@ -180,17 +230,20 @@ where
         }
         return;
     }
-    let bins = bin_by_band(lists, fb.height);
+    let (cuts, bins) = bin_by_range(lists, fb.height, threads * RANGES_PER_THREAD);
     let width = fb.width as i32;
-    let (first, others) = fb.band_views(BAND_SHIFT, bins.len());
-    let queue = Mutex::new(std::iter::once(first).chain(others).zip(&bins).enumerate());
+    let views = fb.range_views(BAND_SHIFT, &cuts);
+    let queue = Mutex::new(views.into_iter().zip(&bins).zip(cuts.windows(2)));
     let work = || {
         let mut span = Box::default();
         let mut v = [crate::raster::WindowVertex::ZERO; 3];
         // A poisoned queue means another thread panicked: stop too.
-        while let Some((band, (view, bin))) = queue.lock().ok().and_then(|mut q| q.next()) {
+        while let Some(((view, bin), cut)) = queue.lock().ok().and_then(|mut q| q.next()) {
+            if bin.is_empty() {
+                continue;
+            }
             let mut target = make_target(view, span);
-            let rows = Rect { x: 0, y: (band << BAND_SHIFT) as i32, width, height: 1 << BAND_SHIFT };
+            let rows = Rect { x: 0, y: (cut[0] << BAND_SHIFT) as i32, width, height: ((cut[1] - cut[0]) << BAND_SHIFT) as i32 };
             target.bounds = crate::draw::intersect(target.bounds, rows);
             for &(list, tri) in bin {
                 if lists[list as usize].unpack_triangle(tri as usize, &mut v) {
@@ -200,32 +253,108 @@ where
             span = target.into_span();
         }
     };
-    std::thread::scope(|scope| {
-        for _ in 1..threads {
-            scope.spawn(work);
-        }
-        work();
-    });
+    match helper_pool() {
+        Some(pool) => pool.in_place_scope(|scope| {
+            for _ in 1..threads {
+                scope.spawn(|_| work());
+            }
+            work();
+        }),
+        None => work(),
+    }
 }
 
-/// Per band of 2^`BAND_SHIFT` rows of a framebuffer `height` rows high: the
-/// (list, triangle) pairs whose rows reach into it, in batch order. A
-/// triangle's rows are taken from its vertices' window y, one row wider on
-/// each side than any pixel centre or pixel square it can cover.
-fn bin_by_band(lists: &[TriangleList], height: usize) -> Vec<Vec<(u32, u32)>> {
+/// The threads that rasterize with the calling one: `max_threads() - 1`,
+/// started once and kept. A thread started per batch cost more than it
+/// saved: on this kind of machine (a 2-core VM) a new thread first runs on
+/// its parent's busy core and waits 3–4 ms for the scheduler to move it
+/// (measured: /tmp-style probe, pthread_create while the parent computes),
+/// where waking a kept thread takes ~25 µs. `None` when none could start:
+/// the calling thread then takes every range itself.
+fn helper_pool() -> Option<&'static rayon_core::ThreadPool> {
+    static POOL: OnceLock<Option<rayon_core::ThreadPool>> = OnceLock::new();
+    POOL.get_or_init(|| {
+        rayon_core::ThreadPoolBuilder::new()
+            .num_threads(max_threads().saturating_sub(1).max(1))
+            .thread_name(|i| format!("fixedgl-band-{i}"))
+            .build()
+            .ok()
+    })
+    .as_ref()
+}
+
+/// Row ranges a rasterizing thread's share is cut into: with 4, a thread
+/// delayed by the scheduler holds up a quarter of the picture on two
+/// threads, and few triangles cross a cut.
+const RANGES_PER_THREAD: usize = 4;
+
+/// A triangle's set-up, unpacking and row walk cost about as much as
+/// filling this many pixels (sphere_1light: ~500 instructions a triangle
+/// against ~20 a fragment).
+const TRIANGLE_COST: f64 = 24.0;
+
+/// Cuts the bands of 2^`BAND_SHIFT` rows of a framebuffer `height` rows
+/// high into `ranges` ranges of consecutive bands of about equal work (each
+/// triangle's pixels and set-up, shared out over the bands it reaches), and
+/// bins the (list, triangle) pairs by the ranges their rows reach into, in
+/// batch order. Gives the cuts (range r is bands `cuts[r] .. cuts[r + 1]`,
+/// possibly empty) and the bins. A triangle's rows are taken from its
+/// vertices' window y, one row wider on each side than any pixel centre or
+/// pixel square it can cover.
+fn bin_by_range(lists: &[TriangleList], height: usize, ranges: usize) -> (Vec<usize>, Vec<Vec<(u32, u32)>>) {
     let bands = height.div_ceil(1 << BAND_SHIFT).max(1);
-    let mut bins = vec![Vec::new(); bands];
+    let ranges = ranges.max(1);
+    let triangles: usize = lists.iter().map(|l| l.tris.len()).sum();
+    // Per triangle: its list, index, and first and last band.
+    let mut reach: Vec<(u32, u32, u16, u16)> = Vec::with_capacity(triangles);
+    // The change of the work per band from band b − 1 to band b: a
+    // triangle's work is shared out evenly over the bands it reaches.
+    let mut cost_step = vec![0.0f32; bands + 1];
+    let last_band = (bands - 1).min(u16::MAX as usize);
     for (l, list) in lists.iter().enumerate() {
+        let each = (TRIANGLE_COST + list.area / list.tris.len().max(1) as f64) as f32;
         for t in 0..list.tris.len() {
             let Some(y) = list.triangle_ys(t) else { continue };
             let lo = y[0].min(y[1]).min(y[2]) - 1.0;
             let hi = y[0].max(y[1]).max(y[2]) + 1.0;
             // Saturating casts: window coordinates are finite here.
-            let (lo, hi) = ((lo.max(0.0) as usize) >> BAND_SHIFT, (hi.max(0.0) as usize) >> BAND_SHIFT);
-            for bin in &mut bins[lo.min(bands - 1)..=hi.min(bands - 1)] {
-                bin.push((l as u32, t as u32));
-            }
+            let lo = ((lo.max(0.0) as usize) >> BAND_SHIFT).min(last_band);
+            let hi = ((hi.max(0.0) as usize) >> BAND_SHIFT).min(last_band);
+            reach.push((l as u32, t as u32, lo as u16, hi as u16));
+            let share = each / (hi - lo + 1) as f32;
+            cost_step[lo] += share;
+            cost_step[hi + 1] -= share;
         }
     }
-    bins
+    let mut cost = Vec::with_capacity(bands);
+    let mut per_band = 0.0f32;
+    for step in &cost_step[..bands] {
+        per_band += step;
+        cost.push(per_band.max(0.0));
+    }
+    let total: f32 = cost.iter().sum();
+    let mut cuts = Vec::with_capacity(ranges + 1);
+    cuts.push(0);
+    let mut done = 0.0;
+    for (band, c) in cost.iter().enumerate() {
+        done += c;
+        if cuts.len() < ranges && done >= total * cuts.len() as f32 / ranges as f32 {
+            cuts.push(band + 1);
+        }
+    }
+    cuts.resize(ranges + 1, bands);
+    cuts[ranges] = bands;
+    // The range of each band.
+    let mut range_of = vec![0u8; bands];
+    for (r, c) in cuts.windows(2).enumerate() {
+        range_of[c[0]..c[1]].fill(r as u8);
+    }
+    let mut bins: Vec<Vec<(u32, u32)>> = (0..ranges).map(|_| Vec::with_capacity(triangles / ranges + 64)).collect();
+    for &(l, t, lo, hi) in &reach {
+        let (first, last) = (range_of[lo as usize] as usize, range_of[hi as usize] as usize);
+        for bin in &mut bins[first..=last] {
+            bin.push((l, t));
+        }
+    }
+    (cuts, bins)
 }

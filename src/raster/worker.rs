@@ -26,7 +26,8 @@
 //! current on another thread) stays lost to the child.
 
 use std::panic::AssertUnwindSafe;
-use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::sync::Arc;
 use std::sync::mpsc;
 use std::thread::JoinHandle;
 
@@ -72,10 +73,33 @@ struct Job {
     threads: usize,
 }
 
-/// A finished job: the framebuffer and the batch's lists.
+/// A finished job: the framebuffer, the batch's lists and, when the job
+/// was called back ([`Drawable::call_back`]), the batches it did not
+/// rasterize.
 struct Done {
     fb: Framebuffer,
     lists: Vec<TriangleList>,
+    rest: Vec<PendingTriangles>,
+}
+
+/// Rasterizes the job's batches in order; once `stop` is set, the batch in
+/// hand stops after its current list (when it is rasterized on one thread)
+/// and it and the batches after it are given back untouched.
+fn run_job(fb: &mut Framebuffer, batches: Vec<PendingTriangles>, threads: usize, stop: &AtomicBool) -> (Vec<TriangleList>, Vec<PendingTriangles>) {
+    let mut lists = Vec::new();
+    let mut rest = Vec::new();
+    for batch in batches {
+        if !rest.is_empty() || stop.load(Ordering::Relaxed) {
+            rest.push(batch);
+        } else if threads > 1 {
+            lists.extend(batch.rasterize_on(fb, threads));
+        } else {
+            let (done, left) = batch.rasterize_until(fb, stop);
+            lists.extend(done);
+            rest.extend(left);
+        }
+    }
+    (lists, rest)
 }
 
 /// The worker thread and its two channels.
@@ -83,6 +107,8 @@ struct Worker {
     jobs: mpsc::Sender<Job>,
     done: mpsc::Receiver<Done>,
     thread: JoinHandle<()>,
+    /// Set to call the job in hand back (`Drawable::call_back`).
+    stop: Arc<AtomicBool>,
     /// `FORKS` when it started: the thread exists only in that process.
     generation: u32,
 }
@@ -91,21 +117,23 @@ impl Worker {
     fn start() -> Option<Worker> {
         let (jobs, job_queue) = mpsc::channel::<Job>();
         let (done_queue, done) = mpsc::channel::<Done>();
+        let stop = Arc::new(AtomicBool::new(false));
+        let stop_here = Arc::clone(&stop);
         let thread = std::thread::Builder::new()
             .name("fixedgl-raster".into())
             .spawn(move || {
                 while let Ok(Job { mut fb, batches, threads }) = job_queue.recv() {
                     // The framebuffer goes back even if rasterizing panicked
                     // (it never should): the context keeps its drawable.
-                    let rasterize = || batches.into_iter().flat_map(|batch| batch.rasterize_on(&mut fb, threads)).collect();
-                    let lists = std::panic::catch_unwind(AssertUnwindSafe(rasterize)).unwrap_or_default();
-                    if done_queue.send(Done { fb, lists }).is_err() {
+                    let rasterize = || run_job(&mut fb, batches, threads, &stop_here);
+                    let (lists, rest) = std::panic::catch_unwind(AssertUnwindSafe(rasterize)).unwrap_or_default();
+                    if done_queue.send(Done { fb, lists, rest }).is_err() {
                         break;
                     }
                 }
             })
             .ok()?;
-        Some(Worker { jobs, done, thread, generation: FORKS.load(Ordering::Relaxed) })
+        Some(Worker { jobs, done, thread, stop, generation: FORKS.load(Ordering::Relaxed) })
     }
 }
 
@@ -119,6 +147,8 @@ pub struct Drawable {
     worker: Option<Worker>,
     /// Triangle lists the worker gave back, for the context to reuse.
     pub returned: Vec<TriangleList>,
+    /// Batches a called-back job did not rasterize (`call_back`).
+    called_back: Vec<PendingTriangles>,
 }
 
 impl Drawable {
@@ -205,6 +235,24 @@ impl Drawable {
         }
     }
 
+    /// Calls the worker's job back: it stops after the list in hand, and
+    /// the batches it had not rasterized yet come back, to be rasterized
+    /// (before anything drawn later) on every thread, not the worker's one
+    /// alone. Afterwards the framebuffer is here.
+    pub fn call_back(&mut self) -> Vec<PendingTriangles> {
+        let Some(worker) = self.worker.as_ref().filter(|_| self.away) else {
+            self.wait();
+            return Vec::new();
+        };
+        worker.stop.store(true, Ordering::Relaxed);
+        self.wait();
+        // The next job is sent after this (the channel orders the two).
+        if let Some(worker) = &self.worker {
+            worker.stop.store(false, Ordering::Relaxed);
+        }
+        std::mem::take(&mut self.called_back)
+    }
+
     /// Waits until the framebuffer is back from the worker.
     fn wait(&mut self) {
         self.forget_parents_worker();
@@ -225,6 +273,7 @@ impl Drawable {
         self.away = false;
         self.here = Some(done.fb);
         self.returned.extend(done.lists);
+        self.called_back.extend(done.rest);
     }
 
     /// The worker thread ended without giving the framebuffer back (it cannot,
