@@ -468,6 +468,40 @@ impl FramebufferRow<'_, '_> {
         let start = self.color_start + x * bpp;
         &mut self.band.color[start..start + len * bpp]
     }
+
+    /// `groups` whole groups of `LANES` depth values (when `depth`) and of
+    /// 4-byte colour pixels from column x, past the end of the row into
+    /// what follows it in the band (the next row or its padding: memory
+    /// only this view writes), so that a span's groups of lanes can be
+    /// loaded and stored back whole, unchanged where not covered; `None`
+    /// where the band's memory ends first.
+    #[allow(clippy::type_complexity)]
+    #[inline(always)]
+    pub fn groups<const LANES: usize, const BYTES: usize>(
+        &mut self,
+        x: usize,
+        groups: usize,
+        depth: bool,
+    ) -> Option<(Option<&mut [[u32; LANES]]>, &mut [[u8; BYTES]])> {
+        let (d, c) = (self.start + x, self.color_start + 4 * x);
+        let color = self.band.color.get_mut(c..c + BYTES * groups)?.as_chunks_mut::<BYTES>().0;
+        if depth {
+            let depth = self.band.depth.get_mut(d..d + LANES * groups)?.as_chunks_mut::<LANES>().0;
+            Some((Some(depth), color))
+        } else {
+            Some((None, color))
+        }
+    }
+
+    /// The depth values (none unless `depth`) and the 4-byte colour pixels
+    /// of `len` pixels from column x.
+    #[inline(always)]
+    pub fn spans(&mut self, x: usize, len: usize, depth: bool) -> (&mut [u32], &mut [u8]) {
+        let start = self.start + x;
+        let depth: &mut [u32] = if depth { &mut self.band.depth[start..start + len] } else { &mut [] };
+        let c = self.color_start + x * 4;
+        (depth, &mut self.band.color[c..c + 4 * len])
+    }
 }
 
 /// 2^bits − 1, the stored value of depth 1.0.
