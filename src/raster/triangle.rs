@@ -452,16 +452,25 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         let Some(t) = Coverage::new(target, v) else { return };
         if M > 0 && t.small {
             small::<M>(target, &t)
-        } else if !t.small && direct_writes(target) {
-            direct_path(target, t)
         } else {
             scan_path::<N>(target, t)
         }
     }
     #[multiversion::inherit_target]
     #[inline(never)]
-    fn direct_path(target: &mut RasterTarget, t: Coverage) {
-        if let Some((source, mut walks, rows)) = direct_setup(target, &t) {
+    fn scan_path<const N: usize>(target: &mut RasterTarget, t: Coverage) {
+        // Decided here, not in `path`: there the test cost small
+        // triangles ~10 instructions each (tiny_triangles).
+        if !t.small && direct_writes(target) {
+            direct_path(target, &t)
+        } else {
+            scan::<N>(target, &t)
+        }
+    }
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    fn direct_path(target: &mut RasterTarget, t: &Coverage) {
+        if let Some((source, mut walks, rows)) = direct_setup(target, t) {
             direct_rows(&source, &mut target.fb, &mut walks, rows)
         }
     }
@@ -471,11 +480,6 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     #[inline(never)]
     fn direct_rows(source: &DirectSource, fb: &mut crate::framebuffer::FramebufferView, walks: &mut [EdgeWalk; 3], rows: [i64; 4]) {
         source.rows(fb, walks, rows)
-    }
-    #[multiversion::inherit_target]
-    #[inline(never)]
-    fn scan_path<const N: usize>(target: &mut RasterTarget, t: Coverage) {
-        scan::<N>(target, &t)
     }
     if target.polygon.smooth {
         return rasterize_smooth(target, v);
