@@ -23,7 +23,9 @@
 //! 3. the gather: one 16-byte load a fragment, the four texels of its
 //!    footprint ([`TexelQuad`]: texel (x, y) and its right, upper and
 //!    upper-right neighbours, REPEAT's wrap included; CLAMP_TO_EDGE's
-//!    x0 = x1 or y0 = y1 at an edge are selects), from one table that holds
+//!    x0 = x1 or y0 = y1 at an edge are selects), then a 4×4 transpose in
+//!    AVX2 (the compiler had made the portable loop 32 four-byte loads and
+//!    inserts a level), from one table that holds
 //!    every level the draw samples ([`quad_chain`]), so fragments of a
 //!    group on different levels load the same way. The table has 2ᵏ entries
 //!    and is indexed through a mask, so no bounds check is left. Made once
@@ -46,7 +48,10 @@
 //! zero, store and read back), 357 M with one table of footprints for all
 //! levels (mixed-level groups had gathered lane by lane, level by level),
 //! the levels packed per quad where λ is made (they had been chosen per
-//! fragment from λ) and the environment's closure inlined.
+//! fragment from λ) and the environment's closure inlined. Session 8, same
+//! harness: the AVX2 gather of 16-byte footprints took textured_trilinear
+//! from 327.1 M to 312.0 M, textured_lit_mipmap from 255.2 M to 251.5 M
+//! (a group of 8 on two levels: 373 instructions, then 336).
 
 use crate::fragment::{LANES, SPAN_MAX};
 use crate::texture::env::{self, AlphaOp, RgbOp};
@@ -217,11 +222,75 @@ pub fn quad_chain(levels: &[&Level]) -> Vec<TexelQuad> {
     out
 }
 
+/// The four texels of each fragment's footprint (entry `idx[j]` of
+/// `chain`, `chain.len()` a power of two), apart: (x0, y0), (x1, y0),
+/// (x0, y1), (x1, y1), each an array over the group. `bilinear_span`
+/// picks [`gather_avx2`] or this one per target.
+#[inline(always)]
+fn gather_portable(chain: &[TexelQuad], idx: &[u32; G]) -> [[u32; G]; 4] {
+    let mask = chain.len() - 1;
+    let chain = &chain[..=mask];
+    let mut tx = [[0u32; G]; 4];
+    for j in 0..G {
+        let q = chain[idx[j] as usize & mask];
+        for c in 0..4 {
+            tx[c][j] = q[c];
+        }
+    }
+    tx
+}
+
+/// [`gather_portable`] in AVX2: one 16-byte load a footprint (two
+/// fragments a register, j and j + 4) and a 4×4 transpose in each half,
+/// where the compiler made the portable loop 32 four-byte loads and
+/// inserts. A macro, so its intrinsics are called in the AVX2 clone of
+/// [`bilinear_span`] (they are safe only where AVX2 is enabled).
+macro_rules! gather_avx2 {
+    () => {
+        #[inline(always)]
+        |chain: &[TexelQuad], idx: &[u32; G]| -> [[u32; G]; 4] {
+            use std::arch::x86_64::*;
+            let mask = chain.len() - 1;
+            let chain = &chain[..=mask];
+            let load = |j: usize| {
+                let q = chain[idx[j] as usize & mask];
+                // Four consecutive u32: the compiler makes one load of them.
+                _mm_set_epi32(q[3] as i32, q[2] as i32, q[1] as i32, q[0] as i32)
+            };
+            let (r0, r1) = (_mm256_set_m128i(load(4), load(0)), _mm256_set_m128i(load(5), load(1)));
+            let (r2, r3) = (_mm256_set_m128i(load(6), load(2)), _mm256_set_m128i(load(7), load(3)));
+            // Per half: (a0 a1 b0 b1), (a2 a3 b2 b3), (c0 c1 d0 d1), (c2 c3 d2 d3).
+            let (t0, t1) = (_mm256_unpacklo_epi32(r0, r1), _mm256_unpacklo_epi32(r2, r3));
+            let (t2, t3) = (_mm256_unpackhi_epi32(r0, r1), _mm256_unpackhi_epi32(r2, r3));
+            // Lane extracts of a whole register: the compiler keeps it in the register.
+            let lanes = |v: __m256i| -> [u32; G] {
+                [
+                    _mm256_extract_epi32::<0>(v) as u32,
+                    _mm256_extract_epi32::<1>(v) as u32,
+                    _mm256_extract_epi32::<2>(v) as u32,
+                    _mm256_extract_epi32::<3>(v) as u32,
+                    _mm256_extract_epi32::<4>(v) as u32,
+                    _mm256_extract_epi32::<5>(v) as u32,
+                    _mm256_extract_epi32::<6>(v) as u32,
+                    _mm256_extract_epi32::<7>(v) as u32,
+                ]
+            };
+            [
+                lanes(_mm256_unpacklo_epi64(t0, t1)),
+                lanes(_mm256_unpackhi_epi64(t0, t1)),
+                lanes(_mm256_unpacklo_epi64(t2, t3)),
+                lanes(_mm256_unpackhi_epi64(t2, t3)),
+            ]
+        }
+    };
+}
+
 /// Passes 2–4 for a group of fragments, each on level `k[j]` from the base:
 /// the bilinear result as even and odd channel pairs. `chain` has
-/// `g.chain` entries, a power of two.
+/// `g.chain` entries, a power of two; `gather` is [`gather_portable`] or
+/// [`gather_avx2`].
 #[inline(always)]
-fn filter_group<const RS: bool, const RT: bool>(chain: &[TexelQuad], g: Geometry, s: &[f32; G], t: &[f32; G], k: &[u32; G]) -> ([u32; G], [u32; G]) {
+fn filter_group<const RS: bool, const RT: bool>(chain: &[TexelQuad], g: Geometry, s: &[f32; G], t: &[f32; G], k: &[u32; G], gather: impl Gather) -> ([u32; G], [u32; G]) {
     let mut idx = [0u32; G];
     let (mut fx, mut fy) = ([0u32; G], [0u32; G]);
     let (mut same_x, mut same_y) = ([false; G], [false; G]);
@@ -233,20 +302,8 @@ fn filter_group<const RS: bool, const RT: bool>(chain: &[TexelQuad], g: Geometry
         (same_x[j], same_y[j]) = (sx, sy);
         (fx[j], fy[j]) = (wx, wy);
     }
-    // The gather: the only scalar pass.
-    let mask = chain.len() - 1;
-    let chain = &chain[..=mask];
-    let mut q = [[0u32; 4]; G];
-    for j in 0..G {
-        q[j] = chain[idx[j] as usize & mask];
-    }
-    // The four texels apart: (x0, y0), (x1, y0), (x0, y1), (x1, y1).
-    let mut tx = [[0u32; G]; 4];
-    for j in 0..G {
-        for c in 0..4 {
-            tx[c][j] = q[j][c];
-        }
-    }
+    // The gather: the only pass not in vector lanes.
+    let mut tx = gather(chain, &idx);
     if !RS {
         for j in 0..G {
             if same_x[j] {
@@ -271,6 +328,10 @@ fn filter_group<const RS: bool, const RT: bool>(chain: &[TexelQuad], g: Geometry
     (even, odd)
 }
 
+/// A group's gather ([`gather_portable`], [`gather_avx2`]).
+trait Gather: Fn(&[TexelQuad], &[u32; G]) -> [[u32; G]; 4] + Copy {}
+impl<F: Fn(&[TexelQuad], &[u32; G]) -> [[u32; G]; 4] + Copy> Gather for F {}
+
 /// Where [`bilinear_span`] puts the filtered texels.
 pub enum SpanOut<'a> {
     /// Into the arrays of a [`SpanTexels`].
@@ -293,9 +354,14 @@ pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, 
     // and speculated DECAL's 1 − alpha (~60 instructions a group).
     use {AlphaOp as A, RgbOp as C};
     let fixed = env::fixed_group;
+    let gather = multiversion::target::match_target! {
+        "x86_64+avx2" => gather_avx2!(),
+        _ => gather_portable,
+    };
     match out {
         SpanOut::Texels(texels) => wraps(
             sampler,
+            gather,
             s,
             t,
             len,
@@ -308,29 +374,37 @@ pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, 
             },
         ),
         SpanOut::Env { rgb, alpha, cc, color } => match (rgb, alpha) {
-            (C::Modulate, A::Modulate) => wraps(sampler, s, t, len, levels, #[inline(always)] |k, tex| fixed(C::Modulate, A::Modulate, &cc, color, k, tex)),
-            (C::Modulate, A::Keep) => wraps(sampler, s, t, len, levels, #[inline(always)] |k, tex| fixed(C::Modulate, A::Keep, &cc, color, k, tex)),
-            _ => wraps(sampler, s, t, len, levels, #[inline(always)] |k, tex| fixed(rgb, alpha, &cc, color, k, tex)),
+            (C::Modulate, A::Modulate) => wraps(sampler, gather, s, t, len, levels, #[inline(always)] |k, tex| fixed(C::Modulate, A::Modulate, &cc, color, k, tex)),
+            (C::Modulate, A::Keep) => wraps(sampler, gather, s, t, len, levels, #[inline(always)] |k, tex| fixed(C::Modulate, A::Keep, &cc, color, k, tex)),
+            _ => wraps(sampler, gather, s, t, len, levels, #[inline(always)] |k, tex| fixed(rgb, alpha, &cc, color, k, tex)),
         },
     }
 }
 
 /// [`span`] for the sampler's pair of wraps.
 #[inline(always)]
-fn wraps(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, levels: Option<QuadLevels>, out: impl FnMut(usize, &[[f32; G]; 4])) {
+fn wraps(sampler: &Sampler, gather: impl Gather, s: &[f32; N], t: &[f32; N], len: usize, levels: Option<QuadLevels>, out: impl FnMut(usize, &[[f32; G]; 4])) {
     let wrap = sampler.params.wrap;
     match (wrap[0] == Wrap::Repeat, wrap[1] == Wrap::Repeat) {
-        (true, true) => span::<true, true>(sampler, s, t, len, levels, out),
-        (true, false) => span::<true, false>(sampler, s, t, len, levels, out),
-        (false, true) => span::<false, true>(sampler, s, t, len, levels, out),
-        (false, false) => span::<false, false>(sampler, s, t, len, levels, out),
+        (true, true) => span::<true, true>(sampler, gather, s, t, len, levels, out),
+        (true, false) => span::<true, false>(sampler, gather, s, t, len, levels, out),
+        (false, true) => span::<false, true>(sampler, gather, s, t, len, levels, out),
+        (false, false) => span::<false, false>(sampler, gather, s, t, len, levels, out),
     }
 }
 
 /// [`bilinear_span`] for one pair of wraps (REPEAT or CLAMP_TO_EDGE on s,
 /// t): group k's texels (R, G, B, A arrays) go to `out(k, texels)`.
 #[inline(always)]
-fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, levels: Option<QuadLevels>, mut out: impl FnMut(usize, &[[f32; G]; 4])) {
+fn span<const RS: bool, const RT: bool>(
+    sampler: &Sampler,
+    gather: impl Gather,
+    s: &[f32; N],
+    t: &[f32; N],
+    len: usize,
+    levels: Option<QuadLevels>,
+    mut out: impl FnMut(usize, &[[f32; G]; 4]),
+) {
     let groups = len.div_ceil(G).min(N / G);
     let chain = sampler.level_quads();
     if !chain.len().is_power_of_two() || chain.len() > u32::MAX as usize {
@@ -348,9 +422,9 @@ fn span<const RS: bool, const RT: bool>(sampler: &Sampler, s: &[f32; N], t: &[f3
         for j in 0..G {
             (first[j], second[j], weight[j]) = (packed[j] & 0xff, (packed[j] >> 8) & 0xff, packed[j] >> 16);
         }
-        let (mut even, mut odd) = filter_group::<RS, RT>(chain, g, sg, tg, &first);
+        let (mut even, mut odd) = filter_group::<RS, RT>(chain, g, sg, tg, &first, gather);
         if first != second {
-            let (e2, o2) = filter_group::<RS, RT>(chain, g, sg, tg, &second);
+            let (e2, o2) = filter_group::<RS, RT>(chain, g, sg, tg, &second, gather);
             for j in 0..G {
                 even[j] = lerp_pair(even[j], e2[j], weight[j]);
                 odd[j] = lerp_pair(odd[j], o2[j], weight[j]);
@@ -410,6 +484,26 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Both gathers of the target, for the same footprints.
+    #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+    fn both_gathers(chain: &[TexelQuad], idx: &[u32; G]) -> ([[u32; G]; 4], [[u32; G]; 4]) {
+        let gather = multiversion::target::match_target! {
+            "x86_64+avx2" => gather_avx2!(),
+            _ => gather_portable,
+        };
+        (gather(chain, idx), gather_portable(chain, idx))
+    }
+
+    #[test]
+    fn the_gathers_agree() {
+        let chain: Vec<TexelQuad> = (0..64u32).map(|i| [i, i.wrapping_mul(2_654_435_761), !i, i << 16 | 7]).collect();
+        let idx = [3, 63, 0, 64 + 5, 17, 17, 40, u32::MAX];
+        let (fast, portable) = both_gathers(&chain, &idx);
+        assert_eq!(fast, portable);
+        assert_eq!(portable[1][3], chain[5][1]);
+        assert_eq!(portable[3][7], chain[63][3]);
     }
 
     #[test]
