@@ -227,7 +227,7 @@ pub fn quad_chain(levels: &[&Level]) -> Vec<TexelQuad> {
 /// (x0, y1), (x1, y1), each an array over the group. `bilinear_span`
 /// picks [`gather_avx2`] or this one per target.
 #[inline(always)]
-fn gather_portable(chain: &[TexelQuad], idx: &[u32; G]) -> [[u32; G]; 4] {
+pub(crate) fn gather_portable(chain: &[TexelQuad], idx: &[u32; G]) -> [[u32; G]; 4] {
     let mask = chain.len() - 1;
     let chain = &chain[..=mask];
     let mut tx = [[0u32; G]; 4];
@@ -248,7 +248,7 @@ fn gather_portable(chain: &[TexelQuad], idx: &[u32; G]) -> [[u32; G]; 4] {
 macro_rules! gather_avx2 {
     () => {
         #[inline(always)]
-        |chain: &[TexelQuad], idx: &[u32; G]| -> [[u32; G]; 4] {
+        |chain: &[$crate::texture::image::TexelQuad], idx: &[u32; $crate::fragment::LANES]| -> [[u32; $crate::fragment::LANES]; 4] {
             use std::arch::x86_64::*;
             let mask = chain.len() - 1;
             let chain = &chain[..=mask];
@@ -263,7 +263,7 @@ macro_rules! gather_avx2 {
             let (t0, t1) = (_mm256_unpacklo_epi32(r0, r1), _mm256_unpacklo_epi32(r2, r3));
             let (t2, t3) = (_mm256_unpackhi_epi32(r0, r1), _mm256_unpackhi_epi32(r2, r3));
             // Lane extracts of a whole register: the compiler keeps it in the register.
-            let lanes = |v: __m256i| -> [u32; G] {
+            let lanes = |v: __m256i| -> [u32; $crate::fragment::LANES] {
                 [
                     _mm256_extract_epi32::<0>(v) as u32,
                     _mm256_extract_epi32::<1>(v) as u32,
@@ -329,7 +329,7 @@ fn filter_group<const RS: bool, const RT: bool>(chain: &[TexelQuad], g: Geometry
 }
 
 /// A group's gather ([`gather_portable`], [`gather_avx2`]).
-trait Gather: Fn(&[TexelQuad], &[u32; G]) -> [[u32; G]; 4] + Copy {}
+pub(crate) trait Gather: Fn(&[TexelQuad], &[u32; G]) -> [[u32; G]; 4] + Copy {}
 impl<F: Fn(&[TexelQuad], &[u32; G]) -> [[u32; G]; 4] + Copy> Gather for F {}
 
 /// Where [`bilinear_span`] puts the filtered texels.
@@ -348,16 +348,31 @@ pub enum SpanOut<'a> {
 /// [`Sampler::bilinear_levels_apply`].
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 pub fn bilinear_span(sampler: &Sampler, s: &[f32; N], t: &[f32; N], len: usize, levels: Option<QuadLevels>, out: SpanOut) {
+    filter_span(sampler, target_gather!(), s, t, len, levels, out)
+}
+
+/// The gather of the target of the multiversioned function it is written
+/// in: [`gather_avx2`] in its AVX2 clone, else [`gather_portable`].
+macro_rules! target_gather {
+    () => {
+        multiversion::target::match_target! {
+            "x86_64+avx2" => $crate::texture::bilinear::gather_avx2!(),
+            _ => $crate::texture::bilinear::gather_portable,
+        }
+    };
+}
+pub(crate) use {gather_avx2, target_gather};
+
+/// [`bilinear_span`]'s body, for callers that are multiversioned
+/// themselves (`gather` from [`target_gather`]).
+#[inline(always)]
+pub(crate) fn filter_span(sampler: &Sampler, gather: impl Gather, s: &[f32; N], t: &[f32; N], len: usize, levels: Option<QuadLevels>, out: SpanOut) {
     // The output and the common environments are type parameters of the
     // loop (a closure each, inlined), so the group loop has no dispatch:
     // with the modes read in it, the compiler kept a jump table per channel
     // and speculated DECAL's 1 − alpha (~60 instructions a group).
     use {AlphaOp as A, RgbOp as C};
     let fixed = env::fixed_group;
-    let gather = multiversion::target::match_target! {
-        "x86_64+avx2" => gather_avx2!(),
-        _ => gather_portable,
-    };
     match out {
         SpanOut::Texels(texels) => wraps(
             sampler,
@@ -489,11 +504,7 @@ mod tests {
     /// Both gathers of the target, for the same footprints.
     #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
     fn both_gathers(chain: &[TexelQuad], idx: &[u32; G]) -> ([[u32; G]; 4], [[u32; G]; 4]) {
-        let gather = multiversion::target::match_target! {
-            "x86_64+avx2" => gather_avx2!(),
-            _ => gather_portable,
-        };
-        (gather(chain, idx), gather_portable(chain, idx))
+        (target_gather!()(chain, idx), gather_portable(chain, idx))
     }
 
     #[test]

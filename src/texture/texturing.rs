@@ -319,13 +319,7 @@ impl Texturing {
             if let (EnvOp::Fixed { rgb, alpha, color }, Some(path)) = (stage.env, stage.span_path) {
                 // One unit on a span path, a fixed mode: the environment
                 // applied group by group as the texels are filtered.
-                let mut buf = [[0u32; LANES]; ROW_GROUPS + 1];
-                let levels = stage.span_levels(&mut span.tex_planes, (span.x, span.y, span.len), path, &mut buf);
-                let base = attr::TEX + 4 * stage.unit;
-                let (head, coords) = span.attrs.split_at_mut(base);
-                let colour = head[attr::COLOR..].first_chunk_mut::<4>().expect("four colour attributes");
-                let out = bilinear::SpanOut::Env { rgb, alpha, cc: color, color: colour };
-                return bilinear::bilinear_span(&stage.sampler, &coords[0], &coords[1], len, levels, out);
+                return fixed_span_path(stage, span, path, (rgb, alpha, color));
             }
             if let EnvOp::Fixed { rgb, alpha, color } = stage.env {
                 // One unit, a fixed mode: channel by channel over the span.
@@ -488,7 +482,16 @@ impl UnitStage {
     /// groups of quads that the spans before left in `planes`
     /// ([`KeptLevels`]), the others made and kept; read where they are
     /// kept, or copied into `buf` when they wrap around.
-    fn span_levels<'a>(&self, planes: &'a mut TexPlanes, (x, y, len): (usize, usize, usize), path: SpanPath, buf: &'a mut LevelBuf) -> Option<bilinear::QuadLevels<'a>> {
+    /// `make` is [`make_levels`] or, in a multiversioned caller, its body.
+    #[inline(always)]
+    fn span_levels_with<'a>(
+        &self,
+        planes: &'a mut TexPlanes,
+        (x, y, len): (usize, usize, usize),
+        path: SpanPath,
+        buf: &'a mut LevelBuf,
+        make: impl Fn(&UnitStage, &mut TexPlanes, (usize, usize), Option<u64>, usize, bool, &mut LevelBuf),
+    ) -> Option<bilinear::QuadLevels<'a>> {
         let SpanPath::Levels { exact } = path else { return None };
         let first_quad = x >> 1;
         let quads = (((x + len.max(1) - 1) >> 1) - first_quad + 1).min(QUADS_MAX);
@@ -500,10 +503,10 @@ impl UnitStage {
             return Some(bilinear::QuadLevels { quad: span_quads(buf.as_flattened(), 0), phase });
         }
         let Some(tag) = KeptLevels::tag(planes.generation, y >> 1, self.unit) else {
-            make_levels(self, planes, (g0, g1), None, y, exact, buf);
+            make(self, planes, (g0, g1), None, y, exact, buf);
             return Some(bilinear::QuadLevels { quad: span_quads(buf.as_flattened(), first_quad % LANES), phase });
         };
-        make_levels(self, planes, (g0, g1), Some(tag), y, exact, buf);
+        make(self, planes, (g0, g1), Some(tag), y, exact, buf);
         let s0 = g0 % KEPT_GROUPS;
         if s0 + ROW_GROUPS <= KEPT_GROUPS {
             // In order in the ring, and the next groups after them (read
@@ -514,6 +517,11 @@ impl UnitStage {
             buf[i] = planes.kept.levels[g % KEPT_GROUPS];
         }
         Some(bilinear::QuadLevels { quad: span_quads(buf.as_flattened(), first_quad % LANES), phase })
+    }
+
+    /// [`UnitStage::span_levels_with`] through [`make_levels`].
+    fn span_levels<'a>(&self, planes: &'a mut TexPlanes, at: (usize, usize, usize), path: SpanPath, buf: &'a mut LevelBuf) -> Option<bilinear::QuadLevels<'a>> {
+        self.span_levels_with(planes, at, path, buf, make_levels)
     }
 
     /// The filtered texels of the span's fragments.
@@ -659,7 +667,13 @@ fn quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, groups
 /// that `planes` does not keep under `tag`, and keeps them; or makes them
 /// all into `out` without `tag`.
 #[multiversion::multiversion(targets("x86_64+avx2+fma"))]
-fn make_levels(stage: &UnitStage, planes: &mut TexPlanes, (g0, g1): (usize, usize), tag: Option<u64>, y: usize, exact: bool, out: &mut LevelBuf) {
+fn make_levels(stage: &UnitStage, planes: &mut TexPlanes, groups: (usize, usize), tag: Option<u64>, y: usize, exact: bool, out: &mut LevelBuf) {
+    make_levels_body(stage, planes, groups, tag, y, exact, out)
+}
+
+/// [`make_levels`]' body, for multiversioned callers ([`fixed_span_path`]).
+#[inline(always)]
+fn make_levels_body(stage: &UnitStage, planes: &mut TexPlanes, (g0, g1): (usize, usize), tag: Option<u64>, y: usize, exact: bool, out: &mut LevelBuf) {
     // The first and last groups not kept.
     let (mut lo, mut hi) = (g0, g1);
     if let Some(tag) = tag {
@@ -683,6 +697,33 @@ fn make_levels(stage: &UnitStage, planes: &mut TexPlanes, (g0, g1): (usize, usiz
             planes.kept.levels[g % KEPT_GROUPS] = *levels;
         }
     }
+}
+
+/// One unit on a span path of `bilinear` under a fixed environment (`env`:
+/// RGB and alpha operations, constant colour): the span's levels
+/// ([`UnitStage::span_levels_with`]), then its texels filtered and put
+/// through the environment group by group. One function for the AVX2
+/// clone to hold all of it: called apart (the levels, then the filter, each
+/// behind its own dispatch), the two cost about 90 instructions a span more.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn fixed_span_path(stage: &UnitStage, span: &mut Span, path: SpanPath, (rgb, alpha, cc): (RgbOp, AlphaOp, [f32; 4])) {
+    let mut buf = [[0u32; LANES]; ROW_GROUPS + 1];
+    let (x, y, len) = (span.x, span.y, span.len);
+    // A closure, so the body is compiled with this clone's features (a
+    // function item passed here went through a call shim without them).
+    let levels = stage.span_levels_with(
+        &mut span.tex_planes,
+        (x, y, len),
+        path,
+        &mut buf,
+        #[inline(always)]
+        |st: &UnitStage, p: &mut TexPlanes, g, tag, y, exact, out: &mut LevelBuf| make_levels_body(st, p, g, tag, y, exact, out),
+    );
+    let base = attr::TEX + 4 * stage.unit;
+    let (head, coords) = span.attrs.split_at_mut(base);
+    let colour = head[attr::COLOR..].first_chunk_mut::<4>().expect("four colour attributes");
+    let out = bilinear::SpanOut::Env { rgb, alpha, cc, color: colour };
+    bilinear::filter_span(&stage.sampler, bilinear::target_gather!(), &coords[0], &coords[1], len, levels, out)
 }
 
 /// The texture and the state of unit `u`, for tests and queries.
