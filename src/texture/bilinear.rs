@@ -425,7 +425,9 @@ fn span<const RS: bool, const RT: bool>(
     if !chain.len().is_power_of_two() || chain.len() > u32::MAX as usize {
         return;
     }
-    let [w0, h0, _] = sampler.base_level().size();
+    // The base size from the sampler's floats (exact: sizes are below
+    // 2²⁴), not through `base_level`, a call a span.
+    let [w0, h0, _] = sampler.base_size.map(|v| v as u32);
     let g = Geometry { lw0: w0.trailing_zeros(), lh0: h0.trailing_zeros(), chain: chain.len() as u32 };
     const INV: f32 = 1.0 / 255.0;
     for k in 0..groups {

@@ -603,14 +603,24 @@ impl KeptLevels {
     }
 }
 
+/// [`quad_lods_2d_into`] as a returned array (tests).
+#[cfg(test)]
+fn quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, groups: usize, y: usize, exact: bool) -> [f32; ROW_QUADS] {
+    let mut lod = [0.0f32; ROW_QUADS];
+    quad_lods_2d_into(stage, planes, first_quad, groups, y, exact, &mut lod);
+    lod
+}
+
 /// λ ([`UnitStage::quad_lod`]) of a 2D texture with q = 1 for the
 /// `groups` × [`LANES`] quads `first_quad ..` (quad q holds pixels 2q and
-/// 2q + 1) on row `y` (at most [`ROW_GROUPS`] groups; zeros after them),
-/// the planes valid: only s and t are evaluated at the corners (r and q do
-/// not enter ρ), in passes over the quads so the f64 plane evaluations
-/// vectorize (AVX2 too); the same numbers.
+/// 2q + 1) on row `y` (at most [`ROW_GROUPS`] groups), into the first
+/// `groups` × [`LANES`] entries of `lod` (each λ over its quad's ρ²: no
+/// second array to zero, no copy of a result), the planes valid: only s
+/// and t are evaluated at the corners (r and q do not enter ρ), in passes
+/// over the quads so the f64 plane evaluations vectorize (AVX2 too); the
+/// same numbers as [`UnitStage::quad_lod`].
 #[inline(always)]
-fn quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, groups: usize, y: usize, exact: bool) -> [f32; ROW_QUADS] {
+fn quad_lods_2d_into(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, groups: usize, y: usize, exact: bool, lod: &mut [f32; ROW_QUADS]) {
     let n = groups.min(ROW_GROUPS) * LANES;
     let p = &planes.coords[4 * stage.unit..4 * stage.unit + 2];
     let qy = (y & !1) as f64;
@@ -635,8 +645,7 @@ fn quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, groups
         ((p[0].at(px, py) * w) as f32, (p[1].at(px, py) * w) as f32)
     };
     // All three corners in one loop body.
-    let mut rho2 = [0.0f32; ROW_QUADS];
-    for (r, &step) in rho2[..n].iter_mut().zip(&STEPS) {
+    for (r, &step) in lod[..n].iter_mut().zip(&STEPS) {
         let x = left + step;
         let tl = at(x + 0.0 + 0.5, upper);
         let tr = at(x + 1.0 + 0.5, upper);
@@ -649,20 +658,18 @@ fn quad_lods_2d(stage: &UnitStage, planes: &TexPlanes, first_quad: usize, groups
     // takes. The two log2s in loops of their own (in one, the libm call
     // ran for every quad whichever was asked for).
     let params = stage.sampler.params;
-    let mut lod = [0.0f32; ROW_QUADS];
     if exact {
-        for (l, &r) in lod[..n].iter_mut().zip(&rho2) {
-            *l = sample::adjust_lod(&params, sample::lod_from_rho2(r, true));
+        for l in lod[..n].iter_mut() {
+            *l = sample::adjust_lod(&params, sample::lod_from_rho2(*l, true));
         }
     } else {
-        for (l, &r) in lod[..n].iter_mut().zip(&rho2) {
-            *l = sample::adjust_lod(&params, sample::lod_from_rho2(r, false));
+        for l in lod[..n].iter_mut() {
+            *l = sample::adjust_lod(&params, sample::lod_from_rho2(*l, false));
         }
     }
-    lod
 }
 
-/// Makes the levels ([`bilinear::packed_levels`] of [`quad_lods_2d`]) of
+/// Makes the levels ([`bilinear::packed_levels`] of [`quad_lods_2d_into`]) of
 /// the groups `g0 ..= g1` (at most [`ROW_GROUPS`]) of the quad row of `y`
 /// that `planes` does not keep under `tag`, and keeps them; or makes them
 /// all into `out` without `tag`.
@@ -688,7 +695,8 @@ fn make_levels_body(stage: &UnitStage, planes: &mut TexPlanes, (g0, g1): (usize,
         }
     }
     let groups = (hi - lo + 1).min(ROW_GROUPS);
-    let lambda = quad_lods_2d(stage, planes, lo * LANES, groups, y, exact);
+    let mut lambda = [0.0f32; ROW_QUADS];
+    quad_lods_2d_into(stage, planes, lo * LANES, groups, y, exact, &mut lambda);
     let made = &mut out[..groups];
     bilinear::packed_levels(&stage.sampler.params, &lambda[..groups * LANES], made.as_flattened_mut());
     if let Some(tag) = tag {
