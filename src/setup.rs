@@ -16,7 +16,8 @@
 //! triangle that uses them; a filled triangle that needs no clipping goes to
 //! the rasterizer without copying its vertices (unless flat shading or a back
 //! face's colours need the copy: back-colour copies are made once per vertex
-//! and shared by its back faces). What a triangle of either facing becomes
+//! and shared by its back faces; recorded back faces need none, their lists
+//! keep the back colours as well). What a triangle of either facing becomes
 //! (culled, drawn, drawn with back colours, flat) is decided once per draw
 //! (`FaceAction`), and only the unclipped filled case is inlined. In the tiny-triangles benchmark this took
 //! setup from about 1400 to about 500 instructions a triangle (callgrind).
@@ -216,17 +217,47 @@ fn signed_area2([a, b, c]: [[f32; 2]; 3]) -> f64 {
     [(a, b), (b, c), (c, a)].iter().map(|(p, q)| p[0] as f64 * q[1] as f64 - q[0] as f64 * p[1] as f64).sum()
 }
 
+/// Calls `$with!(R, S, B)` with the run count, stride and back chunks
+/// (`PackedLayout::back_code`) of `$list`'s layout where they are those of
+/// a common layout (`for_varyings`: colour first, then the secondary colour
+/// if kept; `with_back` appends the back colours), so that unpacking runs
+/// on constants; 0s for any other layout.
+macro_rules! for_each_layout {
+    ($list:expr, $with:ident) => {{
+        let layout = &$list.layout;
+        const C1: u32 = PackedLayout::back_code([2]);
+        const C2F: u32 = PackedLayout::back_code([3, 2]);
+        const C2S: u32 = PackedLayout::back_code([3, 4]);
+        const C3F: u32 = PackedLayout::back_code([4, 2, 3]);
+        const C3S: u32 = PackedLayout::back_code([4, 5, 3]);
+        match (layout.runs, layout.extra) {
+            (1, 0) => $with!(1, 2, 0),
+            (2, 0) => $with!(2, 3, 0),
+            (3, 0) => $with!(3, 4, 0),
+            (1, 1) if layout.has_back_code(C1) => $with!(1, 3, C1),
+            (2, 1) if layout.has_back_code(C2F) => $with!(2, 4, C2F),
+            (2, 2) if layout.has_back_code(C2S) => $with!(2, 5, C2S),
+            (3, 1) if layout.has_back_code(C3F) => $with!(3, 5, C3F),
+            (3, 2) if layout.has_back_code(C3S) => $with!(3, 6, C3S),
+            _ => $with!(0, 0, 0),
+        }
+    }};
+}
+
 /// The filled triangles of one draw, in order, as setup made them: the draw's
 /// projected vertices by index (the common, copy-free case) and the vertices
-/// setup had to make (clipped, flat-shaded, back-facing, offset) by index
-/// among the made ones, marked with [`TriangleList::MADE`].
+/// setup had to make (clipped, flat-shaded, offset) by index among the made
+/// ones, marked with [`TriangleList::MADE`]. A smooth back face of a
+/// two-sided draw is its projected vertices with [`TriangleList::BACK`] on
+/// its first index: it unpacks their back colours into the front slots.
 ///
 /// A list is made on the calling thread and rasterized on others, so what
 /// crosses between cores is kept small: vertices are packed as setup
 /// projects or makes them, with only the attributes the draw's rasterizers
 /// read ([`PackedLayout`]: 32 bytes a vertex for a smooth, untextured draw
-/// instead of a 180-byte `WindowVertex`), and unpacked one triangle at a
-/// time where they are rasterized.
+/// instead of a 180-byte `WindowVertex`; two-sided draws keep the back
+/// colours too), and unpacked one triangle at a time where they are
+/// rasterized.
 #[derive(Default)]
 pub struct TriangleList {
     pub tris: Vec<[u32; 3]>,
@@ -236,8 +267,6 @@ pub struct TriangleList {
     /// from `made_base` on (`add_made`).
     packed: Vec<[f32; 4]>,
     layout: PackedLayout,
-    /// `layout.back()`, for back-face copies (`add_made_back`).
-    back_layout: PackedLayout,
     made_base: u32,
     /// The triangles' summed area in pixels (before scissor and depth test):
     /// what rasterizing them on several threads has to pay for.
@@ -247,11 +276,18 @@ pub struct TriangleList {
 /// Which attributes a triangle list keeps per vertex: runs of four floats of
 /// the attribute array, each starting at one of `starts` (a run may reach
 /// past the attribute it is for: the extra floats are the vertex's own and
-/// unpack into their own slots).
+/// unpack into their own slots). The first `runs` are what a triangle
+/// unpacks; `extra` more (`with_back`) hold back colours that no run has,
+/// which back faces unpack instead of the front ones (`back`).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct PackedLayout {
     starts: [u8; PackedLayout::MAX_RUNS],
     runs: u8,
+    extra: u8,
+    /// For each of the first `runs`: the chunk of the packed vertex a back
+    /// face unpacks into its slots (the run's own, `1 + run`, unless it is
+    /// a front colour).
+    back: [u8; PackedLayout::MAX_RUNS],
 }
 
 impl Default for PackedLayout {
@@ -261,17 +297,21 @@ impl Default for PackedLayout {
 }
 
 impl PackedLayout {
-    /// Colours, secondary colour, fog, four texture units, normal, eye position.
-    const MAX_RUNS: usize = 10;
+    /// Colours, secondary colour, fog, four texture units, normal, eye
+    /// position; and the back colours (`with_back`).
+    const MAX_RUNS: usize = 12;
+
+    /// Chunks a back face reads where no layout has back colours.
+    const OWN: [u8; PackedLayout::MAX_RUNS] = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12];
 
     /// Every attribute (for lists whose draw did not say what it reads).
-    pub const ALL: PackedLayout = PackedLayout { starts: [0, 4, 8, 12, 16, 20, 24, 28, 32, 35], runs: 10 };
+    pub const ALL: PackedLayout =
+        PackedLayout { starts: [0, 4, 8, 12, 16, 20, 24, 28, 32, 35, 0, 0], runs: 10, extra: 0, back: PackedLayout::OWN };
 
     /// What rasterizers interpolating `varyings` read. Back colours are
-    /// never kept: setup moves them into the front slots of the copies it
-    /// makes for back faces.
+    /// not kept (see `with_back`).
     pub fn for_varyings(varyings: &crate::raster::Varyings) -> PackedLayout {
-        let mut layout = PackedLayout { starts: [0; Self::MAX_RUNS], runs: 0 };
+        let mut layout = PackedLayout { starts: [0; Self::MAX_RUNS], runs: 0, extra: 0, back: Self::OWN };
         let mut keep = |start: usize| {
             layout.starts[layout.runs as usize] = start as u8;
             layout.runs += 1;
@@ -296,21 +336,52 @@ impl PackedLayout {
         layout
     }
 
-    /// The runs' starts, each at most `attr::COUNT − 4`.
+    /// This layout with the back colours of its colour runs kept as well
+    /// (extra runs where it has none), for the back faces of two-sided
+    /// draws: as `WindowVertex::show_back_colours` moves them, a back face
+    /// unpacks them into the front colours' slots (runs below the fog
+    /// coordinate are whole colours: `ALL`, `for_varyings`).
+    fn with_back(&self) -> PackedLayout {
+        const { assert!(attr::COLOR + 4 == attr::BACK_COLOR && attr::SPECULAR + 4 == attr::BACK_SPECULAR) };
+        let mut layout = *self;
+        for run in 0..self.runs as usize {
+            let start = layout.starts[run] as usize;
+            debug_assert!(start >= attr::FOG || start % 4 == 0);
+            let back = match start {
+                attr::COLOR => attr::BACK_COLOR as u8,
+                attr::SPECULAR => attr::BACK_SPECULAR as u8,
+                _ => continue,
+            };
+            let kept = (layout.runs + layout.extra) as usize;
+            let chunk = match layout.starts[..kept].iter().position(|&s| s == back) {
+                Some(j) => j,
+                None => {
+                    layout.starts[kept] = back;
+                    layout.extra += 1;
+                    kept
+                }
+            };
+            layout.back[run] = 1 + chunk as u8;
+        }
+        layout
+    }
+
+    /// The starts of every run packed, each at most `attr::COUNT − 4`.
     #[inline]
     fn starts(&self) -> &[u8] {
-        &self.starts[..(self.runs as usize).min(Self::MAX_RUNS)]
+        &self.starts[..((self.runs + self.extra) as usize).min(Self::MAX_RUNS)]
     }
 
-    /// Chunks per packed vertex: the position and the runs (`runs` is at
-    /// most `MAX_RUNS`: only `ALL` and `for_varyings` make layouts).
+    /// Chunks per packed vertex: the position and every run (`runs` and
+    /// `extra` sum to at most `MAX_RUNS`: only `ALL`, `for_varyings` and
+    /// `with_back` make layouts).
     #[inline]
     fn stride(&self) -> usize {
-        1 + self.runs as usize
+        1 + self.runs as usize + self.extra as usize
     }
 
-    /// The runs' starts, `R` of them when `R` > 0 (known at compile time:
-    /// the copies unroll), else all.
+    /// The packed runs' starts, `R` of them when `R` > 0 (known at compile
+    /// time: the copies unroll), else all.
     #[inline(always)]
     fn starts_for<const R: usize>(&self) -> &[u8] {
         if R > 0 { &self.starts[..R] } else { self.starts() }
@@ -333,42 +404,53 @@ impl PackedLayout {
         attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk().copied().unwrap_or_default()
     }
 
-    /// The layout that packs a back face's copy of a vertex from the
-    /// vertex's own attributes: the front colours' runs read the back
-    /// colours, as `WindowVertex::show_back_colours` moves them (runs
-    /// below the fog coordinate are whole colours: `ALL`, `for_varyings`).
-    fn back(&self) -> PackedLayout {
-        const { assert!(attr::COLOR + 4 == attr::BACK_COLOR && attr::SPECULAR + 4 == attr::BACK_SPECULAR) };
-        let mut back = *self;
-        for start in back.starts.iter_mut().take(self.runs as usize) {
-            debug_assert!(*start as usize >= attr::FOG || *start % 4 == 0);
-            *start = match *start as usize {
-                attr::COLOR => attr::BACK_COLOR as u8,
-                attr::SPECULAR => attr::BACK_SPECULAR as u8,
-                _ => *start,
-            };
-        }
-        back
-    }
-
-    /// Writes packed vertex `from` into the kept slots of `into` (the
-    /// others keep whatever they held: the rasterizers do not read them).
-    /// `R` as for `starts_for`.
+    /// Writes packed vertex `from` into the slots of `into` the first
+    /// `runs` are for (the others keep whatever they held: the
+    /// rasterizers do not read them), a back face's colours when `back`.
+    /// `R` is `runs` when > 0 (known at compile time), else any; `B`, when
+    /// not 0, is `back` known at compile time ([`PackedLayout::back_code`]).
     #[inline(always)]
-    fn unpack<const R: usize>(&self, from: &[[f32; 4]], into: &mut WindowVertex) {
-        let Some((position, runs)) = from.split_first() else { return };
-        [into.x, into.y, into.z, into.inv_w] = *position;
-        for (run, &start) in runs.iter().zip(self.starts_for::<R>()) {
-            if let Some(a) = into.attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk_mut() {
-                *a = *run;
+    fn unpack<const R: usize, const B: u32>(&self, from: &[[f32; 4]], back: bool, into: &mut WindowVertex) {
+        let Some(&position) = from.first() else { return };
+        [into.x, into.y, into.z, into.inv_w] = position;
+        let runs = if R > 0 { R } else { (self.runs as usize).min(Self::MAX_RUNS) };
+        for (run, &start) in self.starts[..runs].iter().enumerate() {
+            let chunk = match (back, B) {
+                (false, _) => 1 + run,
+                (true, 0) => self.back[run] as usize,
+                (true, _) => (B >> (4 * run) & 15) as usize,
+            };
+            if let (Some(a), Some(c)) = (into.attrs[(start as usize).min(attr::COUNT - 4)..].first_chunk_mut(), from.get(chunk)) {
+                *a = *c;
             }
         }
+    }
+
+    /// The back chunks of the first `R` runs as four bits each (run 0
+    /// lowest): a const parameter of `unpack`.
+    const fn back_code<const R: usize>(back: [u8; R]) -> u32 {
+        let mut code = 0;
+        let mut run = 0;
+        while run < R {
+            code |= (back[run] as u32) << (4 * run);
+            run += 1;
+        }
+        code
+    }
+
+    /// Whether the first runs' back chunks are `code`'s.
+    fn has_back_code(&self, code: u32) -> bool {
+        let runs = (self.runs as usize).min(8);
+        (0..runs).all(|run| self.back[run] as u32 == code >> (4 * run) & 15)
     }
 }
 
 impl TriangleList {
-    /// Marks an index into `made` (draws have fewer than 2^31 vertices).
+    /// Marks an index into `made` (draws have fewer than 2^30 vertices).
     pub const MADE: u32 = 1 << 31;
+    /// Marks the first index of a back face drawn with its vertices' back
+    /// colours.
+    pub const BACK: u32 = 1 << 30;
 
     /// Empties the list for reuse, keeping its memory.
     pub fn clear(&mut self) {
@@ -383,33 +465,19 @@ impl TriangleList {
     /// zeros until `project_packed` writes them.
     fn begin(&mut self, layout: PackedLayout, projected: usize) {
         self.layout = layout;
-        self.back_layout = layout.back();
         self.made_base = projected as u32;
         self.packed.clear();
         self.packed.resize(projected * layout.stride(), [0.0; 4]);
     }
 
-    /// Packs a vertex setup made (clipped, flat, back-facing) after the
-    /// others; its index, marked `MADE`.
+    /// Packs a vertex setup made (clipped, flat) after the others; its
+    /// index, marked `MADE`.
     fn add_made(&mut self, w: &WindowVertex) -> u32 {
         let index = (self.packed.len() / self.layout.stride()) as u32 - self.made_base;
         let start = self.packed.len();
         self.packed.resize(start + self.layout.stride(), [0.0; 4]);
         self.layout.pack::<0>([w.x, w.y, w.z, w.inv_w], &w.attrs, &mut self.packed[start..]);
         index | Self::MADE
-    }
-
-    /// [`TriangleList::add_made`] for the back-face copy of draw vertex
-    /// `index` (`v`, with the window position packed for it): its back
-    /// colours in the front slots, packed straight from `v` with
-    /// `back_layout` (through a whole `WindowVertex` and `add_made` it
-    /// cost ~250 instructions a vertex, tori_8lights).
-    fn add_made_back(&mut self, index: usize, v: &ClipVertex) -> Option<u32> {
-        let position = self.position(index)?;
-        let made = (self.packed.len() / self.layout.stride()) as u32 - self.made_base;
-        let runs = self.back_layout.starts().iter().map(|&start| PackedLayout::run_at(&v.attrs, start));
-        self.packed.extend(std::iter::once(position).chain(runs));
-        Some(made | Self::MADE)
     }
 
     /// The window position (x, y, z, 1/w) of draw vertex `index`, as
@@ -419,18 +487,25 @@ impl TriangleList {
         self.packed.get(index * self.layout.stride()).copied()
     }
 
-    /// The packed chunks of vertex `index` (a draw index, or a made one),
-    /// `stride` chunks a vertex.
+    /// The packed chunks of vertex `index` (a draw index, or a made one;
+    /// without `BACK`), `stride` chunks a vertex.
     #[inline(always)]
     fn packed_vertex(&self, index: u32, stride: usize) -> Option<&[[f32; 4]]> {
         let i = if index & Self::MADE != 0 { self.made_base as usize + (index & !Self::MADE) as usize } else { index as usize };
         self.packed.get(i * stride..(i + 1) * stride)
     }
 
+    /// Triangle `i`'s vertex indices without `BACK`, and whether it had it.
+    #[inline(always)]
+    fn triangle(&self, i: usize) -> Option<([u32; 3], bool)> {
+        let &[a, b, c] = self.tris.get(i)?;
+        Some(([a & !Self::BACK, b, c], a & Self::BACK != 0))
+    }
+
     /// The window y of triangle `i`'s vertices.
     #[inline]
     pub fn triangle_ys(&self, i: usize) -> Option<[f32; 3]> {
-        let tri = self.tris.get(i)?;
+        let (tri, _) = self.triangle(i)?;
         let stride = self.layout.stride();
         let y = |index: u32| self.packed_vertex(index, stride).map(|p| p[0][1]);
         Some([y(tri[0])?, y(tri[1])?, y(tri[2])?])
@@ -439,40 +514,50 @@ impl TriangleList {
     /// Unpacks the vertices of triangle `i` into `into`; false if it has none.
     #[inline]
     pub fn unpack_triangle(&self, i: usize, into: &mut [WindowVertex; 3]) -> bool {
-        match self.layout.runs {
-            1 => self.unpack_triangle_with::<1>(i, into),
-            2 => self.unpack_triangle_with::<2>(i, into),
-            3 => self.unpack_triangle_with::<3>(i, into),
-            _ => self.unpack_triangle_with::<0>(i, into),
+        macro_rules! with {
+            ($r:literal, $s:literal, $b:expr) => {
+                self.unpack_triangle_with::<$r, $s, $b>(i, into)
+            };
         }
+        for_each_layout!(self, with)
     }
 
-    /// [`TriangleList::unpack_triangle`] for layouts of `R` runs (0: any).
+    /// [`TriangleList::unpack_triangle`] for layouts of `R` runs, a stride
+    /// of `S` chunks and back chunks `B` (0: any of each).
     #[inline(always)]
-    fn unpack_triangle_with<const R: usize>(&self, i: usize, into: &mut [WindowVertex; 3]) -> bool {
-        let Some(tri) = self.tris.get(i) else { return false };
-        let stride = if R > 0 { 1 + R } else { self.layout.stride() };
-        for (&index, w) in tri.iter().zip(into.iter_mut()) {
-            let Some(p) = self.packed_vertex(index, stride) else { return false };
-            self.layout.unpack::<R>(p, w);
+    fn unpack_triangle_with<const R: usize, const S: usize, const B: u32>(&self, i: usize, into: &mut [WindowVertex; 3]) -> bool {
+        let Some((tri, back)) = self.triangle(i) else { return false };
+        let made = |index: u32| if index & Self::MADE != 0 { self.made_base as usize + (index & !Self::MADE) as usize } else { index as usize };
+        if S > 0 {
+            // As arrays: one bounds check a vertex, and none for its chunks.
+            let vertices = self.packed.as_chunks::<S>().0;
+            for (&index, w) in tri.iter().zip(into.iter_mut()) {
+                let Some(p) = vertices.get(made(index)) else { return false };
+                self.layout.unpack::<R, B>(p, back, w);
+            }
+        } else {
+            for (&index, w) in tri.iter().zip(into.iter_mut()) {
+                let Some(p) = self.packed_vertex(index, self.layout.stride()) else { return false };
+                self.layout.unpack::<R, B>(p, back, w);
+            }
         }
         true
     }
 
     /// Rasterizes every triangle into `target` (which drops the rows it does not own).
     pub fn rasterize(&self, target: &mut RasterTarget) {
-        match self.layout.runs {
-            1 => self.rasterize_with::<1>(target),
-            2 => self.rasterize_with::<2>(target),
-            3 => self.rasterize_with::<3>(target),
-            _ => self.rasterize_with::<0>(target),
+        macro_rules! with {
+            ($r:literal, $s:literal, $b:expr) => {
+                self.rasterize_with::<$r, $s, $b>(target)
+            };
         }
+        for_each_layout!(self, with)
     }
 
-    fn rasterize_with<const R: usize>(&self, target: &mut RasterTarget) {
+    fn rasterize_with<const R: usize, const S: usize, const B: u32>(&self, target: &mut RasterTarget) {
         let mut v = [WindowVertex::ZERO; 3];
         for i in 0..self.tris.len() {
-            if self.unpack_triangle_with::<R>(i, &mut v) {
+            if self.unpack_triangle_with::<R, S, B>(i, &mut v) {
                 triangle::rasterize(target, [&v[0], &v[1], &v[2]]);
             }
         }
@@ -492,9 +577,8 @@ pub struct Setup<'v, 't, 'fb> {
     pub output: SetupOutput<'t, 'fb>,
     polygon: Vec<ClipVertex>,
     window_polygon: Vec<WindowVertex>,
-    /// Per vertex: its back-face copy (two-sided lighting) in the list's
-    /// `made` when recording, else in `back_copies`, or [`NOT_MADE`];
-    /// empty until needed.
+    /// Per vertex: its back-face copy (two-sided lighting) in `back_copies`
+    /// when rasterizing now, or [`NOT_MADE`]; empty until needed.
     back_made: Vec<u32>,
     back_copies: Vec<WindowVertex>,
     /// [`FaceAction::by_sign`].
@@ -636,7 +720,7 @@ fn project<const N: usize, const FRONT: bool>(
 }
 
 /// `project` for a recorded draw: the window position and the attribute
-/// runs of `layout` (`R` of them, 0: any number) of each vertex inside the
+/// runs of `layout` (`R` of them with its extra ones, 0: any number) of each vertex inside the
 /// clip volume, straight into the list's packed vertices. A vertex inside
 /// the volume without a window position (w ≤ 0, or not finite after the
 /// divide) gets outcode `u32::MAX`, which culls every primitive using it,
@@ -672,14 +756,18 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
         // only grows: see `project`).
         let projecting = state.copy_free_fill;
         let window = WindowTransform::new(&state.viewport, state.depth_range);
+        let facing = FaceAction::by_sign(&state);
         if let SetupOutput::Record(list) = &mut output {
-            let layout = state.packed_layout;
+            // Smooth back faces of two-sided draws unpack the back colours.
+            let back = projecting && facing.contains(&FaceAction::Back);
+            let layout = if back { state.packed_layout.with_back() } else { state.packed_layout };
             list.begin(layout, if projecting { vertices.len() } else { 0 });
             if projecting {
-                let project = match layout.runs {
+                let project = match layout.runs + layout.extra {
                     1 => project_packed::<1>,
                     2 => project_packed::<2>,
                     3 => project_packed::<3>,
+                    5 => project_packed::<5>,
                     _ => project_packed::<0>,
                 };
                 project(&window, vertices, &mut outcodes, layout, &mut list.packed);
@@ -691,7 +779,6 @@ impl<'v, 't, 'fb> Setup<'v, 't, 'fb> {
             projected.resize(projected_len, None);
         }
         projected.truncate(projected_len);
-        let facing = FaceAction::by_sign(&state);
         if projecting {
             // The attribute prefix is a constant of each loop: copied inline.
             let project = match (state.live_attrs, state.two_sided) {
@@ -900,44 +987,39 @@ impl Setup<'_, '_, '_> {
         }
     }
 
-    /// A back face of a two-sided, smooth draw: each vertex's back-colour
-    /// copy is made once per run and shared by all its back faces (a mesh
-    /// vertex has up to six), not copied per triangle.
+    /// A back face of a two-sided, smooth draw. Recorded: the projected
+    /// vertices, marked [`TriangleList::BACK`] (their back colours are
+    /// packed with them: `PackedLayout::with_back`); per vertex copies with
+    /// the back colours in front, shared by its back faces, cost ~250
+    /// instructions a back face (tori_8lights). Rasterized now: each
+    /// vertex's back-colour copy is made once per run and shared by all its
+    /// back faces (a mesh vertex has up to six), not copied per triangle.
     #[inline(never)]
     fn back_triangle(&mut self, v: [usize; 3], area2: f64) {
+        let target = match &mut self.output {
+            SetupOutput::Record(list) => {
+                list.tris.push([v[0] as u32 | TriangleList::BACK, v[1] as u32, v[2] as u32]);
+                list.area += 0.5 * area2.abs();
+                return;
+            }
+            SetupOutput::Raster(target) => target,
+        };
         if self.back_made.is_empty() {
             self.back_made.resize(self.vertices.len(), NOT_MADE);
         }
-        // Recorded: packed into the list; rasterized now: here.
         let mut tri = [0u32; 3];
         for k in 0..3 {
             let slot = &mut self.back_made[v[k]];
             if *slot == NOT_MADE {
-                *slot = match &mut self.output {
-                    SetupOutput::Record(list) => match list.add_made_back(v[k], &self.vertices[v[k]]) {
-                        Some(index) => index,
-                        None => return,
-                    },
-                    SetupOutput::Raster(_) => {
-                        let Some(Some(mut back)) = self.projected.get(v[k]).copied() else { return };
-                        back.show_back_colours();
-                        self.back_copies.push(back);
-                        (self.back_copies.len() - 1) as u32
-                    }
-                };
+                let Some(Some(mut back)) = self.projected.get(v[k]).copied() else { return };
+                back.show_back_colours();
+                self.back_copies.push(back);
+                *slot = (self.back_copies.len() - 1) as u32;
             }
             tri[k] = *slot;
         }
-        match &mut self.output {
-            SetupOutput::Record(list) => {
-                list.tris.push(tri);
-                list.area += 0.5 * area2.abs();
-            }
-            SetupOutput::Raster(target) => {
-                let w = &self.back_copies;
-                triangle::rasterize(target, [&w[tri[0] as usize], &w[tri[1] as usize], &w[tri[2] as usize]]);
-            }
-        }
+        let w = &self.back_copies;
+        triangle::rasterize(target, [&w[tri[0] as usize], &w[tri[1] as usize], &w[tri[2] as usize]]);
     }
 
     /// A flat-shaded triangle: copies with the provoking vertex's colours
@@ -1162,37 +1244,47 @@ mod tests {
                 phong: bit(9),
             };
             let layout = PackedLayout::for_varyings(&varyings);
-            let mut packed = vec![[0.0; 4]; layout.stride()];
-            layout.pack::<0>([source.x, source.y, source.z, source.inv_w], &source.attrs, &mut packed);
-            let mut unpacked = WindowVertex { attrs: [-1.0; attr::COUNT], ..WindowVertex::ZERO };
-            layout.unpack::<0>(&packed, &mut unpacked);
-            assert_eq!((unpacked.x, unpacked.y, unpacked.z, unpacked.inv_w), (1.5, -2.0, 0.25, 4.0));
-            varyings.indices(&mut interpolated, &mut constant);
-            for &k in interpolated.iter().chain(&constant) {
-                assert_eq!(unpacked.attrs[k], source.attrs[k], "attribute {k} of {varyings:?}");
-            }
-            // A back face's copy packs as the vertex with its back colours shown.
             let mut back = source;
             back.show_back_colours();
-            let (mut expected, mut packed_back) = (vec![[0.0; 4]; layout.stride()], vec![[0.0; 4]; layout.stride()]);
-            layout.pack::<0>([1.0; 4], &back.attrs, &mut expected);
-            layout.back().pack::<0>([1.0; 4], &source.attrs, &mut packed_back);
-            assert_eq!(packed_back, expected, "back copy of {varyings:?}");
+            for layout in [layout, layout.with_back()] {
+                let mut packed = vec![[0.0; 4]; layout.stride()];
+                layout.pack::<0>([source.x, source.y, source.z, source.inv_w], &source.attrs, &mut packed);
+                let mut unpacked = WindowVertex { attrs: [-1.0; attr::COUNT], ..WindowVertex::ZERO };
+                layout.unpack::<0, 0>(&packed, false, &mut unpacked);
+                assert_eq!((unpacked.x, unpacked.y, unpacked.z, unpacked.inv_w), (1.5, -2.0, 0.25, 4.0));
+                varyings.indices(&mut interpolated, &mut constant);
+                for &k in interpolated.iter().chain(&constant) {
+                    assert_eq!(unpacked.attrs[k], source.attrs[k], "attribute {k} of {varyings:?}");
+                }
+                // A back face unpacks the vertex with its back colours shown.
+                if layout.extra > 0 {
+                    let mut unpacked = WindowVertex { attrs: [-1.0; attr::COUNT], ..WindowVertex::ZERO };
+                    layout.unpack::<0, 0>(&packed, true, &mut unpacked);
+                    for &k in interpolated.iter().chain(&constant) {
+                        assert_eq!(unpacked.attrs[k], back.attrs[k], "back attribute {k} of {varyings:?}");
+                    }
+                }
+            }
             let units = varyings.tex.iter().filter(|&&n| n > 0).count();
             let runs = 1 + varyings.specular as usize + varyings.fog as usize + units + 2 * varyings.phong as usize;
             assert_eq!(layout.stride(), 1 + runs, "{varyings:?}");
+            assert_eq!(layout.with_back().stride(), 2 + runs + varyings.specular as usize, "{varyings:?}");
         }
-        let all = PackedLayout::ALL;
+        for all in [PackedLayout::ALL, PackedLayout::ALL.with_back()] {
+            assert_eq!(all.stride(), 11);
+            let mut packed = vec![[0.0; 4]; all.stride()];
+            all.pack::<0>([source.x, source.y, source.z, source.inv_w], &source.attrs, &mut packed);
+            let mut unpacked = WindowVertex::ZERO;
+            all.unpack::<0, 0>(&packed, false, &mut unpacked);
+            assert_eq!(unpacked.attrs, source.attrs);
+        }
+        let mut back = source;
+        back.show_back_colours();
+        let all = PackedLayout::ALL.with_back();
         let mut packed = vec![[0.0; 4]; all.stride()];
         all.pack::<0>([source.x, source.y, source.z, source.inv_w], &source.attrs, &mut packed);
         let mut unpacked = WindowVertex::ZERO;
-        all.unpack::<0>(&packed, &mut unpacked);
-        assert_eq!(unpacked.attrs, source.attrs);
-        let mut back = source;
-        back.show_back_colours();
-        let (mut expected, mut packed_back) = (vec![[0.0; 4]; all.stride()], vec![[0.0; 4]; all.stride()]);
-        all.pack::<0>([1.0; 4], &back.attrs, &mut expected);
-        all.back().pack::<0>([1.0; 4], &source.attrs, &mut packed_back);
-        assert_eq!(packed_back, expected, "back copy, every attribute");
+        all.unpack::<0, 0>(&packed, true, &mut unpacked);
+        assert_eq!(unpacked.attrs, back.attrs, "back face, every attribute");
     }
 }
