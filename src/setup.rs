@@ -971,14 +971,25 @@ impl Setup<'_, '_, '_> {
                     return;
                 }
                 let area2 = signed_area2([a, b, c].map(|p| [p[0], p[1]]));
-                if self.facing[(area2 > 0.0) as usize] == FaceAction::Draw {
-                    list.tris.push(v.map(|i| i as u32));
-                    list.area += 0.5 * area2.abs();
-                    return;
-                }
-                area2
+                let tri = match self.facing[(area2 > 0.0) as usize] {
+                    FaceAction::Draw => v.map(|i| i as u32),
+                    // (A push, as for `Draw`: see `back_triangle`.)
+                    FaceAction::Back => [v[0] as u32 | TriangleList::BACK, v[1] as u32, v[2] as u32],
+                    _ => return self.made_triangle(v, provoking, area2),
+                };
+                list.tris.push(tri);
+                list.area += 0.5 * area2.abs();
+                return;
             }
         };
+        self.made_triangle(v, provoking, area2);
+    }
+
+    /// A filled, unclipped triangle (twice its signed area `area2`) that is
+    /// not drawn from its projected vertices as they are: culled, or drawn
+    /// with back colours or flat.
+    #[inline(always)]
+    fn made_triangle(&mut self, v: [usize; 3], provoking: usize, area2: f64) {
         match self.facing[(area2 > 0.0) as usize] {
             FaceAction::Cull | FaceAction::Draw => {}
             FaceAction::Back => self.back_triangle(v, area2),
@@ -987,11 +998,12 @@ impl Setup<'_, '_, '_> {
         }
     }
 
-    /// A back face of a two-sided, smooth draw. Recorded: the projected
-    /// vertices, marked [`TriangleList::BACK`] (their back colours are
-    /// packed with them: `PackedLayout::with_back`); per vertex copies with
-    /// the back colours in front, shared by its back faces, cost ~250
-    /// instructions a back face (tori_8lights). Rasterized now: each
+    /// A back face of a two-sided, smooth draw. Recorded (`filled_triangle`
+    /// does that inline): the projected vertices, marked
+    /// [`TriangleList::BACK`] (their back colours are packed with them:
+    /// `PackedLayout::with_back`); per vertex copies with the back colours
+    /// in front, shared by its back faces, cost ~250 instructions a back
+    /// face (tori_8lights). Rasterized now: each
     /// vertex's back-colour copy is made once per run and shared by all its
     /// back faces (a mesh vertex has up to six), not copied per triangle.
     #[inline(never)]
