@@ -25,11 +25,16 @@
 //! fragment, a scalar loop, a function of its own compiled for baseline
 //! x86-64 only) to ~128 (a group of 8 lanes inlined into `process_span`;
 //! most of it the exponential's two vectors of four f64, so longer spans
-//! gain more: 8 fragments cost what 1 does).
+//! gain more: 8 fragments cost what 1 does), then to ~80 for spans of at
+//! most 4 fragments (nearly all of tori's), which take half a group: one
+//! vector of f64 (tori_8lights: 3.3 M instructions a frame less).
 
 use crate::enums::FogMode;
 use crate::fragment::{Span, LANES, SPAN_MAX};
 use crate::vertex::attr;
+
+/// Half a group of [`LANES`]: four fragments.
+const HALF: usize = LANES / 2;
 
 /// Where the fog coordinate comes from (GL_FOG_COORD_SRC).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -152,27 +157,34 @@ impl Fog {
     /// stack across iterations) cost ~15 instructions a span.
     #[inline(always)]
     fn apply_with(&self, span: &mut Span, factor: impl Fn(f32) -> f32) {
+        // Spans of at most four fragments (most of small triangles': one
+        // or two) take a half group: the exponential's f64 lanes are then
+        // one vector, not two.
+        if span.len <= HALF {
+            self.apply_group::<HALF>(span, 0, &factor);
+            return;
+        }
         if span.len <= LANES {
-            self.apply_group(span, 0, &factor);
+            self.apply_group::<LANES>(span, 0, &factor);
             return;
         }
         for g in 0..span.len.div_ceil(LANES).min(SPAN_MAX / LANES) {
-            self.apply_group(span, g, &factor);
+            self.apply_group::<LANES>(span, g, &factor);
         }
     }
 
-    /// The fog stage on the span's group `g` of [`LANES`] fragments.
+    /// The fog stage on the span's group `g` of `W` fragments.
     #[inline(always)]
-    fn apply_group(&self, span: &mut Span, g: usize, factor: &impl Fn(f32) -> f32) {
-        let Some(&c) = span.attrs[attr::FOG].as_chunks::<LANES>().0.get(g) else { return };
-        let mut f = [0.0f32; LANES];
+    fn apply_group<const W: usize>(&self, span: &mut Span, g: usize, factor: &impl Fn(f32) -> f32) {
+        let Some(&c) = span.attrs[attr::FOG].as_chunks::<W>().0.get(g) else { return };
+        let mut f = [0.0f32; W];
         for (f, &c) in f.iter_mut().zip(&c) {
             // `max` first: a NaN factor becomes 0 (full fog), never reaching the colour.
             *f = factor(c).max(0.0).min(1.0);
         }
         for ch in 0..3 {
             let fog = self.color[ch];
-            let Some(out) = span.attrs[attr::COLOR + ch].as_chunks_mut::<LANES>().0.get_mut(g) else { return };
+            let Some(out) = span.attrs[attr::COLOR + ch].as_chunks_mut::<W>().0.get_mut(g) else { return };
             for (o, &f) in out.iter_mut().zip(&f) {
                 *o = f * *o + (1.0 - f) * fog;
             }
