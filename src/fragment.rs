@@ -897,16 +897,7 @@ mod tests {
     fn depth_test_matches_the_fragment_by_fragment_test() {
         use CompareFunc as F;
         let funcs = [F::Never, F::Less, F::Equal, F::Lequal, F::Greater, F::Notequal, F::Gequal, F::Always];
-        let holds = |func: F, a: u32, b: u32| match func {
-            F::Never => false,
-            F::Less => a < b,
-            F::Equal => a == b,
-            F::Lequal => a <= b,
-            F::Greater => a > b,
-            F::Notequal => a != b,
-            F::Gequal => a >= b,
-            F::Always => true,
-        };
+        let holds = |func: F, a: u32, b: u32| func.test(a, b);
         // Values near 0, near 2^31 (where a signed compare would go wrong)
         // and near 2^32 − 1, and 24-bit ones.
         let values = [0, 1, 2, 0x7fff_ffff, 0x8000_0000, 0x8000_0001, 0x00ff_fffe, 0x00ff_ffff, u32::MAX - 1, u32::MAX];

@@ -1821,16 +1821,7 @@ mod tests {
         for func in [F::Never, F::Less, F::Equal, F::Lequal, F::Greater, F::Notequal, F::Gequal, F::Always] {
             let [lt, eq, gt] = compare_outcomes(func);
             for (a, b) in [(1u32, 2u32), (2, 2), (3, 2), (0, u32::MAX), (u32::MAX, 0)] {
-                let pass = match func {
-                    F::Never => false,
-                    F::Less => a < b,
-                    F::Equal => a == b,
-                    F::Lequal => a <= b,
-                    F::Greater => a > b,
-                    F::Notequal => a != b,
-                    F::Gequal => a >= b,
-                    F::Always => true,
-                };
+                let pass = func.test(a, b);
                 let mask = if a < b { lt } else if a == b { eq } else { gt };
                 assert_eq!(mask == !0, pass, "{func:?} {a} {b}");
             }
