@@ -31,19 +31,21 @@ use crate::texture::Texturing;
 /// stay in few bands.
 pub const BAND_SHIFT: u32 = 4;
 
-/// Batches covering fewer pixels than this stay on one thread. A
-/// thread start costs about as much as filling 10 000 pixels on a quiet
-/// machine, but when the other cores are busy the new thread can wait a
-/// scheduler slice (measured: a 0.05 ms scene took 4 ms a frame with a
-/// compiler running), so only batches worth several milliseconds are shared.
+/// Batches covering fewer pixels than this stay on one thread: binning and
+/// waking the kept threads cost little (~25 µs), but when the other cores
+/// are busy a woken thread can wait a scheduler slice (measured with
+/// threads started per batch: a 0.05 ms scene took 4 ms a frame with a
+/// compiler running), so only batches worth a millisecond or so are shared.
 const MIN_PARALLEL_PIXELS: f64 = 65536.0;
 
 /// Set-up batches whose triangles cover fewer pixels on average than this
 /// stay on one thread: their time goes to per-triangle work, which every
-/// thread repeats for the triangles that reach into its bands. Measured (CPU time of all
-/// threads, 2 threads against 1): +57 % for the 8-light tori (about 4 pixels
-/// a triangle), +70 % for the tiny triangles (1), +22 % for the 64 × 64
-/// sphere (35, which still gains in wall time), +1 % for full-screen quads.
+/// thread repeats for the triangles that reach into its rows. With 16-row
+/// bands that was most triangles (measured, CPU time of all threads, 2
+/// against 1: +57 % for the 8-light tori, +70 % for the tiny triangles), so
+/// the bar was 16; with row ranges of equal work only triangles crossing a
+/// cut are repeated: tori_8lights (~4 pixels a triangle) gained and
+/// tiny_triangles (~2) stayed even in wall time.
 const MIN_PIXELS_PER_TRIANGLE: f64 = 1.0;
 
 /// Threads fixedgl may rasterize on: `FIXEDGL_THREADS` if set (≥ 1),
