@@ -1,0 +1,367 @@
+//! The direct path of triangle rasterization.
+//!
+//! In: a triangle's [`Coverage`] (not small) whose fragments only need
+//! their colour stored once its early depth test is done
+//! ([`super::direct_writes`]). Out: its depths and colours written into the
+//! framebuffer's memory, a group of [`LANES`] fragments at a time, with no
+//! [`crate::fragment::Span`] between: the values [`super::scan`] and the
+//! per-fragment operations would store (each span's planes at its first
+//! fragment's centre, stepped along the row).
+
+use super::{
+    fails_whole, flat_edge_rows, plane_lanes, Coverage, EdgeWalk, Plane, RasterTarget, WindowVertex, STEPS_F32, STEPS_F64, WHOLE_TEST_MIN,
+    WHOLE_TEST_MISSES,
+};
+use crate::enums::CompareFunc;
+use crate::fragment::{lanes, DepthTest, LANES, SPAN_MAX};
+use crate::framebuffer::{quantize_depth, FramebufferRow};
+use crate::vertex::attr;
+
+/// The setup of a triangle ([`Coverage`], not small) whose fragments only
+/// need their colour stored, after the early depth test if there is one
+/// ([`direct_writes`]): its planes as [`DirectSource`], the walks of its
+/// edges from its first row and its rows; `None` when it has none.
+/// [`DirectSource::rows`] then makes and stores its fragments.
+#[inline(always)]
+pub(super) fn direct_setup(target: &mut RasterTarget, t: &Coverage) -> Option<(DirectSource, [EdgeWalk; 3], [i64; 4])> {
+    let Coverage { w, first, edges, row_lo, row_hi, col_lo, col_hi, .. } = *t;
+    let pos = [(w[0].x as f64, w[0].y as f64), (w[1].x as f64, w[1].y as f64), (w[2].x as f64, w[2].y as f64)];
+    let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
+    if float_area2 == 0.0 || !float_area2.is_finite() {
+        return None;
+    }
+    let inv_area2 = 1.0 / float_area2;
+    let depth = Plane::through(pos, [w[0].z as f64, w[1].z as f64, w[2].z as f64], inv_area2);
+    let iw = [w[0].inv_w as f64, w[1].inv_w as f64, w[2].inv_w as f64];
+    let inv_w = Plane::through(pos, iw, inv_area2);
+    let perspective = !(iw[0] == 1.0 && iw[1] == 1.0 && iw[2] == 1.0);
+    // The colour planes, as `AttrPlanes` makes them (only the colour
+    // reaches the buffer), or the one word a flat colour rounds to.
+    let c = attr::COLOR;
+    let colour = |v: &WindowVertex, k: usize| {
+        [v.attrs[c] as f64 * iw[k], v.attrs[c + 1] as f64 * iw[k], v.attrs[c + 2] as f64 * iw[k], v.attrs[c + 3] as f64 * iw[k]]
+    };
+    let (cc, cdx, cdy, cdx32) = plane_lanes(pos, [colour(w[0], 0), colour(w[1], 1), colour(w[2], 2)], inv_area2);
+    let flat = (!target.varyings.smooth).then(|| {
+        let q = |k: usize| channel_bits(first.attrs[c + k]);
+        q(0) | q(1) << 8 | q(2) << 16 | q(3) << 24
+    });
+    let test = target.early_depth;
+    let source = DirectSource {
+        depth,
+        inv_w,
+        c: cc,
+        dx: cdx,
+        dy: cdy,
+        dx32: cdx32,
+        flat,
+        depth_bits: target.fb.depth_bits,
+        test,
+        outcomes: test.map_or([0; 3], |t| compare_outcomes(t.func)),
+        whole_tests: std::cell::Cell::new(match test.map(|d| d.func) {
+            Some(CompareFunc::Less | CompareFunc::Lequal | CompareFunc::Greater | CompareFunc::Gequal | CompareFunc::Never) => WHOLE_TEST_MISSES,
+            _ => 0,
+        }),
+        perspective,
+    };
+    target.rows_visited += (row_hi - row_lo + 1) as u64;
+    let (mut row_lo, mut row_hi) = (row_lo, row_hi);
+    for e in &edges {
+        if e.dy == 0 {
+            let (lo, hi) = flat_edge_rows(e);
+            (row_lo, row_hi) = (row_lo.max(lo), row_hi.min(hi));
+        }
+    }
+    if row_lo > row_hi {
+        return None;
+    }
+    let more_rows = row_hi > row_lo;
+    let walks = [
+        EdgeWalk::new(&edges[0], row_lo, more_rows),
+        EdgeWalk::new(&edges[1], row_lo, more_rows),
+        EdgeWalk::new(&edges[2], row_lo, more_rows),
+    ];
+    Some((source, walks, [row_lo, row_hi, col_lo, col_hi]))
+}
+
+/// A colour channel as [`crate::framebuffer::quantize_channel`] rounds
+/// it, as a u32: c·255 is at most 255, so the rounding is always the
+/// add-2^23 one (no select, as the general function needs).
+#[inline(always)]
+pub(super) fn channel_bits(c: f32) -> u32 {
+    (clamp01(c) * 255.0 + 8388608.0).to_bits() - 0x4b00_0000
+}
+
+/// `c.max(0.0).min(1.0)` (NaN to 0; ±0 may differ in sign, which no
+/// rounding above sees), written as the two compares x86's maxps and
+/// minps make, so that lanes of it vectorize whole.
+#[inline(always)]
+fn clamp01(c: f32) -> f32 {
+    let c = if c > 0.0 { c } else { 0.0 };
+    if c < 1.0 {
+        c
+    } else {
+        1.0
+    }
+}
+
+/// Per lane masks of the lanes below n, n = 0 ..= LANES.
+const VALID: [[u32; LANES]; LANES + 1] = {
+    let mut t = [[0u32; LANES]; LANES + 1];
+    let mut n = 0;
+    while n <= LANES {
+        let mut j = 0;
+        while j < n {
+            t[n][j] = !0;
+            j += 1;
+        }
+        n += 1;
+    }
+    t
+};
+
+/// Masks (all ones or zero) of whether `func` passes when the fragment's
+/// depth is less than, equal to, greater than the stored one: one
+/// branch-free test for every function (GL's compare functions are these
+/// three bits). A `match` per function split the lanes of the test.
+pub(super) fn compare_outcomes(func: CompareFunc) -> [u32; 3] {
+    use CompareFunc as F;
+    let mask = |b: bool| if b { !0 } else { 0 };
+    [
+        mask(matches!(func, F::Less | F::Lequal | F::Notequal | F::Always)),
+        mask(matches!(func, F::Equal | F::Lequal | F::Gequal | F::Always)),
+        mask(matches!(func, F::Greater | F::Gequal | F::Notequal | F::Always)),
+    ]
+}
+
+/// What the direct path makes a triangle's spans from.
+pub(super) struct DirectSource {
+    depth: Plane,
+    inv_w: Plane,
+    /// The colour planes (each channel divided by w), as [`AttrPlanes`].
+    c: [f64; 4],
+    dx: [f64; 4],
+    dy: [f64; 4],
+    dx32: [f32; 4],
+    /// The packed colour (bytes R, G, B, A) when it is constant.
+    flat: Option<u32>,
+    depth_bits: u32,
+    test: Option<DepthTest>,
+    /// [`compare_outcomes`] of the test's function.
+    outcomes: [u32; 3],
+    /// As [`SpanSource::whole_tests`].
+    whole_tests: std::cell::Cell<u32>,
+    perspective: bool,
+}
+
+/// A group's lanes kept in memory between the steps of [`DirectSource::group`]:
+/// each step then vectorizes as one whole tree of LANES lanes (let the
+/// compiler see them all at once and it split them into pieces, partly
+/// scalar: ~50 instructions a group more).
+struct Lanes {
+    /// The span's quantized depths.
+    z: [u32; SPAN_MAX],
+    live: [u32; LANES],
+}
+
+impl DirectSource {
+    /// Rows row_lo ..= row_hi of the triangle, columns within col_lo ..=
+    /// col_hi bounded by the walks of its edges (`walks`, from row_lo).
+    #[inline(always)]
+    pub(super) fn rows(&self, fb: &mut crate::framebuffer::FramebufferView, walks: &mut [EdgeWalk; 3], [row_lo, row_hi, col_lo, col_hi]: [i64; 4]) {
+        let mut lanes = Lanes { z: [0; SPAN_MAX], live: [0; LANES] };
+        let mut memory = fb.rows(row_lo as usize, row_hi as usize);
+        for y in row_lo..=row_hi {
+            let (mut lo, mut hi) = (col_lo, col_hi);
+            for w in walks.iter_mut() {
+                (lo, hi) = w.clip(lo, hi);
+                w.next_row();
+            }
+            if lo > hi {
+                continue;
+            }
+            let Some(mut row) = memory.row(y as usize) else { continue };
+            self.row(&mut lanes, &mut row, y, lo, hi);
+        }
+    }
+
+    /// The spans of columns lo ..= hi of row y (whose memory is `row`),
+    /// each of at most SPAN_MAX fragments, as `fill_span` makes them.
+    #[inline(always)]
+    fn row(&self, lanes_: &mut Lanes, row: &mut FramebufferRow, y: i64, lo: i64, hi: i64) {
+        let py = y as f64 + 0.5;
+        let mut x = lo;
+        while x <= hi {
+            let len = ((hi - x + 1) as usize).min(SPAN_MAX);
+            let px = x as f64 + 0.5;
+            let z0 = self.depth.at(px, py);
+            if len >= WHOLE_TEST_MIN && self.whole_tests.get() > 0 {
+                if let Some(test) = self.test.filter(|_| z0.is_finite() && self.depth.dx.is_finite()) {
+                    let z = |i: usize| quantize_depth((z0 + STEPS_F64[i] * self.depth.dx) as f32, self.depth_bits);
+                    if fails_whole(row.depth_span(x as usize, len), z(0), z(len - 1), test.func) {
+                        x += len as i64;
+                        self.whole_tests.set(WHOLE_TEST_MISSES);
+                        continue;
+                    }
+                }
+                self.whole_tests.set(self.whole_tests.get() - 1);
+            }
+            let mut a0 = [0.0f32; 4];
+            for j in 0..4 {
+                a0[j] = (self.c[j] + self.dx[j] * px + self.dy[j] * py) as f32;
+            }
+            let iw0 = self.inv_w.at(px, py) as f32;
+            let groups = len.div_ceil(LANES);
+            if self.test.is_some() {
+                // As `fill_span`, whose loop over the groups keeps each
+                // group's lanes whole (in the group's own steps they were
+                // split, partly scalar).
+                let (dz, bits) = (std::hint::black_box(self.depth.dx), self.depth_bits);
+                let z = |i: usize| (z0 + STEPS_F64[i] * dz) as f32;
+                if bits <= 24 {
+                    lanes(&mut lanes_.z, groups, |i| quantize_depth(z(i), bits));
+                } else {
+                    lanes(&mut lanes_.z, groups, |i| quantize_depth(z(i), bits));
+                }
+            }
+            match row.groups(x as usize, groups, self.test.is_some()) {
+                Some((Some(depth), color)) => {
+                    for (g, (stored, pixels)) in depth.iter_mut().zip(color.iter_mut()).enumerate() {
+                        let k0 = g * LANES;
+                        self.group(lanes_, stored, pixels, k0, (len - k0).min(LANES), &a0, iw0);
+                    }
+                }
+                Some((None, color)) => {
+                    for (g, pixels) in color.iter_mut().enumerate() {
+                        let k0 = g * LANES;
+                        self.group(lanes_, &mut [0; LANES], pixels, k0, (len - k0).min(LANES), &a0, iw0);
+                    }
+                }
+                None => {
+                    let (depth, color) = row.spans(x as usize, len, self.test.is_some());
+                    let mut k0 = 0;
+                    while k0 < len {
+                        self.group_copied(lanes_, depth, color, k0, (len - k0).min(LANES), &a0, iw0);
+                        k0 += LANES;
+                    }
+                }
+            }
+            x += len as i64;
+        }
+    }
+
+    /// [`DirectSource::group`] through copies of the span's memory `depth`
+    /// and `color` (which end within the group: the end of the band).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn group_copied(&self, lanes: &mut Lanes, depth: &mut [u32], color: &mut [u8], k0: usize, n: usize, a0: &[f32; 4], iw0: f32) {
+        let (mut s, mut p) = ([0u32; LANES], [0u8; 4 * LANES]);
+        // The group's part of each (none of an absent depth span).
+        let depth = depth.get_mut(k0..).unwrap_or_default();
+        let color = color.get_mut(4 * k0..).unwrap_or_default();
+        let (dn, cn) = (depth.len().min(LANES), (color.len() / 4).min(LANES));
+        s[..dn].copy_from_slice(&depth[..dn]);
+        p[..4 * cn].copy_from_slice(&color[..4 * cn]);
+        self.group(lanes, &mut s, &mut p, k0, n, a0, iw0);
+        depth[..dn].copy_from_slice(&s[..dn]);
+        color[..4 * cn].copy_from_slice(&p[..4 * cn]);
+    }
+
+    /// Fragments k0 .. k0 + n (n ≤ LANES) of the span whose depths are in
+    /// `lanes.z` and that starts at colour `a0`, 1/w `iw0`: their depth
+    /// tested against `stored` (and written), their colour stored in
+    /// `pixels`; lanes from n on and those that fail are stored back as
+    /// they were.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn group(&self, lanes: &mut Lanes, stored: &mut [u32; LANES], pixels: &mut [u8; 4 * LANES], k0: usize, n: usize, a0: &[f32; 4], iw0: f32) {
+        let live = if let Some(test) = self.test {
+            let z = &lanes.z.as_chunks::<LANES>().0[k0 / LANES];
+            let valid = &VALID[n.min(LANES)];
+            let [lt_passes, eq_passes, gt_passes] = self.outcomes;
+            let old = *stored;
+            for j in 0..LANES {
+                let lt = ((z[j] < old[j]) as u32).wrapping_neg();
+                let eq = ((z[j] == old[j]) as u32).wrapping_neg();
+                let gt = !(lt | eq);
+                lanes.live[j] = ((lt & lt_passes) | (eq & eq_passes) | (gt & gt_passes)) & valid[j];
+            }
+            std::hint::black_box(&mut lanes.live);
+            if test.write {
+                let mut new = [0u32; LANES];
+                for j in 0..LANES {
+                    new[j] = (z[j] & lanes.live[j]) | (old[j] & !lanes.live[j]);
+                }
+                *stored = new;
+            }
+            if lanes.live == [0; LANES] {
+                return;
+            }
+            &lanes.live
+        } else {
+            &VALID[n.min(LANES)]
+        };
+        let mut word = [0u32; LANES];
+        match self.flat {
+            Some(w) => word = [w; LANES],
+            None => {
+                let steps = &STEPS_F32.as_chunks::<LANES>().0[k0 / LANES];
+                // One channel at a time (see `lanes_update`).
+                if self.perspective {
+                    let diw = self.inv_w.dx as f32;
+                    let mut w = [0.0f32; LANES];
+                    for j in 0..LANES {
+                        w[j] = 1.0 / (iw0 + steps[j] * diw);
+                    }
+                    let (a, da) = (a0[0], self.dx32[0]);
+                    for j in 0..LANES {
+                        word[j] = channel_bits((a + steps[j] * da) * w[j]);
+                    }
+                    let (a, da) = (a0[1], self.dx32[1]);
+                    for j in 0..LANES {
+                        word[j] |= channel_bits((a + steps[j] * da) * w[j]) << 8;
+                    }
+                    let (a, da) = (a0[2], self.dx32[2]);
+                    for j in 0..LANES {
+                        word[j] |= channel_bits((a + steps[j] * da) * w[j]) << 16;
+                    }
+                    let (a, da) = (a0[3], self.dx32[3]);
+                    for j in 0..LANES {
+                        word[j] |= channel_bits((a + steps[j] * da) * w[j]) << 24;
+                    }
+                } else {
+                    let (a, da) = (a0[0], self.dx32[0]);
+                    for j in 0..LANES {
+                        word[j] = channel_bits(a + steps[j] * da);
+                    }
+                    let (a, da) = (a0[1], self.dx32[1]);
+                    for j in 0..LANES {
+                        word[j] |= channel_bits(a + steps[j] * da) << 8;
+                    }
+                    let (a, da) = (a0[2], self.dx32[2]);
+                    for j in 0..LANES {
+                        word[j] |= channel_bits(a + steps[j] * da) << 16;
+                    }
+                    let (a, da) = (a0[3], self.dx32[3]);
+                    for j in 0..LANES {
+                        word[j] |= channel_bits(a + steps[j] * da) << 24;
+                    }
+                }
+            }
+        }
+        // Old and new words whole, then stored whole: a select per pixel
+        // was stored pixel by pixel.
+        let px = pixels.as_chunks_mut::<4>().0;
+        let mut old = [0u32; LANES];
+        for j in 0..LANES {
+            old[j] = u32::from_le_bytes(px[j]);
+        }
+        let mut new = [0u32; LANES];
+        for j in 0..LANES {
+            new[j] = (word[j] & live[j]) | (old[j] & !live[j]);
+        }
+        for j in 0..LANES {
+            px[j] = new[j].to_le_bytes();
+        }
+    }
+}
