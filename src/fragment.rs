@@ -1232,19 +1232,16 @@ mod commands {
                 self.accum.clear(rect);
             }
             let state = self.fragment;
-            let stencil_mask = state.stencil.write_mask as u8;
-            let Some(fb) = self.framebuffer.get() else { return Ok(()) };
-            if mask & GL_COLOR_BUFFER_BIT != 0 && state.draw_buffer != GL_NONE {
-                let c = state.clear_color.to_array().map(quantize_channel);
-                fb.clear_color(rect, c, state.color_mask);
-            }
-            if mask & GL_DEPTH_BUFFER_BIT != 0 && state.depth_mask {
-                let value = quantize_depth(state.clear_depth as f32, fb.depth_bits);
-                fb.clear_depth(rect, value);
-            }
-            if mask & GL_STENCIL_BUFFER_BIT != 0 {
-                fb.clear_stencil(rect, state.clear_stencil as u8, stencil_mask);
-            }
+            let Some(shape) = self.framebuffer.shape() else { return Ok(()) };
+            let clear = crate::raster::worker::Clear {
+                rect,
+                color: (mask & GL_COLOR_BUFFER_BIT != 0 && state.draw_buffer != GL_NONE)
+                    .then(|| (state.clear_color.to_array().map(quantize_channel), state.color_mask)),
+                depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && state.depth_mask).then(|| quantize_depth(state.clear_depth as f32, shape.depth_bits)),
+                stencil: (mask & GL_STENCIL_BUFFER_BIT != 0).then_some((state.clear_stencil as u8, state.stencil.write_mask as u8)),
+            };
+            // Possibly at the raster worker, while this thread goes on.
+            self.framebuffer.clear(clear);
             Ok(())
         }
     }

@@ -511,6 +511,25 @@ impl TriangleList {
         Some([y(tri[0])?, y(tri[1])?, y(tri[2])?])
     }
 
+    /// Calls `f` with the lowest and highest window y of each triangle's
+    /// vertices, triangle by triangle (for binning by rows: `raster::bands`).
+    #[inline]
+    pub fn for_each_y_extent(&self, mut f: impl FnMut(f32, f32)) {
+        let stride = self.layout.stride();
+        let made_base = self.made_base as usize;
+        let y = |index: u32| {
+            let i = if index & Self::MADE != 0 { made_base + (index & !Self::MADE) as usize } else { index as usize };
+            self.packed.get(i * stride).map_or(f32::NAN, |p| p[1])
+        };
+        // Compares, not f32::min/max: NaN (no vertex) needs no care here,
+        // and those cost ~25 instructions a triangle more.
+        let (min, max) = (|a: f32, b: f32| if a < b { a } else { b }, |a: f32, b: f32| if a > b { a } else { b });
+        for &[a, b, c] in &self.tris {
+            let (ya, yb, yc) = (y(a & !Self::BACK), y(b), y(c));
+            f(min(min(ya, yb), yc), max(max(ya, yb), yc));
+        }
+    }
+
     /// Unpacks the vertices of triangle `i` into `into`; false if it has none.
     #[inline]
     pub fn unpack_triangle(&self, i: usize, into: &mut [WindowVertex; 3]) -> bool {

@@ -6,10 +6,10 @@
 //! as their summed area is worth ([`threads_for_triangles`]).
 //!
 //! The framebuffer's rows are cut into ranges of bands of 2^[`BAND_SHIFT`]
-//! rows, of about equal work, and the triangles binned by range; each range
+//! rows, of about equal work, and each triangle's bands found; each range
 //! is a view of its own (`Framebuffer::range_views`, disjoint slices);
-//! threads take ranges from a shared queue and rasterize each range's bin in
-//! order with the bounds cut to its rows. Each pixel sees
+//! threads take ranges from a shared queue and rasterize the triangles
+//! reaching into each, in order, with the bounds cut to its rows. Each pixel sees
 //! exactly the fragments, in the order, it would see with one thread: the
 //! picture does not depend on the thread count. Consecutive draws with the
 //! same fragment state wait together ([`PendingTriangles`]) so that meshes
@@ -215,9 +215,10 @@ impl PendingTriangles {
 /// Rasterizes `lists` in order into `fb` on `threads` threads, into targets
 /// `make_target` makes from a view and a span. On one thread: one target
 /// over the whole framebuffer. On several: the rows are cut into
-/// `RANGES_PER_THREAD` ranges a thread of about equal work, the triangles
-/// binned by range (`bin_by_range`), and the threads take ranges one at a
-/// time from a shared queue, each range's triangles in list order, the
+/// `RANGES_PER_THREAD` ranges a thread of about equal work, each
+/// triangle's bands found (`bin_by_range`), and the threads take ranges one
+/// at a time from a shared queue, each range's triangles (those reaching
+/// into its bands) in list order, the
 /// target's bounds cut to the range's rows: a thread the scheduler delays
 /// holds up one range, not a share of the picture, and only triangles that
 /// cross a cut are set up twice.
@@ -232,24 +233,29 @@ where
         }
         return;
     }
-    let (cuts, bins) = bin_by_range(lists, fb.height, threads * RANGES_PER_THREAD);
+    let (cuts, reach) = bin_by_range(lists, fb.height, threads * RANGES_PER_THREAD);
     let width = fb.width as i32;
     let views = fb.range_views(BAND_SHIFT, &cuts);
-    let queue = Mutex::new(views.into_iter().zip(&bins).zip(cuts.windows(2)));
+    let queue = Mutex::new(views.into_iter().zip(cuts.windows(2)));
     let work = || {
         let mut span = Box::default();
         let mut v = [crate::raster::WindowVertex::ZERO; 3];
         // A poisoned queue means another thread panicked: stop too.
-        while let Some(((view, bin), cut)) = queue.lock().ok().and_then(|mut q| q.next()) {
-            if bin.is_empty() {
+        while let Some((view, cut)) = queue.lock().ok().and_then(|mut q| q.next()) {
+            if cut[0] == cut[1] {
                 continue;
             }
             let mut target = make_target(view, span);
             let rows = Rect { x: 0, y: (cut[0] << BAND_SHIFT) as i32, width, height: ((cut[1] - cut[0]) << BAND_SHIFT) as i32 };
             target.bounds = crate::draw::intersect(target.bounds, rows);
-            for &(list, tri) in bin {
-                if lists[list as usize].unpack_triangle(tri as usize, &mut v) {
-                    crate::raster::triangle::rasterize(&mut target, [&v[0], &v[1], &v[2]]);
+            // The triangles whose bands reach into the range's, in order.
+            let (first, end) = (cut[0] as u32, cut[1] as u32);
+            let mut reaches = reach.iter();
+            for list in lists {
+                for (t, &r) in reaches.by_ref().take(list.tris.len()).enumerate() {
+                    if r & 0xffff < end && r >> 16 >= first && list.unpack_triangle(t, &mut v) {
+                        crate::raster::triangle::rasterize(&mut target, [&v[0], &v[1], &v[2]]);
+                    }
                 }
             }
             span = target.into_span();
@@ -297,36 +303,37 @@ const TRIANGLE_COST: f64 = 24.0;
 
 /// Cuts the bands of 2^`BAND_SHIFT` rows of a framebuffer `height` rows
 /// high into `ranges` ranges of consecutive bands of about equal work (each
-/// triangle's pixels and set-up, shared out over the bands it reaches), and
-/// bins the (list, triangle) pairs by the ranges their rows reach into, in
-/// batch order. Gives the cuts (range r is bands `cuts[r] .. cuts[r + 1]`,
-/// possibly empty) and the bins. A triangle's rows are taken from its
-/// vertices' window y, one row wider on each side than any pixel centre or
-/// pixel square it can cover.
-fn bin_by_range(lists: &[TriangleList], height: usize, ranges: usize) -> (Vec<usize>, Vec<Vec<(u32, u32)>>) {
+/// triangle's pixels and set-up, shared out over the bands it reaches).
+/// Gives the cuts (range r is bands `cuts[r] .. cuts[r + 1]`, possibly
+/// empty) and, triangle by triangle of the lists in order, the first and
+/// last band it reaches (`first | last << 16`): each range's thread picks
+/// its triangles from those, so nothing is binned on this thread but the
+/// bands (binning them into a list a range had cost ~190 instructions a
+/// triangle here, ~11 M a frame of tori_8lights in the worst case). A
+/// triangle's rows are taken from its vertices' window y, one row wider on
+/// each side than any pixel centre or pixel square it can cover.
+fn bin_by_range(lists: &[TriangleList], height: usize, ranges: usize) -> (Vec<usize>, Vec<u32>) {
     let bands = height.div_ceil(1 << BAND_SHIFT).max(1);
     let ranges = ranges.max(1);
     let triangles: usize = lists.iter().map(|l| l.tris.len()).sum();
-    // Per triangle: its list, index, and first and last band.
-    let mut reach: Vec<(u32, u32, u16, u16)> = Vec::with_capacity(triangles);
+    let mut reach: Vec<u32> = Vec::with_capacity(triangles);
     // The change of the work per band from band b − 1 to band b: a
     // triangle's work is shared out evenly over the bands it reaches.
     let mut cost_step = vec![0.0f32; bands + 1];
-    let last_band = (bands - 1).min(u16::MAX as usize);
-    for (l, list) in lists.iter().enumerate() {
+    let last_band = (bands - 1).min(u16::MAX as usize) as i32;
+    // In integers: a float's saturating conversion to usize branched.
+    let band_of = |y: f32| ((y as i32).max(0) >> BAND_SHIFT).min(last_band) as usize;
+    for list in lists {
         let each = (TRIANGLE_COST + list.area / list.tris.len().max(1) as f64) as f32;
-        for t in 0..list.tris.len() {
-            let Some(y) = list.triangle_ys(t) else { continue };
-            let lo = y[0].min(y[1]).min(y[2]) - 1.0;
-            let hi = y[0].max(y[1]).max(y[2]) + 1.0;
-            // Saturating casts: window coordinates are finite here.
-            let lo = ((lo.max(0.0) as usize) >> BAND_SHIFT).min(last_band);
-            let hi = ((hi.max(0.0) as usize) >> BAND_SHIFT).min(last_band);
-            reach.push((l as u32, t as u32, lo as u16, hi as u16));
+        list.for_each_y_extent(|lo, hi| {
+            // Window coordinates are finite here (a NaN band would be 0).
+            let (lo, hi) = (band_of(lo - 1.0), band_of(hi + 1.0));
+            let hi = hi.max(lo);
+            reach.push(lo as u32 | (hi as u32) << 16);
             let share = each / (hi - lo + 1) as f32;
             cost_step[lo] += share;
             cost_step[hi + 1] -= share;
-        }
+        });
     }
     let mut cost = Vec::with_capacity(bands);
     let mut per_band = 0.0f32;
@@ -346,17 +353,5 @@ fn bin_by_range(lists: &[TriangleList], height: usize, ranges: usize) -> (Vec<us
     }
     cuts.resize(ranges + 1, bands);
     cuts[ranges] = bands;
-    // The range of each band.
-    let mut range_of = vec![0u8; bands];
-    for (r, c) in cuts.windows(2).enumerate() {
-        range_of[c[0]..c[1]].fill(r as u8);
-    }
-    let mut bins: Vec<Vec<(u32, u32)>> = (0..ranges).map(|_| Vec::with_capacity(triangles / ranges + 64)).collect();
-    for &(l, t, lo, hi) in &reach {
-        let (first, last) = (range_of[lo as usize] as usize, range_of[hi as usize] as usize);
-        for bin in &mut bins[first..=last] {
-            bin.push((l, t));
-        }
-    }
-    (cuts, bins)
+    (cuts, reach)
 }

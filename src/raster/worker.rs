@@ -6,6 +6,9 @@
 //! framebuffer, back with the batches' fragments in it, and their triangle
 //! lists for reuse.
 //!
+//! A large glClear goes to the worker too ([`Drawable::clear`]): the worker
+//! clears while the calling thread transforms the frame's first draws.
+//!
 //! [`Drawable`] is where a context's framebuffer lives: here, or away at the
 //! worker. Everything that touches pixels asks for it with
 //! [`Drawable::get`], which first waits for the worker, so the worker can
@@ -31,7 +34,7 @@ use std::sync::Arc;
 use std::sync::mpsc;
 use std::thread::JoinHandle;
 
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Framebuffer, Rgba8};
 use crate::raster::bands::PendingTriangles;
 use crate::setup::TriangleList;
 use crate::state::Rect;
@@ -65,10 +68,41 @@ pub fn note_fork_in_child() {
     FORKS.fetch_add(1, Ordering::Relaxed);
 }
 
-/// Work for the worker: rasterize `batches` in order into `fb`, each on at
-/// most `threads` threads.
+/// A glClear of the framebuffer's buffers within `rect`: the colour
+/// (value, channel write mask), depth and stencil (value, write mask)
+/// that are to be cleared.
+#[derive(Copy, Clone, Debug)]
+pub struct Clear {
+    pub rect: Rect,
+    pub color: Option<(Rgba8, [bool; 4])>,
+    pub depth: Option<u32>,
+    pub stencil: Option<(u8, u8)>,
+}
+
+impl Clear {
+    pub fn apply(&self, fb: &mut Framebuffer) {
+        if let Some((value, mask)) = self.color {
+            fb.clear_color(self.rect, value, mask);
+        }
+        if let Some(value) = self.depth {
+            fb.clear_depth(self.rect, value);
+        }
+        if let Some((value, mask)) = self.stencil {
+            fb.clear_stencil(self.rect, value, mask);
+        }
+    }
+}
+
+/// Clears smaller than this many pixels are done at once on the calling
+/// thread: sending one costs a wake-up of the worker (~25 µs) that a later
+/// framebuffer access may wait for, and such a clear takes less.
+const MIN_SENT_CLEAR_PIXELS: i64 = 1 << 16;
+
+/// Work for the worker: `clear` (if any), then rasterize `batches` in order
+/// into `fb`, each on at most `threads` threads.
 struct Job {
     fb: Framebuffer,
+    clear: Option<Clear>,
     batches: Vec<PendingTriangles>,
     threads: usize,
 }
@@ -122,10 +156,15 @@ impl Worker {
         let thread = std::thread::Builder::new()
             .name("fixedgl-raster".into())
             .spawn(move || {
-                while let Ok(Job { mut fb, batches, threads }) = job_queue.recv() {
+                while let Ok(Job { mut fb, clear, batches, threads }) = job_queue.recv() {
                     // The framebuffer goes back even if rasterizing panicked
                     // (it never should): the context keeps its drawable.
-                    let rasterize = || run_job(&mut fb, batches, threads, &stop_here);
+                    let rasterize = || {
+                        if let Some(clear) = clear {
+                            clear.apply(&mut fb);
+                        }
+                        run_job(&mut fb, batches, threads, &stop_here)
+                    };
                     let (lists, rest) = std::panic::catch_unwind(AssertUnwindSafe(rasterize)).unwrap_or_default();
                     if done_queue.send(Done { fb, lists, rest }).is_err() {
                         break;
@@ -215,6 +254,26 @@ impl Drawable {
     /// back when there is no worker or framebuffer to do it with: the caller
     /// then rasterizes them itself.
     pub fn send(&mut self, batches: Vec<PendingTriangles>, threads: usize) -> Result<(), Vec<PendingTriangles>> {
+        self.send_job(None, batches, threads)
+    }
+
+    /// Clears the framebuffer: at the worker when there is one and the
+    /// clear is large (the calling thread goes on meanwhile), otherwise
+    /// here and now. Either way, after everything sent before and before
+    /// everything sent or done after.
+    pub fn clear(&mut self, clear: Clear) {
+        let pixels = clear.rect.width.max(0) as i64 * clear.rect.height.max(0) as i64;
+        if pixels >= MIN_SENT_CLEAR_PIXELS && crate::raster::bands::max_threads() > 1 && self.send_job(Some(clear), Vec::new(), 1).is_ok() {
+            return;
+        }
+        if let Some(fb) = self.get() {
+            clear.apply(fb);
+        }
+    }
+
+    /// Sends `clear` and `batches` as one job (see [`Drawable::send`]);
+    /// gives the batches back, the clear undone, when it cannot.
+    fn send_job(&mut self, clear: Option<Clear>, batches: Vec<PendingTriangles>, threads: usize) -> Result<(), Vec<PendingTriangles>> {
         self.wait();
         if self.worker.is_none() {
             self.worker = Worker::start();
@@ -222,7 +281,7 @@ impl Drawable {
         let (Some(worker), Some(fb)) = (&self.worker, self.here.take()) else {
             return Err(batches);
         };
-        match worker.jobs.send(Job { fb, batches, threads }) {
+        match worker.jobs.send(Job { fb, clear, batches, threads }) {
             Ok(()) => {
                 self.away = true;
                 Ok(())
