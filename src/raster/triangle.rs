@@ -53,6 +53,7 @@ use crate::framebuffer::quantize_depth;
 use crate::vertex::attr;
 
 mod direct;
+mod occlusion;
 mod small;
 use direct::{direct_setup, DirectSource};
 use small::{small, SmallRows, SMALL_EXTENT};
@@ -463,6 +464,15 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     #[multiversion::inherit_target]
     #[inline(never)]
     fn scan_path<const N: usize>(target: &mut RasterTarget, t: Coverage) {
+        // A triangle the depth buffer hides whole is not set up. (Not
+        // asked of small ones: there it cost more than it saved, tori_8lights
+        // +2.9 M and tiny_triangles +2.5 M instructions in 2 frames.)
+        let bits = target.fb.depth_bits;
+        if let Some(test) = target.early_depth.filter(|_| bits > 0) {
+            if occlusion::hidden(&mut target.fb, &t, test, bits) {
+                return;
+            }
+        }
         // Decided here, not in `path`: there the test cost small
         // triangles ~10 instructions each (tiny_triangles).
         if !t.small && direct_writes(target) {
