@@ -54,7 +54,7 @@ use crate::vertex::attr;
 
 mod direct;
 mod small;
-use direct::{direct_setup, DirectSource};
+use direct::{direct_setup, DirectSource, DirectWalks};
 use small::{small, SmallRows, SMALL_EXTENT};
 
 /// A linear function of window position: `value(x, y) = c + dx·x + dy·y`.
@@ -474,16 +474,16 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     #[multiversion::inherit_target]
     #[inline(never)]
     fn direct_path(target: &mut RasterTarget, t: &Coverage) {
-        if let Some((source, mut walks, rows)) = direct_setup(target, t) {
-            direct_rows(&source, &mut target.fb, &mut walks, rows)
+        if let Some((source, walks)) = direct_setup(target, t) {
+            direct_rows(&source, &mut target.fb, &walks)
         }
     }
     /// The rows of the direct path: a function of their own, so that
     /// the loop's registers are not the setup's.
     #[multiversion::inherit_target]
     #[inline(never)]
-    fn direct_rows(source: &DirectSource, fb: &mut crate::framebuffer::FramebufferView, walks: &mut [EdgeWalk; 3], rows: [i64; 4]) {
-        source.rows(fb, walks, rows)
+    fn direct_rows(source: &DirectSource, fb: &mut crate::framebuffer::FramebufferView, walks: &DirectWalks) {
+        source.rows(fb, walks)
     }
     if target.polygon.smooth {
         return rasterize_smooth(target, v);

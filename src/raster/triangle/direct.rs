@@ -9,12 +9,12 @@
 //! fragment's centre, stepped along the row).
 
 use super::{
-    fails_whole, flat_edge_rows, plane_lanes, Coverage, EdgeWalk, Plane, RasterTarget, WindowVertex, STEPS_F32, STEPS_F64, WHOLE_TEST_MIN,
+    fails_whole, flat_edge_rows, plane_lanes, Coverage, Edge, EdgeWalk, Plane, RasterTarget, WindowVertex, STEPS_F32, STEPS_F64, WHOLE_TEST_MIN,
     WHOLE_TEST_MISSES,
 };
 use crate::enums::CompareFunc;
 use crate::fragment::{lanes, DepthTest, LANES, SPAN_MAX};
-use crate::framebuffer::{quantize_depth, FramebufferRow};
+use crate::framebuffer::{quantize_depth, FramebufferRow, ViewRows};
 use crate::vertex::attr;
 
 /// The setup of a triangle ([`Coverage`], not small) whose fragments only
@@ -23,7 +23,7 @@ use crate::vertex::attr;
 /// edges from its first row and its rows; `None` when it has none.
 /// [`DirectSource::rows`] then makes and stores its fragments.
 #[inline(always)]
-pub(super) fn direct_setup(target: &mut RasterTarget, t: &Coverage) -> Option<(DirectSource, [EdgeWalk; 3], [i64; 4])> {
+pub(super) fn direct_setup(target: &mut RasterTarget, t: &Coverage) -> Option<(DirectSource, DirectWalks)> {
     let Coverage { w, first, edges, row_lo, row_hi, col_lo, col_hi, .. } = *t;
     let pos = [(w[0].x as f64, w[0].y as f64), (w[1].x as f64, w[1].y as f64), (w[2].x as f64, w[2].y as f64)];
     let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
@@ -63,6 +63,7 @@ pub(super) fn direct_setup(target: &mut RasterTarget, t: &Coverage) -> Option<(D
             _ => 0,
         }),
         perspective,
+        bounds: test.filter(|t| matches!(t.func, CompareFunc::Less | CompareFunc::Lequal | CompareFunc::Greater | CompareFunc::Gequal | CompareFunc::Never)).and_then(|_| depth_bounds(&depth, [row_lo, row_hi, col_lo, col_hi], target.fb.depth_bits)),
     };
     target.rows_visited += (row_hi - row_lo + 1) as u64;
     let (mut row_lo, mut row_hi) = (row_lo, row_hi);
@@ -75,13 +76,164 @@ pub(super) fn direct_setup(target: &mut RasterTarget, t: &Coverage) -> Option<(D
     if row_lo > row_hi {
         return None;
     }
-    let more_rows = row_hi > row_lo;
-    let walks = [
-        EdgeWalk::new(&edges[0], row_lo, more_rows),
-        EdgeWalk::new(&edges[1], row_lo, more_rows),
-        EdgeWalk::new(&edges[2], row_lo, more_rows),
-    ];
-    Some((source, walks, [row_lo, row_hi, col_lo, col_hi]))
+    Some((source, DirectWalks::new(&edges, [row_lo, row_hi, col_lo, col_hi])))
+}
+
+/// The walks that bound a triangle's rows: one left and one right edge a
+/// row, where [`super::scan`] clips by all three edges.
+///
+/// A triangle has a horizontal edge (bounding rows, not columns) and one
+/// edge a side, or two edges on one side that meet at its middle vertex V.
+/// On a row whose centre is below V, the side's upper edge bounds nothing
+/// the other two do not: the points inside both other edges but outside it
+/// lie at or above V (past the segment, between the rays from its ends
+/// away from the opposite vertex), so its integer edge function is ≥ 1
+/// there and no bias changes the row's columns; likewise the lower edge
+/// above V. Only a row whose centre is at V's height exactly (`tie`) is
+/// clipped by both.
+#[derive(Copy, Clone)]
+pub(super) struct DirectWalks {
+    /// A left and a right edge's walks from row_lo.
+    left: EdgeWalk,
+    right: EdgeWalk,
+    /// The upper edge of the side with two, walked from row `switch`,
+    /// where it takes the lower one's place (`switch` past row_hi: never).
+    next: EdgeWalk,
+    switch: i64,
+    /// `next` is a left edge (else a right one).
+    next_left: bool,
+    /// Row `switch`'s centre is V's height: clipped by both of the side's edges.
+    tie: bool,
+    /// row_lo, row_hi, col_lo, col_hi.
+    rows: [i64; 4],
+}
+
+impl DirectWalks {
+    /// The walks of `edges` (counter-clockwise, at most one horizontal)
+    /// for rows `rows` (row_lo ≤ row_hi, as [`DirectWalks::rows`]).
+    #[inline(always)]
+    fn new(edges: &[Edge; 3], rows: [i64; 4]) -> DirectWalks {
+        const ONE: i64 = 1 << crate::state::SUBPIXEL_BITS;
+        let [row_lo, row_hi, ..] = rows;
+        let more_rows = row_hi > row_lo;
+        let walk = |e: &Edge| EdgeWalk::new(e, row_lo, more_rows);
+        let never = |left: EdgeWalk, right: EdgeWalk| DirectWalks { left, right, next: left, switch: i64::MAX, next_left: true, tie: false, rows };
+        // The edge alone on its side (or horizontal), then the two others
+        // in counter-clockwise order.
+        let sign = |e: &Edge| e.dy.signum();
+        let k = if sign(&edges[0]) == sign(&edges[1]) {
+            2
+        } else if sign(&edges[1]) == sign(&edges[2]) {
+            0
+        } else if sign(&edges[2]) == sign(&edges[0]) {
+            1
+        } else {
+            // One edge a side and a horizontal one.
+            let left = edges.iter().find(|e| e.dy < 0).unwrap_or(&edges[0]);
+            let right = edges.iter().find(|e| e.dy > 0).unwrap_or(&edges[0]);
+            return never(walk(left), walk(right));
+        };
+        let (lone, a, b) = (&edges[k], &edges[(k + 1) % 3], &edges[(k + 2) % 3]);
+        // The side's edges below and above V, where a ends and b starts.
+        let (lower, upper) = if a.dy > 0 { (a, b) } else { (b, a) };
+        let v = b.ay;
+        let next_left = lone.dy > 0;
+        let m = -((-v).div_euclid(ONE));
+        let tie = m * ONE == v;
+        let side = |walk: EdgeWalk| if next_left { (walk, EdgeWalk::new(lone, row_lo, more_rows)) } else { (EdgeWalk::new(lone, row_lo, more_rows), walk) };
+        if m > row_hi {
+            let (left, right) = side(walk(lower));
+            never(left, right)
+        } else if m < row_lo || (m == row_lo && !tie) {
+            let (left, right) = side(walk(upper));
+            never(left, right)
+        } else {
+            let (left, right) = side(walk(lower));
+            let next = EdgeWalk::new(upper, m, m < row_hi);
+            DirectWalks { left, right, next, switch: m, next_left, tie, rows }
+        }
+    }
+
+    /// The columns of rows y0 .. y0 + n, n ≤ ROWS (the walks on row y0, then
+    /// past them): each row's lowest in `lo`, highest in `hi` (lo > hi
+    /// where it has none). A function of its own, one side at a time, so
+    /// that each walk stays in registers (inside the spans' loop, all three
+    /// were kept in memory: ~70 instructions a row).
+    #[inline(never)]
+    fn columns(&mut self, y0: i64, n: usize, lo: &mut [i64; ROWS], hi: &mut [i64; ROWS]) {
+        let n = n.min(ROWS);
+        let [_, _, col_lo, col_hi] = self.rows;
+        // The row of the switch in this batch, if any.
+        let k = self.switch.wrapping_sub(y0) as u64;
+        if k >= n as u64 {
+            side::<true>(&mut self.left, &mut lo[..n], col_lo);
+            side::<false>(&mut self.right, &mut hi[..n], col_hi);
+            return;
+        }
+        let k = k as usize;
+        let (chain, bound, out) = if self.next_left { (&mut self.left, col_lo, &mut *lo) } else { (&mut self.right, col_hi, &mut *hi) };
+        let (before, after) = out[..n].split_at_mut(k);
+        if self.next_left {
+            side::<true>(chain, before, bound);
+        } else {
+            side::<false>(chain, before, bound);
+        }
+        // The lower edge's bound on row `switch` (where it now is).
+        let lower = chain.q;
+        *chain = self.next;
+        if self.next_left {
+            side::<true>(chain, after, bound);
+            if self.tie {
+                after[0] = after[0].max(-lower);
+            }
+            side::<false>(&mut self.right, &mut hi[..n], col_hi);
+        } else {
+            side::<false>(chain, after, bound);
+            if self.tie {
+                after[0] = after[0].min(lower);
+            }
+            side::<true>(&mut self.left, &mut lo[..n], col_lo);
+        }
+        self.switch = i64::MIN;
+    }
+}
+
+/// Rows of a batch of [`DirectWalks::columns`].
+const ROWS: usize = 32;
+
+/// One side's bound on the columns of successive rows: `LEFT`, the lowest
+/// (no lower than `bound`), else the highest (no higher); `walk` from the
+/// first row, then past the last.
+#[inline(always)]
+fn side<const LEFT: bool>(walk: &mut EdgeWalk, out: &mut [i64], bound: i64) {
+    let mut w = *walk;
+    for o in out.iter_mut() {
+        *o = if LEFT { bound.max(-w.q) } else { bound.min(w.q) };
+        w.next_row();
+    }
+    *walk = w;
+}
+
+/// Bounds on the quantized depths of the fragments within rows and
+/// columns `rows` of plane `depth`: the plane's least and greatest value
+/// at the corners of their centres, widened by far more than the rounding
+/// of the f64 evaluation and stepping that make each fragment's value
+/// (`DirectSource::row`), then rounded as they are (f32, quantized): every
+/// step is monotonic, so no fragment's stored depth lies outside. `None`
+/// when the plane is not finite.
+fn depth_bounds(depth: &Plane, [row_lo, row_hi, col_lo, col_hi]: [i64; 4], bits: u32) -> Option<(u32, u32)> {
+    let (x0, x1) = (col_lo as f64 + 0.5, col_hi as f64 + 0.5);
+    let (y0, y1) = (row_lo as f64 + 0.5, row_hi as f64 + 0.5);
+    let (ax0, ax1, ay0, ay1) = (depth.dx * x0, depth.dx * x1, depth.dy * y0, depth.dy * y1);
+    let (lo, hi) = (depth.c + ax0.min(ax1) + ay0.min(ay1), depth.c + ax0.max(ax1) + ay0.max(ay1));
+    // Each value is a sum of terms no larger than these, each rounded
+    // (relative error 2^-53) a few times.
+    let scale = depth.c.abs() + depth.dx.abs() * (x0.abs().max(x1.abs()) + SPAN_MAX as f64) + depth.dy.abs() * y0.abs().max(y1.abs());
+    let margin = scale * (1.0 / (1u64 << 46) as f64);
+    if !(lo.is_finite() && hi.is_finite() && margin.is_finite()) {
+        return None;
+    }
+    Some((quantize_depth((lo - margin) as f32, bits), quantize_depth((hi + margin) as f32, bits)))
 }
 
 /// A colour channel as [`crate::framebuffer::quantize_channel`] rounds
@@ -152,6 +304,10 @@ pub(super) struct DirectSource {
     /// As [`SpanSource::whole_tests`].
     whole_tests: std::cell::Cell<u32>,
     perspective: bool,
+    /// The least and the greatest quantized depth any of its fragments
+    /// can have ([`depth_bounds`]), when its test function may reject a
+    /// row whole by them.
+    bounds: Option<(u32, u32)>,
 }
 
 /// A group's lanes kept in memory between the steps of [`DirectSource::group`]:
@@ -166,23 +322,54 @@ struct Lanes {
 
 impl DirectSource {
     /// Rows row_lo ..= row_hi of the triangle, columns within col_lo ..=
-    /// col_hi bounded by the walks of its edges (`walks`, from row_lo).
+    /// col_hi bounded by its edges (`walks`).
     #[inline(always)]
-    pub(super) fn rows(&self, fb: &mut crate::framebuffer::FramebufferView, walks: &mut [EdgeWalk; 3], [row_lo, row_hi, col_lo, col_hi]: [i64; 4]) {
+    pub(super) fn rows(&self, fb: &mut crate::framebuffer::FramebufferView, walks: &DirectWalks) {
+        let mut walks = *walks;
+        let [row_lo, row_hi, ..] = walks.rows;
         let mut lanes = Lanes { z: [0; SPAN_MAX], live: [0; LANES] };
         let mut memory = fb.rows(row_lo as usize, row_hi as usize);
-        for y in row_lo..=row_hi {
-            let (mut lo, mut hi) = (col_lo, col_hi);
-            for w in walks.iter_mut() {
-                (lo, hi) = w.clip(lo, hi);
-                w.next_row();
+        // The columns of ROWS rows at a time, then their spans: apart, the
+        // walks stay in registers (inside the spans' loop they were kept
+        // in memory, ~40 instructions a row).
+        let (mut lo, mut hi) = ([0i64; ROWS], [0i64; ROWS]);
+        let mut y0 = row_lo;
+        while y0 <= row_hi {
+            let n = ((row_hi - y0 + 1) as usize).min(ROWS);
+            walks.columns(y0, n, &mut lo, &mut hi);
+            let first = self.failing_rows(&mut memory, y0, &lo[..n], &hi[..n]);
+            for (i, (&lo, &hi)) in lo[..n].iter().zip(&hi[..n]).enumerate().skip(first) {
+                let y = y0 + i as i64;
+                if lo > hi {
+                    continue;
+                }
+                let Some(mut row) = memory.row(y as usize) else { continue };
+                self.row(&mut lanes, &mut row, y, lo, hi);
             }
-            if lo > hi {
-                continue;
-            }
-            let Some(mut row) = memory.row(y as usize) else { continue };
-            self.row(&mut lanes, &mut row, y, lo, hi);
+            y0 += n as i64;
         }
+    }
+
+    /// How many of the rows from y0 with columns `lo` ..= `hi` (lo > hi:
+    /// none), from the first on, fail the depth test at every fragment by
+    /// the triangle's depth `bounds` ([`fails_whole`]): a back face's rows
+    /// behind a front face then cost a compare of their stored depths, not
+    /// their spans' fragments. Stops at the first row that may pass.
+    #[inline(always)]
+    fn failing_rows(&self, memory: &mut ViewRows, y0: i64, lo: &[i64], hi: &[i64]) -> usize {
+        let (Some((near, far)), Some(test)) = (self.bounds, self.test) else { return 0 };
+        let mut first = 0;
+        for (i, (&lo, &hi)) in lo.iter().zip(hi).enumerate() {
+            if lo <= hi {
+                if let Some(mut row) = memory.row((y0 + i as i64) as usize) {
+                    if !fails_whole(row.depth_span(lo as usize, (hi - lo + 1) as usize), near, far, test.func) {
+                        break;
+                    }
+                }
+            }
+            first = i + 1;
+        }
+        first
     }
 
     /// The spans of columns lo ..= hi of row y (whose memory is `row`),
