@@ -475,14 +475,18 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     #[inline(never)]
     fn direct_path(target: &mut RasterTarget, t: &Coverage) {
         if let Some((source, walks)) = direct_setup(target, t) {
-            direct_rows(&source, &mut target.fb, &walks)
+            direct_rows(source, &mut target.fb, &walks)
         }
     }
     /// The rows of the direct path: a function of their own, so that
-    /// the loop's registers are not the setup's.
+    /// the loop's registers are not the setup's. `source` is its own
+    /// (by value, its address taken by nothing that escapes): the groups'
+    /// `black_box` then cannot change it and its constants stay in
+    /// registers (read through a reference, each group reloaded and
+    /// broadcast them: ~15 instructions a group in overdraw_flat).
     #[multiversion::inherit_target]
     #[inline(never)]
-    fn direct_rows(source: &DirectSource, fb: &mut crate::framebuffer::FramebufferView, walks: &DirectWalks) {
+    fn direct_rows(source: DirectSource, fb: &mut crate::framebuffer::FramebufferView, walks: &DirectWalks) {
         source.rows(fb, walks)
     }
     if target.polygon.smooth {

@@ -7,6 +7,15 @@
 //! [`crate::fragment::Span`] between: the values [`super::scan`] and the
 //! per-fragment operations would store (each span's planes at its first
 //! fragment's centre, stepped along the row).
+//!
+//! Each row's columns come from two edge walks, one a side
+//! ([`DirectWalks`]), stepped a batch of rows at a time apart from the
+//! spans; a batch's leading rows that fail the depth test whole by the
+//! triangle's depth bounds ([`depth_bounds`]) are skipped before any of
+//! their fragments is made. Measured (callgrind, 1 thread, 2 frames, total
+//! with the harness): sphere_1light 92.8 → 87.8 M instructions
+//! (`direct_rows` 32.1 → 24.3 M), clipped 702 → 417 M, overdraw_flat
+//! 291 → 287 M.
 
 use super::{
     fails_whole, flat_edge_rows, plane_lanes, Coverage, Edge, EdgeWalk, Plane, RasterTarget, WindowVertex, STEPS_F32, STEPS_F64, WHOLE_TEST_MIN,
@@ -397,7 +406,7 @@ impl DirectSource {
             for j in 0..4 {
                 a0[j] = (self.c[j] + self.dx[j] * px + self.dy[j] * py) as f32;
             }
-            let iw0 = self.inv_w.at(px, py) as f32;
+            let iw0 = if self.perspective { self.inv_w.at(px, py) as f32 } else { 1.0 };
             let groups = len.div_ceil(LANES);
             if self.test.is_some() {
                 // As `fill_span`, whose loop over the groups keeps each
