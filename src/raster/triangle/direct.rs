@@ -561,3 +561,84 @@ impl DirectSource {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{div_ceil, div_floor};
+    use super::*;
+
+    #[test]
+    fn two_walks_give_the_columns_of_three() {
+        // Random triangles (with horizontal edges, vertices at pixel-centre
+        // heights, rows and columns narrower than their boxes): the columns
+        // `DirectWalks` gives against those of all three edges' walks.
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = |n: i64| {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((state >> 33) as i64).rem_euclid(n)
+        };
+        let unit = 1i64 << crate::state::SUBPIXEL_BITS;
+        for case in 0..20000 {
+            let span = if case % 3 == 0 { 80 * unit } else { 12 * unit };
+            let mut p = [(next(span), next(span)), (next(span), next(span)), (next(span), next(span))];
+            match case % 5 {
+                0 => p[1].1 = p[0].1,
+                1 | 2 => {
+                    for v in &mut p {
+                        v.1 -= v.1 % unit;
+                    }
+                }
+                _ => {}
+            }
+            let area2 = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+            if area2 == 0 {
+                continue;
+            }
+            if area2 < 0 {
+                p.swap(1, 2);
+            }
+            let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
+            let (min_y, max_y) = (p[0].1.min(p[1].1).min(p[2].1), p[0].1.max(p[1].1).max(p[2].1));
+            let (min_x, max_x) = (p[0].0.min(p[1].0).min(p[2].0), p[0].0.max(p[1].0).max(p[2].0));
+            let (mut row_lo, mut row_hi) = (div_ceil(min_y, unit), div_floor(max_y, unit));
+            let (mut col_lo, mut col_hi) = (div_ceil(min_x, unit), div_floor(max_x, unit));
+            if case % 7 == 0 {
+                row_lo += next(4);
+                row_hi -= next(4);
+                col_lo += next(3);
+                col_hi -= next(3);
+            }
+            for e in &edges {
+                if e.dy == 0 {
+                    let (lo, hi) = flat_edge_rows(e);
+                    (row_lo, row_hi) = (row_lo.max(lo), row_hi.min(hi));
+                }
+            }
+            if row_lo > row_hi {
+                continue;
+            }
+            let mut three = edges.map(|e| EdgeWalk::new(&e, row_lo, true));
+            let mut walks = DirectWalks::new(&edges, [row_lo, row_hi, col_lo, col_hi]);
+            let (mut lo, mut hi) = ([0i64; ROWS], [0i64; ROWS]);
+            let mut y0 = row_lo;
+            while y0 <= row_hi {
+                let n = ((row_hi - y0 + 1) as usize).min(ROWS);
+                walks.columns(y0, n, &mut lo, &mut hi);
+                for i in 0..n {
+                    let (mut rlo, mut rhi) = (col_lo, col_hi);
+                    for w in &mut three {
+                        (rlo, rhi) = w.clip(rlo, rhi);
+                        w.next_row();
+                    }
+                    let y = y0 + i as i64;
+                    if rlo <= rhi {
+                        assert_eq!((lo[i], hi[i]), (rlo, rhi), "triangle {p:?} row {y}");
+                    } else {
+                        assert!(lo[i] > hi[i], "triangle {p:?} row {y}: {:?}, none expected", (lo[i], hi[i]));
+                    }
+                }
+                y0 += n as i64;
+            }
+        }
+    }
+}
