@@ -55,7 +55,7 @@ use crate::vertex::attr;
 mod direct;
 mod occlusion;
 mod small;
-use direct::{direct_setup, DirectSource};
+use direct::{direct_setup, DirectSource, DirectWalks};
 use small::{small, SmallRows, SMALL_EXTENT};
 
 /// A linear function of window position: `value(x, y) = c + dx·x + dy·y`.
@@ -484,16 +484,20 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     #[multiversion::inherit_target]
     #[inline(never)]
     fn direct_path(target: &mut RasterTarget, t: &Coverage) {
-        if let Some((source, mut walks, rows)) = direct_setup(target, t) {
-            direct_rows(&source, &mut target.fb, &mut walks, rows)
+        if let Some((source, walks)) = direct_setup(target, t) {
+            direct_rows(source, &mut target.fb, &walks)
         }
     }
     /// The rows of the direct path: a function of their own, so that
-    /// the loop's registers are not the setup's.
+    /// the loop's registers are not the setup's. `source` is its own
+    /// (by value, its address taken by nothing that escapes): the groups'
+    /// `black_box` then cannot change it and its constants stay in
+    /// registers (read through a reference, each group reloaded and
+    /// broadcast them: ~15 instructions a group in overdraw_flat).
     #[multiversion::inherit_target]
     #[inline(never)]
-    fn direct_rows(source: &DirectSource, fb: &mut crate::framebuffer::FramebufferView, walks: &mut [EdgeWalk; 3], rows: [i64; 4]) {
-        source.rows(fb, walks, rows)
+    fn direct_rows(source: DirectSource, fb: &mut crate::framebuffer::FramebufferView, walks: &DirectWalks) {
+        source.rows(fb, walks)
     }
     if target.polygon.smooth {
         return rasterize_smooth(target, v);
