@@ -20,6 +20,13 @@
 //! 7. blending or logic op, in 8-bit fixed point (see [`mul8`]);
 //! 8. colour mask and write.
 //!
+//! A small triangle whose fragments need only stages 1 (the colour sum) and
+//! 2 before they are stored hands them over as one span whose lanes come
+//! from several rows ([`FragmentOps::colour_stages`], then [`rgba_words`]
+//! and [`store_rgba_lanes`] row by row; `raster::triangle::small`): those
+//! stages read no position, and a 4-pixel triangle then pays their fixed
+//! cost once, not once for each of its 2–3 rows.
+//!
 //! Scissoring is done by the rasterizers (they never emit a fragment outside
 //! the scissor box); dithering is accepted and does nothing (llvmpipe does
 //! not dither). What a draw needs is decided once in
@@ -319,6 +326,36 @@ impl FragmentOps {
             && fb.layout.format == crate::framebuffer::ColorFormat::Rgba
     }
 
+    /// Whether a span these operations get, once its depth test (if any)
+    /// has run, needs at most the colour sum and fog before its colour is
+    /// stored: [`FragmentOps::only_writes_rgba`] but for those two stages,
+    /// both per fragment. Such fragments may come in a batch from several
+    /// rows ([`FragmentOps::colour_stages`], then [`store_rgba_lanes`] row
+    /// by row: the small-triangle path).
+    #[inline(always)]
+    pub fn only_colour_stages(&self, fb: &FramebufferView) -> bool {
+        self.phong.is_none()
+            && self.alpha.is_none()
+            && self.stencil.is_none()
+            && self.logic_op.is_none()
+            && self.blend.is_none()
+            && self.color_mask == [true; 4]
+            && fb.layout.format == crate::framebuffer::ColorFormat::Rgba
+    }
+
+    /// The colour sum and fog, the stages [`FragmentOps::only_colour_stages`]
+    /// allows, on lanes `0..span.len` (which may lie on different rows:
+    /// neither stage reads a position).
+    #[inline(always)]
+    pub fn colour_stages(&self, span: &mut Span) {
+        if self.color_sum {
+            color_sum(span);
+        }
+        if let Some(fog) = &self.fog {
+            fog.apply(span);
+        }
+    }
+
     /// [`FragmentOps::process`] with the draw's texturing (after lighting,
     /// before the colour sum and fog). Fragments of a row `fb` does not
     /// own are dropped.
@@ -554,6 +591,27 @@ fn depth_group<const W: usize, const WRITE: bool>(
     }
 }
 
+/// The early depth test of the fragments in lanes `depth[..n]` against
+/// `stored` (n = `stored.len()`, the pixels' stored depths): `alive[i]`
+/// becomes the outcome (whatever it was), and with `test.write` a passing
+/// depth is stored. Whether any passed. Scalar, as [`depth_groups`] for
+/// short spans: a small triangle's rows have ~2 fragments.
+#[inline(always)]
+pub(crate) fn depth_test_lanes(stored: &mut [u32], depth: &[u32], alive: &mut [bool], test: DepthTest) -> bool {
+    let mut any = false;
+    with_compare!(test.func, cmp => {
+        for ((s, &d), a) in stored.iter_mut().zip(depth).zip(alive.iter_mut()) {
+            let pass = cmp(d, *s);
+            if test.write && pass {
+                *s = d;
+            }
+            *a = pass;
+            any |= pass;
+        }
+    });
+    any
+}
+
 /// A stencil operation applied to a stored value.
 #[inline(always)]
 fn stencil_value(op: StencilOp, old: u8, reference: u8) -> u8 {
@@ -674,6 +732,34 @@ pub fn write_rgba_group(fb: &mut FramebufferRow, x: usize, len: usize, alive: &[
     for ((px, &new), &alive) in row.chunks_exact_mut(4).zip(&words).zip(alive) {
         let old = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
         px.copy_from_slice(&(if alive { new } else { old }).to_le_bytes());
+    }
+}
+
+/// The colour of the first `groups` groups of lanes as RGBA8 words (the
+/// conversion of [`write_plain_rgba`]), for [`store_rgba_lanes`].
+#[inline(always)]
+pub fn rgba_words(span: &Span, groups: usize) -> [u32; SPAN_MAX] {
+    let c = attr::COLOR;
+    let (r, g, b, a) = (&span.attrs[c], &span.attrs[c + 1], &span.attrs[c + 2], &span.attrs[c + 3]);
+    // One channel at a time (see `lanes_update`).
+    let mut words = [0u32; SPAN_MAX];
+    lanes(&mut words, groups, |i| quantize_channel(r[i]) as u32);
+    lanes_update(&mut words, groups, |i, w| w | (quantize_channel(g[i]) as u32) << 8);
+    lanes_update(&mut words, groups, |i, w| w | (quantize_channel(b[i]) as u32) << 16);
+    lanes_update(&mut words, groups, |i, w| w | (quantize_channel(a[i]) as u32) << 24);
+    words
+}
+
+/// Stores `words` (RGBA8, [`rgba_words`]) to the `len` pixels from column
+/// `x` of an RGBA row, one pixel a word, where `alive` (the same lanes)
+/// holds.
+#[inline(always)]
+pub fn store_rgba_lanes(fb: &mut FramebufferRow, x: usize, len: usize, words: &[u32], alive: &[bool]) {
+    let row = fb.color_span(x, len);
+    for ((px, &new), &alive) in row.chunks_exact_mut(4).zip(words).zip(alive) {
+        if alive {
+            px.copy_from_slice(&new.to_le_bytes());
+        }
     }
 }
 

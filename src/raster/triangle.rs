@@ -55,7 +55,7 @@ use crate::vertex::attr;
 mod direct;
 mod small;
 use direct::{direct_setup, DirectSource};
-use small::{small, SmallRows, SMALL_EXTENT};
+use small::{SmallRows, SMALL_EXTENT};
 
 /// A linear function of window position: `value(x, y) = c + dx·x + dy·y`.
 #[derive(Copy, Clone, Debug)]
@@ -453,9 +453,26 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     #[multiversion::inherit_target]
     #[inline(never)]
     fn path<const M: usize, const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
+        if M > 0 && small::batches(target) {
+            return batched_path::<M, N>(target, v);
+        }
         let Some(t) = Coverage::new(target, v) else { return };
         if M > 0 && t.small {
-            small::<M>(target, &t)
+            small::small::<M>(target, &t)
+        } else {
+            scan_path::<N>(target, t)
+        }
+    }
+    /// `path` for the draws whose small triangles [`small::batches`]
+    /// takes: a function of its own, chosen before the coverage setup, so
+    /// that `path` stays as it was for the others (deciding after the
+    /// setup cost tiny_triangles ~40 instructions a triangle).
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    fn batched_path<const M: usize, const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
+        let Some(t) = Coverage::new(target, v) else { return };
+        if t.small {
+            small::small_batched::<M>(target, &t)
         } else {
             scan_path::<N>(target, t)
         }

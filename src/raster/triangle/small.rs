@@ -5,11 +5,15 @@
 //! attributes. Out: one span a row (at most 8 fragments, one group of
 //! lanes), filled from planes set up and evaluated together in f64 lanes
 //! ([`SmallPlanes`]), handed to the per-fragment operations or stored
-//! directly. The fragments are bit for bit those of the edge walk
-//! ([`super::scan`]).
+//! directly ([`small`]); or, for draws whose fragments need only the
+//! colour sum and fog before they are stored ([`batches`]), one span for
+//! the whole triangle, its lanes filled row by row, whose colour stages
+//! run once and whose colours are then stored row by row
+//! ([`small_batched`]). The fragments are bit for bit those of the edge
+//! walk ([`super::scan`]).
 
 use super::{plane_lanes, stipple_span, first_lanes, Coverage, Edge, Plane, RasterTarget, WindowVertex, STEPS_F32, STEPS_F64};
-use crate::fragment::{lanes, Span, LANES};
+use crate::fragment::{lanes, Span, LANES, SPAN_MAX};
 use crate::framebuffer::quantize_depth;
 use crate::vertex::attr;
 use glam::Vec4;
@@ -234,4 +238,182 @@ pub(super) fn small<const M: usize>(target: &mut RasterTarget, t: &Coverage) {
         }
         span.len = 0;
     }
+}
+
+/// Most rows a small triangle has: its extent is at most [`SMALL_EXTENT`]
+/// (8 pixels), so pixel centres lie on at most 9 rows.
+const SMALL_ROWS: usize = 9;
+
+/// One row of a batch: its fragments are columns `lo .. lo + len` of row
+/// `y`, in lanes `at .. at + len`.
+#[derive(Copy, Clone, Default)]
+struct BatchRow {
+    y: usize,
+    lo: usize,
+    len: usize,
+    at: usize,
+}
+
+/// What [`finish_batch`] needs besides the span and the rows' memory.
+struct BatchSource<'s> {
+    constant: &'s [usize],
+    first: &'s WindowVertex,
+    ops: &'s crate::fragment::FragmentOps,
+}
+
+/// Whether [`small_batched`] takes a draw's small triangles: their
+/// fragments need the colour sum or fog, and nothing else but storing,
+/// once the early depth test is done
+/// ([`crate::fragment::FragmentOps::only_colour_stages`]; no texturing or
+/// stipple). Those that only need storing (`plain_rgba`) do not: there a
+/// batch costs more than it saves (tiny_triangles: 476 → 525 M
+/// instructions). `plain_rgba` first: the draws [`small`] takes ask one
+/// test a triangle.
+#[inline(always)]
+pub(super) fn batches(target: &RasterTarget) -> bool {
+    !target.plain_rgba
+        && target.texturing.is_none()
+        && target.polygon.stipple.is_none()
+        && (target.ops.depth.is_none() || target.early_depth.is_some())
+        && target.ops.only_colour_stages(&target.fb)
+}
+
+/// A small triangle of a draw [`batches`] holds for: the fragments of all
+/// its rows go into one span, a batch of lanes from several rows (most
+/// small triangles: one group of 8 or fewer). Each row's depths are tested
+/// as the row is found (a row that fails whole takes no lanes), its
+/// attributes computed as [`small`] computes them (the planes at its first
+/// fragment, stepped along the row: the same bits) and stored at the
+/// row's lanes; the constant attributes, the colour stages and the
+/// conversion then run once for the batch, not once a row
+/// ([`finish_batch`]), and the colours are stored row by row.
+/// Measured (callgrind, 1 thread, 2 frames): tori_8lights (fog, separate
+/// specular; ~2 fragments a row, 2–3 rows a triangle, 1.7 of them
+/// surviving the depth test) 363.8 → 355.8 M instructions: the colour
+/// stages and the call into them once a triangle, not once a row, for
+/// ~1.7 rows' worth of other work (the rows' stores, their lanes).
+#[inline(always)]
+pub(super) fn small_batched<const M: usize>(target: &mut RasterTarget, t: &Coverage) {
+    let Coverage { w, first, edges, row_lo, row_hi, col_lo, col_hi, .. } = *t;
+    let pos = [(w[0].x as f64, w[0].y as f64), (w[1].x as f64, w[1].y as f64), (w[2].x as f64, w[2].y as f64)];
+    let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
+    if float_area2 == 0.0 || !float_area2.is_finite() {
+        return;
+    }
+    let planes = SmallPlanes::<M>::through(&target.slots, w, pos, 1.0 / float_area2);
+    let n = target.interpolated.len().min(M - ATTRS);
+    // No texture planes: `batches` holds only without texturing.
+    let perspective = !(w[0].inv_w == 1.0 && w[1].inv_w == 1.0 && w[2].inv_w == 1.0);
+    // `batches`: no stipple, so the depth test (if any) is early.
+    let early_depth = target.early_depth;
+    let depth_bits = target.fb.depth_bits;
+    let (span, fb) = (&mut *target.span, &mut target.fb);
+    let slots = &target.slots;
+    let source = BatchSource { constant: &target.constant, first, ops: &target.ops };
+    let mut rows = SmallRows::new(&edges, row_lo, col_lo, col_hi);
+    let mut memory = fb.rows(row_lo as usize, row_hi as usize);
+    let mut batch = [BatchRow::default(); SMALL_ROWS];
+    let (mut filled, mut count) = (0usize, 0usize);
+    for y in row_lo..=row_hi {
+        let mask = rows.next_row();
+        if mask == 0 {
+            continue;
+        }
+        if filled + LANES > SPAN_MAX || count == SMALL_ROWS {
+            // Never for a triangle of [`SMALL_EXTENT`]; kept for safety.
+            span.len = filled;
+            finish_batch(span, &mut memory, &batch[..count], &source);
+            (filled, count) = (0, 0);
+        }
+        let Some(mut row) = memory.row(y as usize) else { continue };
+        let lo = col_lo + mask.trailing_zeros() as i64;
+        let len = (32 - mask.leading_zeros() - mask.trailing_zeros()) as usize;
+        let at = planes.at(lo as f64 + 0.5, y as f64 + 0.5);
+        if let Some(test) = early_depth {
+            // As the row-by-row path (black_box and `groups`, not 1: see
+            // there), into the first group of `span.depth`: nothing reads
+            // them after the test.
+            let (z0, dz) = (at[DEPTH], std::hint::black_box(planes.dx[DEPTH]));
+            let z = |i: usize| (z0 + STEPS_F64[i] * dz) as f32;
+            let groups = len.div_ceil(LANES);
+            if depth_bits <= 24 {
+                lanes(&mut span.depth, groups, |i| quantize_depth(z(i), depth_bits));
+            } else {
+                lanes(&mut span.depth, groups, |i| quantize_depth(z(i), depth_bits));
+            }
+            let alive = span.alive.get_mut(filled..).unwrap_or_default();
+            if !crate::fragment::depth_test_lanes(row.depth_span(lo as usize, len), &span.depth, alive, test) {
+                continue;
+            }
+        } else if let Some(alive) = span.alive.get_mut(filled..).and_then(|a| a.first_chunk_mut::<LANES>()) {
+            *alive = [true; LANES];
+        }
+        // The row's lanes: a whole group from `filled` (the next row's
+        // lanes overwrite what lies past this row's end).
+        if perspective {
+            let (iw0, diw) = (at[INV_W] as f32, planes.dx32[INV_W]);
+            let mut w = [0.0f32; LANES];
+            for (i, w) in w.iter_mut().enumerate() {
+                *w = 1.0 / (iw0 + STEPS_F32[i] * diw);
+            }
+            for j in 0..n {
+                let (a, da) = (at[ATTRS + j] as f32, planes.dx32[ATTRS + j]);
+                if let Some(out) = lanes_from(&mut span.attrs[slots[j] as usize], filled) {
+                    for (i, o) in out.iter_mut().enumerate() {
+                        *o = (a + STEPS_F32[i] * da) * w[i];
+                    }
+                }
+            }
+        } else {
+            for j in 0..n {
+                let (a, da) = (at[ATTRS + j] as f32, planes.dx32[ATTRS + j]);
+                if let Some(out) = lanes_from(&mut span.attrs[slots[j] as usize], filled) {
+                    for (i, o) in out.iter_mut().enumerate() {
+                        *o = a + STEPS_F32[i] * da;
+                    }
+                }
+            }
+        }
+        if let Some(b) = batch.get_mut(count) {
+            *b = BatchRow { y: y as usize, lo: lo as usize, len, at: filled };
+        }
+        count += 1;
+        filled += len;
+    }
+    target.rows_visited += (row_hi - row_lo + 1) as u64;
+    if filled > 0 {
+        span.len = filled;
+        finish_batch(span, &mut memory, &batch[..count.min(SMALL_ROWS)], &source);
+    }
+}
+
+/// The rest of a batch of `span.len` fragments ([`small_batched`]): the
+/// constant attributes, the colour stages, the conversion, the stores row
+/// by row. A function of its own, compiled for baseline x86-64 and AVX2
+/// like `process_span`: inlined into the rasterizer, its lane loops
+/// stayed scalar and the fog's closure was a call per fragment.
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
+fn finish_batch(span: &mut Span, memory: &mut crate::framebuffer::ViewRows, batch: &[BatchRow], source: &BatchSource) {
+    let groups = span.len.min(SPAN_MAX).div_ceil(LANES);
+    for &k in source.constant {
+        let value = source.first.attrs[k];
+        if let Some(a) = span.attrs.get_mut(k) {
+            lanes(a, groups, |_| value);
+        }
+    }
+    source.ops.colour_stages(span);
+    let words = crate::fragment::rgba_words(span, groups);
+    for b in batch {
+        let Some(mut row) = memory.row(b.y) else { continue };
+        if let (Some(words), Some(alive)) = (words.get(b.at..), span.alive.get(b.at..)) {
+            crate::fragment::store_rgba_lanes(&mut row, b.lo, b.len, words, alive);
+        }
+    }
+    span.len = 0;
+}
+
+/// The group of [`LANES`] lanes of `a` from lane `at` (`None` past the end).
+#[inline(always)]
+fn lanes_from(a: &mut [f32; SPAN_MAX], at: usize) -> Option<&mut [f32; LANES]> {
+    a.get_mut(at..).and_then(|a| a.first_chunk_mut::<LANES>())
 }
