@@ -453,9 +453,6 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     #[multiversion::inherit_target]
     #[inline(never)]
     fn path<const M: usize, const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
-        if M > 0 && small::batches(target) {
-            return batched_path::<M, N>(target, v);
-        }
         let Some(t) = Coverage::new(target, v) else { return };
         if M > 0 && t.small {
             small::small::<M>(target, &t)
@@ -464,9 +461,9 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         }
     }
     /// `path` for the draws whose small triangles [`small::batches`]
-    /// takes: a function of its own, chosen before the coverage setup, so
+    /// takes: a function of its own, chosen before `path` is called, so
     /// that `path` stays as it was for the others (deciding after the
-    /// setup cost tiny_triangles ~40 instructions a triangle).
+    /// coverage setup cost tiny_triangles ~40 instructions a triangle).
     #[multiversion::inherit_target]
     #[inline(never)]
     fn batched_path<const M: usize, const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
@@ -510,7 +507,13 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     // smooth colour alone needs 4, colour, separate specular and fog or a
     // texture unit at most 8 (tori_8lights: 8), Phong shading more. The
     // small path's lanes hold depth and 1/w too (`SmallPlanes`).
+    // (The draws whose small triangles go in batches take `batched_path`.)
+    let batches = small::batches(target);
     match target.interpolated.len() {
+        0..=4 if batches => batched_path::<8, 4>(target, v),
+        5..=6 if batches => batched_path::<8, FEW_PLANES>(target, v),
+        7..=8 if batches => batched_path::<12, FEW_PLANES>(target, v),
+        9..=10 if batches => batched_path::<12, { attr::COUNT }>(target, v),
         0..=4 => path::<8, 4>(target, v),
         5..=6 => path::<8, FEW_PLANES>(target, v),
         7..=8 => path::<12, FEW_PLANES>(target, v),

@@ -289,7 +289,7 @@ pub(super) fn batches(target: &RasterTarget) -> bool {
 /// ([`finish_batch`]), and the colours are stored row by row.
 /// Measured (callgrind, 1 thread, 2 frames): tori_8lights (fog, separate
 /// specular; ~2 fragments a row, 2–3 rows a triangle, 1.7 of them
-/// surviving the depth test) 363.8 → 355.8 M instructions: the colour
+/// surviving the depth test) 363.8 → 354.0 M instructions: the colour
 /// stages and the call into them once a triangle, not once a row, for
 /// ~1.7 rows' worth of other work (the rows' stores, their lanes).
 #[inline(always)]
@@ -313,18 +313,22 @@ pub(super) fn small_batched<const M: usize>(target: &mut RasterTarget, t: &Cover
     let mut rows = SmallRows::new(&edges, row_lo, col_lo, col_hi);
     let mut memory = fb.rows(row_lo as usize, row_hi as usize);
     let mut batch = [BatchRow::default(); SMALL_ROWS];
-    let (mut filled, mut count) = (0usize, 0usize);
+    // `next`: the lanes filled so far.
+    let (mut next, mut count) = (0usize, 0usize);
     for y in row_lo..=row_hi {
         let mask = rows.next_row();
         if mask == 0 {
             continue;
         }
-        if filled + LANES > SPAN_MAX || count == SMALL_ROWS {
+        if next + LANES > SPAN_MAX || count == SMALL_ROWS {
             // Never for a triangle of [`SMALL_EXTENT`]; kept for safety.
-            span.len = filled;
+            span.len = next;
             finish_batch(span, &mut memory, &batch[..count], &source);
-            (filled, count) = (0, 0);
+            (next, count) = (0, 0);
         }
+        // (`next` ≤ SPAN_MAX − LANES here: said again, so that the
+        // row's lanes below need no bounds checks.)
+        let filled = next.min(SPAN_MAX - LANES);
         let Some(mut row) = memory.row(y as usize) else { continue };
         let lo = col_lo + mask.trailing_zeros() as i64;
         let len = (32 - mask.leading_zeros() - mask.trailing_zeros()) as usize;
@@ -378,11 +382,11 @@ pub(super) fn small_batched<const M: usize>(target: &mut RasterTarget, t: &Cover
             *b = BatchRow { y: y as usize, lo: lo as usize, len, at: filled };
         }
         count += 1;
-        filled += len;
+        next = filled + len;
     }
     target.rows_visited += (row_hi - row_lo + 1) as u64;
-    if filled > 0 {
-        span.len = filled;
+    if next > 0 {
+        span.len = next;
         finish_batch(span, &mut memory, &batch[..count.min(SMALL_ROWS)], &source);
     }
 }
