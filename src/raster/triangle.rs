@@ -56,7 +56,7 @@ mod direct;
 mod occlusion;
 mod small;
 use direct::{direct_setup, DirectSource, DirectWalks};
-use small::{small, SmallRows, SMALL_EXTENT};
+use small::{SmallRows, SMALL_EXTENT};
 
 /// A linear function of window position: `value(x, y) = c + dx·x + dy·y`.
 #[derive(Copy, Clone, Debug)]
@@ -456,7 +456,21 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     fn path<const M: usize, const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
         let Some(t) = Coverage::new(target, v) else { return };
         if M > 0 && t.small {
-            small::<M>(target, &t)
+            small::small::<M>(target, &t)
+        } else {
+            scan_path::<N>(target, t)
+        }
+    }
+    /// `path` for the draws whose small triangles [`small::batches`]
+    /// takes: a function of its own, chosen before `path` is called, so
+    /// that `path` stays as it was for the others (deciding after the
+    /// coverage setup cost tiny_triangles ~40 instructions a triangle).
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    fn batched_path<const M: usize, const N: usize>(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
+        let Some(t) = Coverage::new(target, v) else { return };
+        if t.small {
+            small::small_batched::<M>(target, &t)
         } else {
             scan_path::<N>(target, t)
         }
@@ -507,7 +521,13 @@ pub fn rasterize(target: &mut RasterTarget, v: [&WindowVertex; 3]) {
     // smooth colour alone needs 4, colour, separate specular and fog or a
     // texture unit at most 8 (tori_8lights: 8), Phong shading more. The
     // small path's lanes hold depth and 1/w too (`SmallPlanes`).
+    // (The draws whose small triangles go in batches take `batched_path`.)
+    let batches = small::batches(target);
     match target.interpolated.len() {
+        0..=4 if batches => batched_path::<8, 4>(target, v),
+        5..=6 if batches => batched_path::<8, FEW_PLANES>(target, v),
+        7..=8 if batches => batched_path::<12, FEW_PLANES>(target, v),
+        9..=10 if batches => batched_path::<12, { attr::COUNT }>(target, v),
         0..=4 => path::<8, 4>(target, v),
         5..=6 => path::<8, FEW_PLANES>(target, v),
         7..=8 => path::<12, FEW_PLANES>(target, v),
