@@ -659,7 +659,7 @@ impl Context {
         }
         if let Some(c) = column(ClientArray::Normal)? {
             mask.normal = true;
-            c.decode(indices, Vec4::ZERO, |k, v| out[k].attribs.normal = v.truncate());
+            c.decode(indices, Vec4::ZERO, |k, v| out[k].attribs.normal = v.truncate().into());
         }
         if let Some(c) = column(ClientArray::Color)? {
             mask.color = true;

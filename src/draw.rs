@@ -17,7 +17,7 @@
 //! (Mesa makes indexed triangles of them; `c-tests/arrays/quads_split.c`), so
 //! quads from a list and from outside one are never merged.
 
-use glam::{Vec3, Vec4};
+use glam::{Vec3A, Vec4};
 
 use crate::context::Context;
 use crate::enums::{Capability, PolygonMode, PrimitiveMode, ShadeModel};
@@ -160,7 +160,7 @@ impl Context {
     }
 
     #[inline]
-    pub fn normal(&mut self, normal: Vec3) -> GlResult {
+    pub fn normal(&mut self, normal: Vec3A) -> GlResult {
         self.current.normal = normal;
         Ok(())
     }
@@ -185,7 +185,7 @@ impl Context {
     }
 
     #[inline]
-    pub fn secondary_color(&mut self, color: Vec3) -> GlResult {
+    pub fn secondary_color(&mut self, color: Vec3A) -> GlResult {
         self.current.secondary_color = color.extend(1.0);
         Ok(())
     }

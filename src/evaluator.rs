@@ -284,7 +284,7 @@ impl Context {
             attribs.color = eval_map1(self.eval.map1(MapKind::Color4), MapKind::Color4, u);
         }
         if on(C::Map1Normal) {
-            attribs.normal = eval_map1(self.eval.map1(MapKind::Normal), MapKind::Normal, u).truncate();
+            attribs.normal = eval_map1(self.eval.map1(MapKind::Normal), MapKind::Normal, u).truncate().into();
         }
         if let Some(kind) = texture_map(|slot| on(MAP1_TEXTURE[slot])) {
             attribs.tex_coords[0] = eval_map1(self.eval.map1(kind), kind, u);
@@ -302,7 +302,7 @@ impl Context {
             attribs.color = eval_map2(self.eval.map2(MapKind::Color4), MapKind::Color4, u, v);
         }
         if on(C::Map2Normal) {
-            attribs.normal = eval_map2(self.eval.map2(MapKind::Normal), MapKind::Normal, u, v).truncate();
+            attribs.normal = eval_map2(self.eval.map2(MapKind::Normal), MapKind::Normal, u, v).truncate().into();
         }
         if let Some(kind) = texture_map(|slot| on(MAP2_TEXTURE[slot])) {
             attribs.tex_coords[0] = eval_map2(self.eval.map2(kind), kind, u, v);
@@ -315,7 +315,7 @@ impl Context {
             // ∂p/∂u = ∂p/∂u'·(1/(u2 − u1)): a reversed domain turns its partial round.
             let flip = (map.inv_du < 0.0) != (map.inv_dv < 0.0);
             let n = auto_normal(point, du, dv, k);
-            attribs.normal = if flip { -n } else { n };
+            attribs.normal = if flip { -n } else { n }.into();
             with_defaults(point, k)
         } else {
             eval_map2(map, vertex, u, v)
@@ -702,10 +702,10 @@ mod tests {
         c.set_capability(C::Map2Vertex3, true).unwrap();
         c.set_capability(C::AutoNormal, true).unwrap();
         c.map2(Map2Target::Vertex3, 0.0, 1.0, 2, 0.0, 1.0, 2, plane.clone()).unwrap();
-        assert_eq!(c.evaluate2(0.5, 0.5).unwrap().attribs.normal, Vec3::Z);
+        assert_eq!(c.evaluate2(0.5, 0.5).unwrap().attribs.normal, glam::Vec3A::Z);
         c.map2(Map2Target::Vertex3, 1.0, 0.0, 2, 0.0, 1.0, 2, plane.clone()).unwrap();
-        assert_eq!(c.evaluate2(0.5, 0.5).unwrap().attribs.normal, -Vec3::Z);
+        assert_eq!(c.evaluate2(0.5, 0.5).unwrap().attribs.normal, -glam::Vec3A::Z);
         c.map2(Map2Target::Vertex3, 1.0, 0.0, 2, 1.0, 0.0, 2, plane).unwrap();
-        assert_eq!(c.evaluate2(0.5, 0.5).unwrap().attribs.normal, Vec3::Z);
+        assert_eq!(c.evaluate2(0.5, 0.5).unwrap().attribs.normal, glam::Vec3A::Z);
     }
 }

@@ -5,7 +5,7 @@
 //! attributes), handed to the transform and lighting stages at glEnd, and the
 //! [`ClipVertex`] layout those stages produce for clipping and rasterization.
 
-use glam::{Vec3, Vec4};
+use glam::{Vec3A, Vec4};
 
 use crate::enums::PrimitiveMode;
 
@@ -14,7 +14,11 @@ use crate::enums::PrimitiveMode;
 pub struct CurrentAttribs {
     pub color: Vec4,
     pub secondary_color: Vec4,
-    pub normal: Vec3,
+    /// Sixteen bytes, stored and loaded whole: as a `Vec3` glNormal3f
+    /// stored it as 8 + 4 bytes, and glVertex's 16-byte load of it then
+    /// waited for both stores to retire (a failed store-to-load forward,
+    /// the half of glVertex3f's time in a perf profile of sphere_1light).
+    pub normal: Vec3A,
     /// Texture coordinates of each texture unit (glMultiTexCoord; glTexCoord is unit 0).
     pub tex_coords: [Vec4; crate::state::texture::MAX_TEXTURE_UNITS],
     pub fog_coord: f32,
@@ -30,7 +34,7 @@ impl Default for CurrentAttribs {
         Self {
             color: Vec4::ONE,
             secondary_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
-            normal: Vec3::Z,
+            normal: Vec3A::Z,
             tex_coords: [Vec4::new(0.0, 0.0, 0.0, 1.0); crate::state::texture::MAX_TEXTURE_UNITS],
             fog_coord: 0.0,
             index: 1.0,

@@ -3,7 +3,7 @@
 
 use std::ffi::c_void;
 
-use glam::{DMat4, DVec3, DVec4, Vec3, Vec4};
+use glam::{DMat4, DVec3, DVec4, Vec3A, Vec4};
 
 use super::{command, immediate, out_slice, query, read, state_command};
 use crate::consts::*;
@@ -83,7 +83,9 @@ macro_rules! color {
 
 macro_rules! normal {
     ($v:expr) => {{
-        let v: Vec3 = $v;
+        // One vector register: three f32 captures were stored 4 bytes at a
+        // time and reloaded as 8, a failed store-to-load forward a call.
+        let v: Vec3A = $v;
         command(move |c| c.normal(v))
     }};
 }
@@ -174,7 +176,9 @@ macro_rules! secondary_color_family {
     ($t:ty => $c3:ident $c3v:ident) => {
         #[no_mangle]
         pub extern "C" fn $c3(r: $t, g: $t, b: $t) {
-            command(move |c| c.secondary_color(Vec3::new(r.normalized(), g.normalized(), b.normalized())))
+            // Captured as one vector register (see `normal!`).
+            let v = Vec3A::new(r.normalized(), g.normalized(), b.normalized());
+            command(move |c| c.secondary_color(v))
         }
         #[no_mangle]
         pub unsafe extern "C" fn $c3v(v: *const $t) {
@@ -221,7 +225,7 @@ macro_rules! normal_family {
     ($t:ty => $n:ident $nv:ident) => {
         #[no_mangle]
         pub extern "C" fn $n(x: $t, y: $t, z: $t) {
-            normal!(Vec3::new(x.normalized(), y.normalized(), z.normalized()))
+            normal!(Vec3A::new(x.normalized(), y.normalized(), z.normalized()))
         }
         #[no_mangle]
         pub unsafe extern "C" fn $nv(v: *const $t) {

@@ -809,7 +809,7 @@ mod tests {
         for i in 0..BLOCK + 6 {
             let t = i as f32 * 0.37;
             let mut v = SubmittedVertex { position: Vec4::ZERO, attribs: Default::default() };
-            v.attribs.normal = Vec3::new(t.sin(), t.cos(), 0.3 * (2.0 * t).sin()) * 1.7;
+            v.attribs.normal = glam::Vec3A::new(t.sin(), t.cos(), 0.3 * (2.0 * t).sin()) * 1.7;
             v.attribs.color = Vec4::new(0.5 + 0.5 * t.sin(), 0.4, 0.3, 0.8);
             // Mixed snapshots in the first block, one in the short second block.
             v.attribs.material = if i < BLOCK { [0, 1, 2, 1, 1][i % 5] } else { 1 };
@@ -862,7 +862,7 @@ mod tests {
         for i in 0..20 {
             let t = i as f32 * 0.41;
             let mut v = SubmittedVertex { position: Vec4::ZERO, attribs: Default::default() };
-            v.attribs.normal = Vec3::new(t.sin(), t.cos(), 0.5);
+            v.attribs.normal = glam::Vec3A::new(t.sin(), t.cos(), 0.5);
             vertices.push(v);
             let mut o = ClipVertex::ZERO;
             o.eye = if i == 5 { light.position } else { Vec4::new(t.cos(), 0.5 * t.sin(), -3.0 - t * 0.1, 1.0) };
@@ -894,7 +894,7 @@ mod tests {
         for i in 0..12 {
             let mut v = SubmittedVertex { position: Vec4::ZERO, attribs: Default::default() };
             // Light 0 shines along −z: +z normals lit in front, −z at the back.
-            v.attribs.normal = if i % 2 == 0 { Vec3::Z } else { -Vec3::Z };
+            v.attribs.normal = if i % 2 == 0 { glam::Vec3A::Z } else { -glam::Vec3A::Z };
             vertices.push(v);
             let mut o = ClipVertex::ZERO;
             o.eye = Vec4::new(0.1 * i as f32, 0.0, -3.0, 1.0);
@@ -911,7 +911,7 @@ mod tests {
 
     fn check(setup: &LightingSetup, state: &LightingState, vertices: &[SubmittedVertex], out: &[ClipVertex]) {
         for (i, (v, o)) in vertices.iter().zip(out).enumerate() {
-            let want = setup.shade(state.materials_at(v.attribs.material), o.eye.truncate(), super::super::normalize_or_zero(v.attribs.normal), v.attribs.color);
+            let want = setup.shade(state.materials_at(v.attribs.material), o.eye.truncate(), super::super::normalize_or_zero(v.attribs.normal.into()), v.attribs.color);
             let got = |at: usize| Vec4::from_slice(&o.attrs[at..at + 4]);
             assert_eq!(got(attr::COLOR), want.front, "vertex {i}");
             assert_eq!(got(attr::BACK_COLOR), want.back, "vertex {i}");

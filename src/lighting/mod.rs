@@ -639,7 +639,7 @@ impl Context {
         if self.phong_lighting() {
             let two_side = self.lighting.model.two_side;
             for (v, o) in vertices.iter().zip(out.iter_mut()) {
-                let n = mode.apply(xf.eye_normal(v.attribs.normal));
+                let n = mode.apply(xf.eye_normal(v.attribs.normal.into()));
                 let e = eye_point(o);
                 o.attrs[attr::NORMAL..attr::NORMAL + 3].copy_from_slice(&n.to_array());
                 o.attrs[attr::EYE..attr::EYE + 3].copy_from_slice(&e.to_array());

@@ -165,7 +165,7 @@ impl CoordSetup {
     /// Writes the enabled units' coordinates of `v` (eye position `eye`) into `out`.
     #[inline]
     pub fn apply(&self, xf: &VertexTransform, v: &SubmittedVertex, eye: Vec4, out: &mut ClipVertex) {
-        let normal = self.normal_mode.map(|m| m.apply(xf.eye_normal(v.attribs.normal))).unwrap_or(glam::Vec3::Z);
+        let normal = self.normal_mode.map(|m| m.apply(xf.eye_normal(v.attribs.normal.into()))).unwrap_or(glam::Vec3::Z);
         for (u, gen) in &self.units {
             let mut c = v.attribs.tex_coords[*u];
             if let Some(g) = gen {
@@ -184,7 +184,7 @@ impl Context {
         match TexGenDraw::new(&self.texture.units[u].texgen) {
             Some(g) => {
                 let xf = VertexTransform::new(self);
-                let n = self.normal_mode(&xf).apply(xf.eye_normal(v.attribs.normal));
+                let n = self.normal_mode(&xf).apply(xf.eye_normal(v.attribs.normal.into()));
                 g.apply(v.position, eye, n, c)
             }
             None => c,
