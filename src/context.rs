@@ -67,6 +67,9 @@ pub struct Context {
     pub deferred_quads_listed: bool,
     /// The transformed vertices of the last run drawn, kept for their memory.
     pub clip_pool: Vec<crate::vertex::ClipVertex>,
+    /// The last draw's matrices in f32, with the ids of the matrices they
+    /// were made from (`Context::draw_transform`).
+    pub draw_transform: Cell<Option<(crate::transform::MatrixIds, crate::transform::VertexTransform)>>,
     pub setup_buffers: crate::setup::SetupBuffers,
     /// Drawn triangle lists kept for their memory (`Context::recycle_lists`).
     pub spare_lists: Vec<crate::setup::TriangleList>,
@@ -119,6 +122,7 @@ impl Context {
             deferred_quads: Vec::new(),
             deferred_quads_listed: false,
             clip_pool: Vec::new(),
+            draw_transform: Cell::new(None),
             setup_buffers: Default::default(),
             spare_lists: Vec::new(),
             span_pool: None,

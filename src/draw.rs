@@ -418,7 +418,7 @@ impl Context {
     /// all are outside one plane the vertices are not lit: nothing of the
     /// run is drawn.
     fn process_vertices(&self, vertices: &[SubmittedVertex], processed: &mut Vec<ClipVertex>, outcodes: &mut [u32]) -> Outside {
-        let xf = VertexTransform::new(self);
+        let xf = self.draw_transform();
         let coords = crate::texture::texturing::CoordSetup::for_draw(self, &xf);
         let fog_from_coord = self.fog.source == crate::fog::FogSource::FogCoord;
         let planes = crate::clip::ClipPlanes { user: self.enabled_clip_planes() };
@@ -440,6 +440,21 @@ impl Context {
             self.shade_vertices(&xf, vertices, processed);
         }
         outside
+    }
+
+    /// The f32 matrices of the next draw: the last draw's while the
+    /// matrices are the same ones (tori_8lights: 48 draws a modelview),
+    /// else made anew (~530 instructions: f64 products and the inverse).
+    fn draw_transform(&self) -> VertexTransform {
+        let ids = VertexTransform::ids(self);
+        match self.draw_transform.get() {
+            Some((kept, xf)) if kept == ids => xf,
+            _ => {
+                let xf = VertexTransform::new(self);
+                self.draw_transform.set(Some((ids, xf)));
+                xf
+            }
+        }
     }
 
     /// The per-fragment operations of the next draw.
@@ -581,6 +596,48 @@ mod tests {
     use super::*;
     use crate::context::Visual;
     use crate::framebuffer::ColorFormat;
+
+    /// The kept f32 matrices (`Context::draw_transform`) are the ones made
+    /// anew after every kind of matrix change: each stack and texture unit,
+    /// loads, products, pushes and pops, and a pop back to a matrix kept
+    /// from before.
+    #[test]
+    fn kept_draw_transform_follows_every_matrix_change() {
+        use crate::enums::MatrixMode;
+        use glam::{DMat4, DVec3};
+        let mut c = Context::new(Visual { format: ColorFormat::Rgba, depth_bits: 24, stencil_bits: 8, accum_bits: 0 });
+        let check = |c: &Context, what: &str| {
+            let (kept, fresh) = (c.draw_transform(), VertexTransform::new(c));
+            assert_eq!(kept.modelview, fresh.modelview, "{what}");
+            assert_eq!(kept.modelview_projection, fresh.modelview_projection, "{what}");
+            assert_eq!(kept.normal, fresh.normal, "{what}");
+            assert_eq!(kept.texture, fresh.texture, "{what}");
+        };
+        check(&c, "initial");
+        let edits: [(&str, fn(&mut Context) -> GlResult); 9] = [
+            ("translate", |c| c.translate(DVec3::new(1.0, 2.0, 3.0))),
+            ("rotate", |c| c.rotate(30.0, DVec3::new(0.0, 1.0, 0.0))),
+            ("scale", |c| c.scale(DVec3::new(2.0, 0.5, 1.0))),
+            ("load", |c| c.load_matrix(DMat4::from_scale(DVec3::splat(3.0)))),
+            ("mult", |c| c.mult_matrix(DMat4::from_translation(DVec3::X))),
+            ("frustum", |c| c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0)),
+            ("ortho", |c| c.ortho(-2.0, 2.0, -1.0, 1.0, -1.0, 1.0)),
+            ("push and change", |c| c.push_matrix().and_then(|_| c.translate(DVec3::Y))),
+            ("pop", |c| c.pop_matrix()),
+        ];
+        for mode in [MatrixMode::Modelview, MatrixMode::Projection, MatrixMode::Texture] {
+            for unit in [0, 2] {
+                c.active_texture(crate::consts::GL_TEXTURE0 + unit).unwrap();
+                c.matrix_mode(mode).unwrap();
+                for (what, edit) in edits {
+                    edit(&mut c).unwrap();
+                    check(&c, &format!("{mode:?} unit {unit}: {what}"));
+                }
+                c.load_identity().unwrap();
+                check(&c, &format!("{mode:?} unit {unit}: identity"));
+            }
+        }
+    }
 
     /// A run is `All` outside only when every vertex is outside one same
     /// plane (then no primitive of it can show), lit or not.

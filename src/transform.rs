@@ -25,7 +25,23 @@ pub struct VertexTransform {
     pub texture: [Option<Mat4>; MAX_TEXTURE_UNITS],
 }
 
+/// The ids of the matrices a [`VertexTransform`] is made from: modelview,
+/// projection and each unit's texture matrix (`MatrixStack::top_id`).
+pub type MatrixIds = [u64; 2 + MAX_TEXTURE_UNITS];
+
 impl VertexTransform {
+    /// What [`VertexTransform::new`] would read, as ids: equal ids, equal
+    /// transforms.
+    pub fn ids(ctx: &Context) -> MatrixIds {
+        let t = &ctx.transform;
+        let mut ids = [0; 2 + MAX_TEXTURE_UNITS];
+        (ids[0], ids[1]) = (t.modelview.top_id(), t.projection.top_id());
+        for (id, stack) in ids[2..].iter_mut().zip(&t.texture) {
+            *id = stack.top_id();
+        }
+        ids
+    }
+
     pub fn new(ctx: &Context) -> Self {
         let mv = *ctx.transform.modelview.top();
         let p = *ctx.transform.projection.top();

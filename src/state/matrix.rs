@@ -3,30 +3,53 @@
 //! Matrices are kept in f64 so that long chains of glRotate/glTranslate drift
 //! less than GL's f32; the pipeline takes f32 copies once per draw.
 
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use glam::{DMat4, DVec3};
 
 use crate::error::{GlError, GlResult};
 
 /// One of GL's matrix stacks; the top is the current matrix.
+///
+/// Each entry has an id that names its contents: two entries (of any
+/// stacks or contexts) with the same id hold the same matrix. `top_mut`
+/// gives the top a fresh id, so a draw may keep what it derived from the
+/// matrices (`Context::draw_transform`) while the ids are the same.
 #[derive(Clone, Debug)]
 pub struct MatrixStack {
     entries: Vec<DMat4>,
+    /// `ids[i]` names `entries[i]`; 0 is the identity the stacks start with.
+    ids: Vec<u64>,
     depth_limit: usize,
 }
+
+/// The next fresh matrix id (shared by all stacks: ids are never reused).
+static NEXT_ID: AtomicU64 = AtomicU64::new(1);
 
 impl MatrixStack {
     pub fn new(depth_limit: usize) -> Self {
         let mut entries = Vec::with_capacity(depth_limit);
         entries.push(DMat4::IDENTITY);
-        Self { entries, depth_limit }
+        let mut ids = Vec::with_capacity(depth_limit);
+        ids.push(0);
+        Self { entries, ids, depth_limit }
     }
 
     pub fn top(&self) -> &DMat4 {
         self.entries.last().expect("a matrix stack is never empty")
     }
 
+    /// The top, to be changed: it gets a fresh id.
     pub fn top_mut(&mut self) -> &mut DMat4 {
+        if let Some(id) = self.ids.last_mut() {
+            *id = NEXT_ID.fetch_add(1, Ordering::Relaxed);
+        }
         self.entries.last_mut().expect("a matrix stack is never empty")
+    }
+
+    /// The id of the top's contents (see [`MatrixStack`]).
+    pub fn top_id(&self) -> u64 {
+        self.ids.last().copied().unwrap_or(u64::MAX)
     }
 
     /// Number of matrices on the stack (GL_*_STACK_DEPTH).
@@ -44,6 +67,7 @@ impl MatrixStack {
         }
         let top = *self.top();
         self.entries.push(top);
+        self.ids.push(self.top_id());
         Ok(())
     }
 
@@ -52,6 +76,7 @@ impl MatrixStack {
             return Err(GlError::StackUnderflow);
         }
         self.entries.pop();
+        self.ids.pop();
         Ok(())
     }
 }
