@@ -160,8 +160,8 @@ impl Context {
     }
 
     #[inline]
-    pub fn normal(&mut self, normal: Vec3A) -> GlResult {
-        self.current.normal = normal;
+    pub fn normal(&mut self, normal: impl Into<Vec3A>) -> GlResult {
+        self.current.normal = normal.into();
         Ok(())
     }
 
@@ -185,8 +185,8 @@ impl Context {
     }
 
     #[inline]
-    pub fn secondary_color(&mut self, color: Vec3A) -> GlResult {
-        self.current.secondary_color = color.extend(1.0);
+    pub fn secondary_color(&mut self, color: impl Into<Vec3A>) -> GlResult {
+        self.current.secondary_color = color.into().extend(1.0);
         Ok(())
     }
 
