@@ -315,15 +315,7 @@ impl FragmentOps {
     /// call there spills the setup's registers (~40 instructions).
     #[inline(always)]
     pub fn only_writes_rgba(&self, fb: &FramebufferView) -> bool {
-        self.phong.is_none()
-            && !self.color_sum
-            && self.fog.is_none()
-            && self.alpha.is_none()
-            && self.stencil.is_none()
-            && self.logic_op.is_none()
-            && self.blend.is_none()
-            && self.color_mask == [true; 4]
-            && fb.layout.format == crate::framebuffer::ColorFormat::Rgba
+        !self.color_sum && self.fog.is_none() && self.only_colour_stages(fb)
     }
 
     /// Whether a span these operations get, once its depth test (if any)

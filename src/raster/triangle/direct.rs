@@ -72,7 +72,13 @@ pub(super) fn direct_setup(target: &mut RasterTarget, t: &Coverage) -> Option<(D
             _ => 0,
         }),
         perspective,
-        bounds: test.filter(|t| matches!(t.func, CompareFunc::Less | CompareFunc::Lequal | CompareFunc::Greater | CompareFunc::Gequal | CompareFunc::Never)).and_then(|_| depth_bounds(&depth, [row_lo, row_hi, col_lo, col_hi], target.fb.depth_bits)),
+        // Triangles whose box `occlusion::hidden` searched, and found not
+        // hidden whole, have few rows that are (sphere_1light: −1.6 M
+        // instructions without their search, 2 frames).
+        bounds: test
+            .filter(|t| matches!(t.func, CompareFunc::Less | CompareFunc::Lequal | CompareFunc::Greater | CompareFunc::Gequal | CompareFunc::Never))
+            .filter(|t| t.func == CompareFunc::Never || !super::occlusion::searches((col_hi - col_lo + 1) * (row_hi - row_lo + 1)))
+            .and_then(|_| depth_bounds(&depth, [row_lo, row_hi, col_lo, col_hi], target.fb.depth_bits)),
     };
     target.rows_visited += (row_hi - row_lo + 1) as u64;
     let (mut row_lo, mut row_hi) = (row_lo, row_hi);

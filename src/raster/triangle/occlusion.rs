@@ -61,11 +61,17 @@ pub(super) fn hidden(fb: &mut FramebufferView, t: &Coverage, test: DepthTest, bi
 /// be hidden in many rows before the one that shows it).
 const MAX_BOX_PIXELS: i64 = 1024;
 
+/// Whether a box of `pixels` pixels is searched.
+#[inline(always)]
+pub(super) fn searches(pixels: i64) -> bool {
+    pixels <= MAX_BOX_PIXELS
+}
+
 /// Whether `hides(r)` holds for every row of the box, r being the row's
 /// stored depths folded from `start` with `fold` (max or min).
 #[inline(always)]
 fn every_row(fb: &mut FramebufferView, t: &Coverage, start: u32, fold: fn(u32, u32) -> u32, hides: impl Fn(u32) -> bool) -> bool {
-    if (t.col_hi - t.col_lo + 1) * (t.row_hi - t.row_lo + 1) > MAX_BOX_PIXELS {
+    if !searches((t.col_hi - t.col_lo + 1) * (t.row_hi - t.row_lo + 1)) {
         return false;
     }
     let (lo, hi) = (t.col_lo as usize, t.col_hi as usize);
