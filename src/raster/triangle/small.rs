@@ -138,6 +138,27 @@ fn set_small_tex_planes<const M: usize>(span: &mut Span, planes: &SmallPlanes<M>
     span.tex_planes.set(&plane(INV_W), &by_attr);
 }
 
+/// The planes of a small triangle with vertices `w` through its unsnapped
+/// positions, and how many of the draw's attributes they hold; `None` when
+/// its area there is zero or not finite.
+#[inline(always)]
+fn small_planes<const M: usize>(target: &RasterTarget, w: [&WindowVertex; 3]) -> Option<(SmallPlanes<M>, usize)> {
+    let pos = [(w[0].x as f64, w[0].y as f64), (w[1].x as f64, w[1].y as f64), (w[2].x as f64, w[2].y as f64)];
+    let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
+    if float_area2 == 0.0 || !float_area2.is_finite() {
+        return None;
+    }
+    let planes = SmallPlanes::<M>::through(&target.slots, w, pos, 1.0 / float_area2);
+    Some((planes, target.interpolated.len().min(M - ATTRS)))
+}
+
+/// Whether 1/w varies: w = 1 at all three vertices (orthographic views)
+/// needs no divide per fragment.
+#[inline(always)]
+fn perspective(w: [&WindowVertex; 3]) -> bool {
+    !(w[0].inv_w == 1.0 && w[1].inv_w == 1.0 && w[2].inv_w == 1.0)
+}
+
 /// A small triangle ([`Coverage::small`]) with at most `M` − 2 interpolated
 /// attributes: each row's coverage from [`SmallRows`], its one span (at
 /// most 8 fragments, one group of lanes) filled from [`SmallPlanes`] and
@@ -147,18 +168,11 @@ fn set_small_tex_planes<const M: usize>(span: &mut Span, planes: &SmallPlanes<M>
 #[inline(always)]
 pub(super) fn small<const M: usize>(target: &mut RasterTarget, t: &Coverage) {
     let Coverage { w, first, edges, row_lo, row_hi, col_lo, col_hi, .. } = *t;
-    let pos = [(w[0].x as f64, w[0].y as f64), (w[1].x as f64, w[1].y as f64), (w[2].x as f64, w[2].y as f64)];
-    let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
-    if float_area2 == 0.0 || !float_area2.is_finite() {
-        return;
-    }
-    let planes = SmallPlanes::<M>::through(&target.slots, w, pos, 1.0 / float_area2);
-    let n = target.interpolated.len().min(M - ATTRS);
+    let Some((planes, n)) = small_planes::<M>(target, w) else { return };
     if target.varyings.tex_lod {
         set_small_tex_planes(&mut target.span, &planes, &target.slots, n);
     }
-    // w = 1 at all three vertices (orthographic views): no divide per fragment.
-    let perspective = !(w[0].inv_w == 1.0 && w[1].inv_w == 1.0 && w[2].inv_w == 1.0);
+    let perspective = perspective(w);
     let depth_bits = target.fb.depth_bits;
     let stipple = target.polygon.stipple.as_ref();
     // A stipple kills fragments after the span is filled: no early test then.
@@ -295,15 +309,9 @@ pub(super) fn batches(target: &RasterTarget) -> bool {
 #[inline(always)]
 pub(super) fn small_batched<const M: usize>(target: &mut RasterTarget, t: &Coverage) {
     let Coverage { w, first, edges, row_lo, row_hi, col_lo, col_hi, .. } = *t;
-    let pos = [(w[0].x as f64, w[0].y as f64), (w[1].x as f64, w[1].y as f64), (w[2].x as f64, w[2].y as f64)];
-    let float_area2 = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
-    if float_area2 == 0.0 || !float_area2.is_finite() {
-        return;
-    }
-    let planes = SmallPlanes::<M>::through(&target.slots, w, pos, 1.0 / float_area2);
-    let n = target.interpolated.len().min(M - ATTRS);
+    let Some((planes, n)) = small_planes::<M>(target, w) else { return };
     // No texture planes: `batches` holds only without texturing.
-    let perspective = !(w[0].inv_w == 1.0 && w[1].inv_w == 1.0 && w[2].inv_w == 1.0);
+    let perspective = perspective(w);
     // `batches`: no stipple, so the depth test (if any) is early.
     let early_depth = target.early_depth;
     let depth_bits = target.fb.depth_bits;
